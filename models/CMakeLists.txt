@@ -29,9 +29,10 @@ if(SHADECHECK_BUILD_TESTS)
       registry_test.cpp
     LIBRARIES shadecheck::models)
 
-  # The batch instantiations, built for AVX2 in their own executable (models/simd.h explains
-  # why no scalar code may be compiled for a wider ISA than the rest of a program). Registered
-  # only where the build machine can run AVX2.
+  # The batch instantiations, built for AVX2 (8 lanes) and AVX-512 (16 lanes) in executables of
+  # their own (models/simd.h explains why no scalar code may be compiled for a wider ISA than the
+  # rest of a program). Each is registered only where the build machine can run its ISA; the
+  # AVX-512 tests are named models.avx512.Simd.*.
   file(READ /proc/cpuinfo cpuinfo)
   if(cpuinfo MATCHES " avx2 ")
     shadecheck_add_gtest(models_simd_test AREA models SOURCES simd_test.cpp LIBRARIES shadecheck::models xsimd)
@@ -39,5 +40,11 @@ if(SHADECHECK_BUILD_TESTS)
       -Wno-uninitialized -Wno-maybe-uninitialized -Wno-array-bounds)
   else()
     message(STATUS "shadecheck: this CPU lacks AVX2; the SIMD batch tests are not built")
+  endif()
+  if(cpuinfo MATCHES " avx512f ")
+    shadecheck_add_gtest(models_simd_test_avx512 AREA models.avx512 SOURCES simd_test.cpp
+      LIBRARIES shadecheck::models xsimd)
+    target_compile_options(models_simd_test_avx512 PRIVATE -march=x86-64-v4 -mprefer-vector-width=512
+      -Wno-uninitialized -Wno-maybe-uninitialized -Wno-array-bounds)
   endif()
 endif()

@@ -64,13 +64,17 @@ struct BlinnPhongModel {
         return {rgbCast<T>(p.color("ks")), convertScalar<T>(p.scalar("ke"))};
     }
 
+    // cos^ke θH = (cos²θH)^(ke/2) with cos²θH = sum.z²/|sum|², sum = wi + wo: no square root.
+    // sum.z > 0 wherever the lobe is not masked to zero (wi.z > 0 and wo.z > 0).
     T lobe(const Vec3<T>& wi, const Vec3<T>& wo) const {
-        using std::max;
         Vec3<T> sum = wi + wo;
-        T cosThetaH = max(sum.z / length(sum), T(0));
-        T value = Pow::pow(cosThetaH, ke);
+        T cos2ThetaH = sum.z * sum.z / mulAdd(sum.x, sum.x, mulAdd(sum.y, sum.y, sum.z * sum.z));
+        T value = Pow::pow(cos2ThetaH, T(0.5) * ke);
         if constexpr (Form == LobeForm::Lecture) value = value / wi.z;
-        if constexpr (Form == LobeForm::Normalized) value = value * (ke + T(8)) * T(0.125) * kInvPi<T>;
+        // 1/(8π) formed in the lane type: a constant, so for batches the whole factor is computed
+        // once per loop, not reloaded and recomputed per evaluation.
+        if constexpr (Form == LobeForm::Normalized)
+            value = value * ((ke + T(8)) * convertScalar<T>(LaneType<T>(0.125) * kInvPi<LaneType<T>>));
         return select((wi.z > T(0)) & (wo.z > T(0)), value, T(0));
     }
 

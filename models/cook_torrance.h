@@ -83,14 +83,15 @@ struct CookTorranceModel {
 
     // The microfacet cosine wi·h = wo·h is computed as |wi + wo|/2 (since |wi + wo|² = 2 + 2 wi·wo):
     // symmetric in wi and wo to the last bit, and exact where a dot product with h would cancel
-    // (wi ≈ −wo near the horizon, where h ≈ n and wo·h ≪ 1).
+    // (wi ≈ −wo near the horizon, where h ≈ n and wo·h ≪ 1). h is sum times one reciprocal:
+    // one division instead of three, for one more rounding (half an ulp) per component.
     Rgb<T> eval(const Vec3<T>& wi, const Vec3<T>& wo) const {
         Vec3<T> sum = wi + wo;
         T sumLength = length(sum);
-        bool valid = (wi.z > T(0)) & (wo.z > T(0)) & (sumLength > T(0));
-        Vec3<T> h = sum / select(valid, sumLength, T(1));
+        Mask<T> valid = (wi.z > T(0)) & (wo.z > T(0)) & (sumLength > T(0));
+        Vec3<T> h = sum * (T(1) / select(valid, sumLength, T(1)));
         T cosThetaD = select(valid, T(0.5) * sumLength, T(1));
-        T value = distribution.D(h) * Masking::G(distribution, wi, wo, h, cosThetaD) / (T(4) * wi.z * wo.z);
+        T value = distribution.D(h) * Masking::visibility(distribution, wi, wo, h, cosThetaD);
         return fresnel(cosThetaD) * select(valid, value, T(0));
     }
 

@@ -12,32 +12,42 @@
 namespace shadecheck {
 
 // Exact unpolarised dielectric Fresnel for relative IOR eta = n_transmitted / n_incident
-// (Born & Wolf, "Principles of Optics", §1.5.2). A negative cosine means the ray arrives from
-// the inside: the roles of the media swap. Total internal reflection gives 1.
+// (Born & Wolf, "Principles of Optics", §1.5.2), given eta and its reciprocal (a caller that
+// evaluates many cosines for one eta forms 1/eta once). A negative cosine means the ray arrives
+// from the inside: the roles of the media swap. Total internal reflection gives 1. Branch-free
+// (both sides are computed and one selected), so it compiles for SIMD batches.
+template <typename T>
+T fresnelDielectric(T cosThetaI, T eta, T inverseEta) {
+    cosThetaI = clampTo(cosThetaI, T(-1), T(1));
+    Mask<T> inside = cosThetaI < T(0);
+    T inverseRatio = select(inside, eta, inverseEta);
+    eta = select(inside, inverseEta, eta);
+    cosThetaI = select(inside, -cosThetaI, cosThetaI);
+    T sin2ThetaT = (T(1) - cosThetaI * cosThetaI) * (inverseRatio * inverseRatio);
+    Mask<T> totalInternalReflection = sin2ThetaT >= T(1);
+    T cosThetaT = safeSqrt(T(1) - sin2ThetaT);
+    // r∥ = a/b and r⊥ = c/d; r∥² + r⊥² over the common denominator (bd)²: one division, and the
+    // numerator a sum of squares (no cancellation).
+    T a = eta * cosThetaI - cosThetaT;
+    T b = eta * cosThetaI + cosThetaT;
+    T c = cosThetaI - eta * cosThetaT;
+    T d = cosThetaI + eta * cosThetaT;
+    T reflectance = T(0.5) * mulAdd(a * d, a * d, sqr(c * b)) / sqr(b * d);
+    return select(totalInternalReflection, T(1), reflectance);
+}
+
 template <typename T>
 T fresnelDielectric(T cosThetaI, T eta) {
-    using std::abs;
-    using std::sqrt;
-    cosThetaI = std::clamp(cosThetaI, T(-1), T(1));
-    if (cosThetaI < T(0)) {
-        eta = T(1) / eta;
-        cosThetaI = -cosThetaI;
-    }
-    T sin2ThetaT = (T(1) - cosThetaI * cosThetaI) / (eta * eta);
-    if (sin2ThetaT >= T(1)) return T(1);
-    T cosThetaT = safeSqrt(T(1) - sin2ThetaT);
-    T rParallel = (eta * cosThetaI - cosThetaT) / (eta * cosThetaI + cosThetaT);
-    T rPerpendicular = (cosThetaI - eta * cosThetaT) / (cosThetaI + eta * cosThetaT);
-    return T(0.5) * (rParallel * rParallel + rPerpendicular * rPerpendicular);
+    return fresnelDielectric(cosThetaI, eta, T(1) / eta);
 }
 
 // Exact unpolarised conductor Fresnel for m = n + ik relative to the outer medium, in the
 // real-arithmetic form of Lagarde 2013, "Memo on Fresnel equations" (as pbrt-v3 FrConductor).
 // At normal incidence this is ((n−1)² + k²)/((n+1)² + k²).
+// Declared inline: GCC otherwise keeps the batch instantiation out of line in the hot loop.
 template <typename T>
-T fresnelConductor(T cosThetaI, T n, T k) {
-    using std::sqrt;
-    T c = std::clamp(cosThetaI, T(0), T(1));
+inline T fresnelConductor(T cosThetaI, T n, T k) {
+    T c = clampTo(cosThetaI, T(0), T(1));
     T c2 = c * c;
     T s2 = T(1) - c2;
     T n2 = n * n;
@@ -47,18 +57,18 @@ T fresnelConductor(T cosThetaI, T n, T k) {
     T a = safeSqrt(T(0.5) * (a2plusb2 + t0));
     T t1 = a2plusb2 + c2;
     T t2 = T(2) * a * c;
-    T rs = (t1 - t2) / (t1 + t2);
     T t3 = c2 * a2plusb2 + s2 * s2;
     T t4 = t2 * s2;
-    T rp = rs * (t3 - t4) / (t3 + t4);
-    return T(0.5) * (rs + rp);
+    // rs = (t1 − t2)/(t1 + t2), rp = rs (t3 − t4)/(t3 + t4), and ½(rs + rp) = rs t3/(t3 + t4):
+    // one division.
+    return (t1 - t2) * t3 / ((t1 + t2) * (t3 + t4));
 }
 
 // Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering", eq. 15:
 // F ≈ F0 + (1 − F0)(1 − cosθ)⁵.
 template <typename T>
 T fresnelSchlick(T cosThetaI, T f0) {
-    T m = T(1) - std::clamp(cosThetaI, T(0), T(1));
+    T m = T(1) - clampTo(cosThetaI, T(0), T(1));
     T m2 = m * m;
     return f0 + (T(1) - f0) * (m2 * m2 * m);
 }

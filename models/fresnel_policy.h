@@ -18,17 +18,22 @@ template <typename T>
 struct DielectricFresnel {
     static constexpr std::string_view kName = "dielectric";
     static constexpr std::string_view kCitation = "exact dielectric Fresnel (Born & Wolf 1.5.2)";
-    T eta = T(1.5);
+    T eta;
+    T inverseEta;  // 1/eta, formed once per parameter set, never per evaluation
+
+    DielectricFresnel(T relativeIor = T(1.5)) : eta(relativeIor), inverseEta(T(1) / relativeIor) {}
 
     static std::vector<ParameterSpec> schema() {
         return {{"eta", ParameterKind::Scalar, 1.0, 4.0, Rgb<double>(1.5), "relative index of refraction"}};
     }
-    static DielectricFresnel fromParameters(const ParameterSet& p) { return {convertScalar<T>(p.scalar("eta"))}; }
+    static DielectricFresnel fromParameters(const ParameterSet& p) {
+        return DielectricFresnel(convertScalar<T>(p.scalar("eta")));
+    }
     static ParameterSet typical() { return ParameterSet{}.set("eta", 1.5); }
     // F = 1 is out of reach of a dielectric; there is no white setting.
     static std::vector<Preset> whitePresets() { return {}; }
 
-    Rgb<T> operator()(T cosThetaD) const { return Rgb<T>(fresnelDielectric(cosThetaD, eta)); }
+    Rgb<T> operator()(T cosThetaD) const { return Rgb<T>(fresnelDielectric(cosThetaD, eta, inverseEta)); }
 };
 
 // Exact conductor reflectance for n + ik per RGB channel; defaults are gold (conductors.h).

@@ -31,6 +31,13 @@ struct VCavityMasking {
         T shadowing = twoCosThetaH * wi.z / cosThetaD;
         return select(cosThetaD > T(0), max(T(0), min(T(1), min(masking, shadowing))), T(0));
     }
+
+    // G/(4 cosθi cosθo), the factor the Cook-Torrance BRDF multiplies D and F by.
+    template <typename Distribution, typename T>
+    static T visibility(const Distribution& distribution, const Vec3<T>& wi, const Vec3<T>& wo, const Vec3<T>& h,
+                        T cosThetaD) {
+        return G(distribution, wi, wo, h, cosThetaD) / (T(4) * wi.z * wo.z);
+    }
 };
 
 // Heitz 2014, eq. 98: masking and shadowing treated as independent, G = G1(wi, h) G1(wo, h),
@@ -41,9 +48,24 @@ struct SmithSeparableMasking {
 
     template <typename Distribution, typename T>
     static T G(const Distribution& distribution, const Vec3<T>& wi, const Vec3<T>& wo, const Vec3<T>&, T cosThetaD) {
-        bool visible = (cosThetaD > T(0)) & (wi.z > T(0)) & (wo.z > T(0));
+        Mask<T> visible = (cosThetaD > T(0)) & (wi.z > T(0)) & (wo.z > T(0));
         T g = T(1) / ((T(1) + distribution.Lambda(wi)) * (T(1) + distribution.Lambda(wo)));
         return select(visible, g, T(0));
+    }
+
+    // G/(4 cosθi cosθo). Where Λ(w) = (r(w) − μ)/(2μ) with r = distribution.smithRoot(w) (GGX:
+    // r = √(μ² + α² sin²θ)), 1 + Λ = (r + μ)/(2μ) and the cosines cancel:
+    // G/(4 μi μo) = 1/((ri + μi)(ro + μo)), one division instead of four and no cancellation.
+    template <typename Distribution, typename T>
+    static T visibility(const Distribution& distribution, const Vec3<T>& wi, const Vec3<T>& wo, const Vec3<T>& h,
+                        T cosThetaD) {
+        if constexpr (requires { distribution.smithRoot(wi); }) {
+            Mask<T> visible = (cosThetaD > T(0)) & (wi.z > T(0)) & (wo.z > T(0));
+            T product = (distribution.smithRoot(wi) + wi.z) * (distribution.smithRoot(wo) + wo.z);
+            return select(visible, T(1) / product, T(0));
+        } else {
+            return G(distribution, wi, wo, h, cosThetaD) / (T(4) * wi.z * wo.z);
+        }
     }
 };
 
@@ -55,8 +77,24 @@ struct SmithCorrelatedMasking {
 
     template <typename Distribution, typename T>
     static T G(const Distribution& distribution, const Vec3<T>& wi, const Vec3<T>& wo, const Vec3<T>&, T cosThetaD) {
-        bool visible = (cosThetaD > T(0)) & (wi.z > T(0)) & (wo.z > T(0));
+        Mask<T> visible = (cosThetaD > T(0)) & (wi.z > T(0)) & (wo.z > T(0));
         return select(visible, T(1) / (T(1) + distribution.Lambda(wi) + distribution.Lambda(wo)), T(0));
+    }
+
+    // G/(4 cosθi cosθo). Where Λ(w) = (r(w) − μ)/(2μ) (see SmithSeparableMasking::visibility),
+    // 1 + Λi + Λo = (ri μo + ro μi)/(2 μi μo), so G/(4 μi μo) = ½/(ri μo + ro μi) (eq. 99
+    // with GGX's Λ, rewritten): one division instead of four, and a sum of positive terms.
+    template <typename Distribution, typename T>
+    static T visibility(const Distribution& distribution, const Vec3<T>& wi, const Vec3<T>& wo, const Vec3<T>& h,
+                        T cosThetaD) {
+        if constexpr (requires { distribution.smithRoot(wi); }) {
+            Mask<T> visible = (cosThetaD > T(0)) & (wi.z > T(0)) & (wo.z > T(0));
+            // Both products rounded alike (no fused multiply-add): symmetric in wi and wo to the bit.
+            T sum = distribution.smithRoot(wi) * wo.z + distribution.smithRoot(wo) * wi.z;
+            return select(visible, T(0.5) / sum, T(0));
+        } else {
+            return G(distribution, wi, wo, h, cosThetaD) / (T(4) * wi.z * wo.z);
+        }
     }
 };
 

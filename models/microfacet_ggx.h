@@ -47,14 +47,20 @@ struct GgxDistribution {
     // Walter eq. 34 as Λ (Heitz 2014, JCGT 3(2), §5.3): Λ = (−1 + sqrt(1 + α² tan²θ))/2. For a
     // downward w the analytic continuation (√(μ² + α² sin²θ) − μ)/(2μ) keeps Λ(−w) = −1 − Λ(w).
     // For μ > 0 the numerator is rewritten as α² sin²θ/(√(...) + μ) to avoid cancellation.
+    // Both cases share one division (the second factor of the upward denominator becomes 1).
     T Lambda(const Vec3<T>& w) const {
-        using std::sqrt;
         T mu = w.z;
         T a2s2 = alpha * alpha * (w.x * w.x + w.y * w.y);
-        T root = sqrt(mu * mu + a2s2);
-        T up = a2s2 / (T(2) * mu * (root + mu));
-        T down = (root - mu) / (T(2) * mu);
-        return select(mu > T(0), up, down);
+        T root = smithRoot(w);
+        Mask<T> up = mu > T(0);
+        return select(up, a2s2, root - mu) / (T(2) * mu * select(up, root + mu, T(1)));
+    }
+
+    // r = √(μ² + α² sin²θ) = |μ| √(1 + α² tan²θ), so that Λ = (r − μ)/(2μ): the masking
+    // policies combine it with the cosines (masking.h).
+    T smithRoot(const Vec3<T>& w) const {
+        using std::sqrt;
+        return sqrt(w.z * w.z + alpha * alpha * (w.x * w.x + w.y * w.y));
     }
 
     T G1(const Vec3<T>& w, const Vec3<T>& h) const { return smithG1(Lambda(w), w, h); }

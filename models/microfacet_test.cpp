@@ -206,6 +206,33 @@ TEST(Masking, FormsAgreeWithTheirDefinitions) {
     EXPECT_EQ(SmithCorrelatedMasking::G(d, wi, wo, h, -c), 0.0);
 }
 
+// The visibility G/(4 cosθi cosθo) of the Smith forms is rewritten for GGX without Λ
+// (masking.h); it must stay the same function. Double rounding: a few ulps of 1e-16 against a
+// tolerance of 1e-13 relative, over directions from the normal to 89.9°; at 89.99° the Λ form
+// itself loses digits to 1 − cos² in tan θ, so the grid stops there. Beckmann (no smithRoot) takes
+// the generic path.
+TEST(Masking, GgxVisibilityEqualsGOverFourCosines) {
+    for (double alpha : {0.05, 0.4, 1.0}) {
+        GgxDistribution<double> d{alpha};
+        for (double thetaI : {0.0, 30.0, 60.0, 85.0, 89.9})
+            for (double thetaO : {5.0, 45.0, 80.0, 89.9}) {
+                Vec3<double> wi = directionAt(thetaI, 10), wo = directionAt(thetaO, 100);
+                Vec3<double> h = halfVector(wi, wo);
+                double c = dot(wo, h), cosines = 4 * wi.z * wo.z;
+                double separable = SmithSeparableMasking::G(d, wi, wo, h, c) / cosines;
+                double correlated = SmithCorrelatedMasking::G(d, wi, wo, h, c) / cosines;
+                EXPECT_NEAR(SmithSeparableMasking::visibility(d, wi, wo, h, c), separable, 1e-13 * separable);
+                EXPECT_NEAR(SmithCorrelatedMasking::visibility(d, wi, wo, h, c), correlated, 1e-13 * correlated);
+                EXPECT_EQ(SmithCorrelatedMasking::visibility(d, wi, wo, h, -c), 0.0);
+            }
+    }
+    BeckmannDistribution<double> beckmann{0.4};
+    Vec3<double> wi = directionAt(70, 10), wo = directionAt(40, 160), h = halfVector(wi, wo);
+    double c = dot(wo, h);
+    EXPECT_EQ(SmithCorrelatedMasking::visibility(beckmann, wi, wo, h, c),
+              SmithCorrelatedMasking::G(beckmann, wi, wo, h, c) / (4 * wi.z * wo.z));
+}
+
 // --- sampling ---------------------------------------------------------------------------------
 
 // Upper-tail quantile of the chi-square distribution with k degrees of freedom at significance p,

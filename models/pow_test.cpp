@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "models/rng.h"
@@ -9,23 +10,9 @@
 namespace shadecheck {
 namespace {
 
-// A priori error bound of PolynomialPow<K, D> in exact arithmetic, relative to x^n:
-//  - log: ln m = 2 atanh t = 2 Σ t^(2j+1)/(2j+1); the tail after K terms is below
-//    2 t^(2K+1)/((2K+1)(1 − t²)) with |t| ≤ (√2−1)/(√2+1);
-//  - exp: 2^f = e^(f ln 2) with |f ln 2| ≤ a = ln2/2; the Taylor tail after degree D is below
-//    a^(D+1)/(D+1)! · 1/(1 − a/(D+2)) absolutely, and relative to 2^f ≥ e^−a, e^a times that.
-// x^n is then off by a factor e^(n·logTail)·(1 + expTail).
-double polynomialPowBound(int logTerms, int expDegree, double n) {
-    const double t = (std::sqrt(2.0) - 1) / (std::sqrt(2.0) + 1);
-    double logTail = 2 * std::pow(t, 2 * logTerms + 1) / ((2 * logTerms + 1) * (1 - t * t));
-    double a = std::log(2.0) / 2;
-    double expTail = std::exp(a) * std::pow(a, expDegree + 1) / std::tgamma(expDegree + 2) / (1 - a / (expDegree + 2));
-    return std::expm1(n * logTail) + expTail;
-}
-
 template <int K, int D>
 void expectWithinBound(double n) {
-    double bound = polynomialPowBound(K, D, n);
+    double bound = PolynomialPow<K, D>::errorBound(n);  // the a priori bound, models/pow.h
     double worst = 0;
     for (std::uint64_t i = 0; i < 20000; ++i) {
         CounterRng rng(11, i);
@@ -60,6 +47,36 @@ TEST(PolynomialPow, EdgeCasesMatchPow) {
     EXPECT_EQ(P::pow(0.5f, 1000.0f), 0.0f) << "underflow to zero, not a denormal or garbage";
     EXPECT_TRUE(std::isfinite(P::pow(1e-38f, 3.0f)));
     EXPECT_EQ(P::pow(0.3L, 2.0L), std::pow(0.3L, 2.0L)) << "the long double reference stays exact";
+}
+
+// The float bit-pattern split (what the batch code does lane by lane) and the value-domain split
+// of the double instantiation cut z into the same pieces, and every piece keeps |r| = |z/c − 1|
+// within the kLogReductionMaxR the error bound assumes.
+TEST(PolynomialPow, LogReductionAgreesBetweenFloatAndDouble) {
+    double widest = 0;
+    for (std::uint64_t i = 0; i < 200000; ++i) {
+        CounterRng rng(12, i);
+        float x = i < 4 ? std::array{1.0f, 0.69921875f, 0.6992187f, 1.3984374f}[i]
+                        : std::ldexp(1.0f + rng.uniform<float>(), int(rng.uniform<float>() * 200) - 120);
+        float e32, inverse32, log32;
+        double e64, inverse64, log64;
+        float z32 = ExponentOps<float>::split(x, e32, inverse32, log32);
+        double z64 = ExponentOps<double>::split(double(x), e64, inverse64, log64);
+        ASSERT_EQ(double(z32), z64) << "x=" << x;
+        ASSERT_EQ(double(e32), e64) << "x=" << x;
+        ASSERT_EQ(inverse32, float(inverse64)) << "x=" << x << " z=" << z32;
+        ASSERT_EQ(double(z32) * std::ldexp(1.0, int(e32)), double(x));
+        ASSERT_GE(z64, kLogReductionLow);
+        ASSERT_LT(z64, 2 * kLogReductionLow);
+        widest = std::max(widest, std::abs(z64 * inverse64 - 1));
+        EXPECT_NEAR(double(log32), -std::log2(double(inverse32)), 6e-8) << "x=" << x;
+    }
+    EXPECT_LE(widest, kLogReductionMaxR);
+    EXPECT_GT(widest, 0.99 * (kLogReductionMaxR - 0x1p-23)) << "the stated maximum is reached";
+    float e, inverse, log2c;
+    EXPECT_EQ(ExponentOps<float>::split(1.0f, e, inverse, log2c), 1.0f);
+    EXPECT_EQ(inverse, 1.0f) << "the piece holding 1 has centre 1: log x near 1 stays relative";
+    EXPECT_EQ(log2c, 0.0f);
 }
 
 TEST(PolynomialPow, NamesItsDegrees) {

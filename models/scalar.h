@@ -1,12 +1,29 @@
-// Scalar helpers written once for float, double, long double and (later) SIMD batch types.
+// Scalar helpers written once for float, double, long double and SIMD batch types.
 #pragma once
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <type_traits>
+#include <utility>
 
 namespace shadecheck {
+
+// The element type: T itself for scalars, the lane type for SIMD batches.
+template <typename T, typename = void>
+struct LaneTypeOf {
+    using type = T;
+};
+template <typename T>
+struct LaneTypeOf<T, std::void_t<typename T::value_type>> {
+    using type = typename T::value_type;
+};
+template <typename T>
+using LaneType = typename LaneTypeOf<T>::type;
+
+// What a comparison of two T yields: bool for scalars, a lane mask for SIMD batches.
+template <typename T>
+using Mask = decltype(std::declval<T>() > std::declval<T>());
 
 template <typename T>
 inline constexpr T kPi = std::numbers::pi_v<T>;
@@ -29,6 +46,24 @@ constexpr T convertScalar(From x) {
 template <typename T>
 constexpr T select(bool condition, T ifTrue, T ifFalse) {
     return condition ? ifTrue : ifFalse;
+}
+
+// a·b + c rounded once (IEEE 754 fusedMultiplyAdd): std::fma for scalars; models/simd.h
+// specialises it for batches with the lane-wise FMA instruction. Scalar and batch code then
+// round alike, so their results still agree to the bit.
+template <typename T>
+struct FusedMultiplyAdd {
+    static T apply(T a, T b, T c) { return std::fma(a, b, c); }
+};
+template <typename T>
+T mulAdd(T a, T b, T c) {
+    return FusedMultiplyAdd<T>::apply(a, b, c);
+}
+
+// std::clamp's result (NaN stays NaN) written with select, so it compiles for batches too.
+template <typename T>
+T clampTo(T x, T low, T high) {
+    return select(x < low, low, select(high < x, high, x));
 }
 
 template <typename T>
@@ -64,12 +99,13 @@ inline constexpr T kDomainSlack = T(1024) * std::numeric_limits<T>::epsilon();
 
 // sqrt that clamps tiny negative rounding residue to 0 and reports a gross domain error as NaN,
 // so it propagates to the finiteness validator instead of being hidden.
+// Branch-free, so that it compiles for batches; a NaN argument stays NaN.
 template <typename T>
 T safeSqrt(T x) {
     using std::sqrt;
-    if (x >= T(0)) return sqrt(x);
-    if (x >= -kDomainSlack<T>) return T(0);
-    return std::numeric_limits<T>::quiet_NaN();
+    using Lane = LaneType<T>;
+    T root = sqrt(select(x < T(0), T(0), x));
+    return select(x < convertScalar<T>(-kDomainSlack<Lane>), T(std::numeric_limits<Lane>::quiet_NaN()), root);
 }
 
 // acos clamping |x| ≤ 1 + slack to [-1, 1]; NaN for a gross domain error.

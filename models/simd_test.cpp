@@ -1,6 +1,7 @@
 // The batch instantiation of a model is the same formula as the scalar one: with the same
 // operation order and correctly rounded +, ×, ÷, √ in both, the results agree to the bit.
-// Built for AVX2 (x86-64-v3) as its own executable; see models/CMakeLists.txt.
+// Built for AVX2 (x86-64-v3) and for AVX-512 (x86-64-v4), each as its own executable; see
+// models/CMakeLists.txt.
 #include "models/simd.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <cstring>
 
 #include "models/blinn_phong.h"
+#include "models/cook_torrance.h"
 #include "models/lambert.h"
 #include "models/phong.h"
 #include "models/rng.h"
@@ -65,6 +67,10 @@ TEST(Simd, LambertBatchEqualsScalar) { expectBatchEqualsScalar<Lambert>(); }
 TEST(Simd, PhongNormalizedPolyPowBatchEqualsScalar) { expectBatchEqualsScalar<PhongNormalizedPolyPow35>(); }
 TEST(Simd, BlinnPhongNormalizedPolyPowBatchEqualsScalar) { expectBatchEqualsScalar<BlinnPhongNormalizedPolyPow35>(); }
 TEST(Simd, BlinnPhongPolyPow47BatchEqualsScalar) { expectBatchEqualsScalar<BlinnPhongNormalizedPolyPow47>(); }
+TEST(Simd, GgxSchlickBatchEqualsScalar) { expectBatchEqualsScalar<CookTorranceGgxSmithCorrelatedSchlick>(); }
+TEST(Simd, GgxDielectricBatchEqualsScalar) { expectBatchEqualsScalar<CookTorranceGgxSmithCorrelatedDielectric>(); }
+TEST(Simd, GgxConductorBatchEqualsScalar) { expectBatchEqualsScalar<CookTorranceGgxSmithCorrelatedConductor>(); }
+TEST(Simd, GgxSeparableBatchEqualsScalar) { expectBatchEqualsScalar<CookTorranceGgxSmithSeparableSchlick>(); }
 
 }  // namespace
 }  // namespace shadecheck
