@@ -11,7 +11,7 @@ add_library(shadecheck_measured STATIC
   fit.cpp
   spherical_harmonics.cpp)
 add_library(shadecheck::measured ALIAS shadecheck_measured)
-target_link_libraries(shadecheck_measured PUBLIC shadecheck::models PRIVATE Eigen3::Eigen)
+target_link_libraries(shadecheck_measured PUBLIC shadecheck::models PRIVATE shadecheck::io Eigen3::Eigen)
 
 # Prints the trade figures: error against table resolution, SH order and fitted model.
 add_executable(measured_figures measured_figures.cpp)

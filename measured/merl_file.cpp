@@ -6,7 +6,10 @@
 #include <fstream>
 #include <string>
 #include <system_error>
+#include <string_view>
 #include <vector>
+
+#include "io/atomic_file.h"
 
 namespace shadecheck {
 namespace {
@@ -112,10 +115,11 @@ void writeMerlFile(const std::filesystem::path& path, const MerlBrdf& table) {
     for (int k = 0; k < 3; ++k) toLittleEndian<std::int32_t>(dims[k], bytes.data() + 4 * k);
     for (std::size_t k = 0; k < table.stored().size(); ++k)
         toLittleEndian<double>(table.stored()[k], bytes.data() + kHeaderBytes + 8 * k);
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) throw MerlFileError("MERL file " + path.string() + ": write failed");
+    try {
+        writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    } catch (const FileWriteError& e) {
+        throw MerlFileError(std::string("MERL file: ") + e.what());
+    }
 }
 
 }  // namespace shadecheck

@@ -28,6 +28,8 @@ inline constexpr std::uint64_t kMerlMaxBins = 16ull * 90 * 90 * 180;
 // value must be finite (−1 marks an invalid bin; NaN or ±inf is an error).
 MerlBrdf readMerlFile(const std::filesystem::path& path);
 
+// Through a temporary file and a rename (io/atomic_file.h): an interrupted write leaves the
+// previous file whole. Throws MerlFileError naming the file and the system error.
 void writeMerlFile(const std::filesystem::path& path, const MerlBrdf& table);
 
 }  // namespace shadecheck

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
+
+#include "render/scene.h"
 
 namespace shadecheck::render {
 
@@ -14,6 +17,10 @@ Image readImage(const std::filesystem::path& file) {
     if (!in) throw std::runtime_error(file.string() + ": cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.nchannels < 3) throw std::runtime_error(file.string() + ": expected at least 3 channels");
+    if (spec.width < 1 || spec.height < 1 || spec.width > kMaxImageSide || spec.height > kMaxImageSide)
+        throw std::runtime_error(file.string() + ": image size " + std::to_string(spec.width) + " x " +
+                                 std::to_string(spec.height) + " is outside [1, " + std::to_string(kMaxImageSide) +
+                                 "] per side");
     Image image(spec.width, spec.height);
     if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, image.pixels.data()))
         throw std::runtime_error(file.string() + ": " + in->geterror());

@@ -1,16 +1,81 @@
 #include "render/mesh.h"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
+#include <istream>
 #include <sstream>
-#include <stdexcept>
 #include <string>
+#include <string_view>
+#include <system_error>
 
 namespace shadecheck::render {
 namespace {
 
-[[noreturn]] void fail(const std::filesystem::path& file, int line, const std::string& problem) {
-    throw std::runtime_error(file.string() + ":" + std::to_string(line) + ": " + problem);
+[[noreturn]] void fail(const std::filesystem::path& file, long long line, const std::string& problem) {
+    throw MeshError(file.string() + ":" + std::to_string(line) + ": " + problem);
+}
+
+// A token as it appears in a message: quoted, and cut short if it is long.
+std::string shown(std::string_view token) {
+    // Built by appending: GCC 12 at -O3 reports a false -Wrestrict on "'" + text + "'".
+    std::string text = "'";
+    text.append(token.substr(0, 40)).append(token.size() > 40 ? "...'" : "'");
+    return text;
+}
+
+// The whitespace-separated words of one line (a trailing '\r' of a CRLF file is whitespace).
+std::vector<std::string_view> words(std::string_view line) {
+    std::vector<std::string_view> out;
+    std::size_t k = 0;
+    auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+    while (k < line.size()) {
+        while (k < line.size() && space(line[k])) ++k;
+        std::size_t begin = k;
+        while (k < line.size() && !space(line[k])) ++k;
+        if (k > begin) out.push_back(line.substr(begin, k - begin));
+    }
+    return out;
+}
+
+template <typename Integer>
+std::optional<Integer> parseInteger(std::string_view token) {
+    Integer value{};
+    auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
+    return value;
+}
+
+// A finite number that also fits a float (vertices are stored as float).
+std::optional<double> parseCoordinate(std::string_view token) {
+    double value = 0.0;
+    auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
+    if (!std::isfinite(value) || std::abs(value) > 3.0e38) return std::nullopt;  // FLT_MAX ≈ 3.4e38
+    return value;
+}
+
+Vec3<float> threeCoordinates(const std::vector<std::string_view>& w, std::size_t first,
+                             const std::filesystem::path& file, long long line, const char* what) {
+    if (w.size() < first + 3) fail(file, line, std::string("expected three numbers for ") + what);
+    double v[3];
+    for (int k = 0; k < 3; ++k) {
+        auto parsed = parseCoordinate(w[first + k]);
+        if (!parsed)
+            fail(file, line, std::string("expected a finite number (within float range) for ") + what + ", got " +
+                                 shown(w[first + k]));
+        v[k] = *parsed;
+    }
+    return vecCast<float>(Vec3<double>{v[0], v[1], v[2]});
+}
+
+void requireNonZero(const Vec3<float>& n, const std::filesystem::path& file, long long line) {
+    if (!(length(vecCast<double>(n)) > 0.0)) fail(file, line, "a vertex normal must not be zero");
+}
+
+void checkTriangleLimit(const Mesh& mesh, std::size_t adding, const std::filesystem::path& file, long long line) {
+    if (mesh.triangles.size() + adding > kMaxMeshTriangles)
+        fail(file, line, "more than " + std::to_string(kMaxMeshTriangles) + " triangles (the limit of a mesh)");
 }
 
 // Vertex normals for a smooth mesh read without them: the area-weighted face normals.
@@ -23,15 +88,216 @@ void addAreaWeightedNormals(Mesh& mesh) {
         for (std::uint32_t v : t) sum[v] += n;
     }
     mesh.normals.clear();
-    for (const auto& n : sum) mesh.normals.push_back(vecCast<float>(normalize(n)));
+    // A vertex touched only by degenerate triangles has no direction of its own: +z keeps the
+    // normal finite (such a vertex spans no area, so it shades nothing).
+    for (const auto& n : sum)
+        mesh.normals.push_back(length(n) > 0.0 ? vecCast<float>(normalize(n)) : Vec3<float>{0, 0, 1});
 }
 
-void checkIndices(const Mesh& mesh, const std::filesystem::path& file) {
-    for (const auto& t : mesh.triangles)
-        for (std::uint32_t v : t)
-            if (v >= mesh.vertices.size())
-                fail(file, 0, "vertex index " + std::to_string(v) + " out of range");
-    if (mesh.triangles.empty()) fail(file, 0, "no triangles");
+Mesh readObjStream(std::istream& in, const std::filesystem::path& file, bool smooth) {
+    Mesh mesh;
+    mesh.smooth = smooth;
+    std::vector<Vec3<float>> fileNormals;
+    std::vector<std::uint32_t> normalOfVertex;
+    std::string line;
+    long long lineNumber = 0;
+    // OBJ indices are 1-based; negative ones count back from the last element defined so far.
+    auto toIndex = [&](std::string_view token, std::size_t count, const char* what) -> std::uint32_t {
+        auto index = parseInteger<long long>(token);
+        if (!index) fail(file, lineNumber, std::string("expected an integer ") + what + " index, got " + shown(token));
+        long long resolved = *index > 0 ? *index - 1 : static_cast<long long>(count) + *index;
+        if (*index == 0 || resolved < 0 || resolved >= static_cast<long long>(count))
+            fail(file, lineNumber, std::string(what) + " index " + std::to_string(*index) + " out of range (" +
+                                       std::to_string(count) + " defined so far)");
+        return static_cast<std::uint32_t>(resolved);
+    };
+    while (std::getline(in, line)) {
+        ++lineNumber;
+        const std::vector<std::string_view> w = words(line);
+        if (w.empty() || w[0][0] == '#') continue;
+        if (w[0] == "v") {
+            if (mesh.vertices.size() >= kMaxMeshVertices)
+                fail(file, lineNumber, "more than " + std::to_string(kMaxMeshVertices) + " vertices (the limit of a mesh)");
+            mesh.vertices.push_back(threeCoordinates(w, 1, file, lineNumber, "a vertex"));
+            normalOfVertex.push_back(UINT32_MAX);
+        } else if (w[0] == "vn") {
+            if (fileNormals.size() >= kMaxMeshVertices)
+                fail(file, lineNumber, "more than " + std::to_string(kMaxMeshVertices) + " normals (the limit of a mesh)");
+            fileNormals.push_back(threeCoordinates(w, 1, file, lineNumber, "a normal"));
+            requireNonZero(fileNormals.back(), file, lineNumber);
+        } else if (w[0] == "f") {
+            if (w.size() < 4) fail(file, lineNumber, "a face needs at least 3 vertices, got " + std::to_string(w.size() - 1));
+            checkTriangleLimit(mesh, w.size() - 3, file, lineNumber);
+            std::vector<std::uint32_t> polygon;
+            for (std::size_t k = 1; k < w.size(); ++k) {
+                // v, v/t, v/t/n or v//n
+                std::string_view corner = w[k];
+                std::size_t first = corner.find('/');
+                std::uint32_t v = toIndex(corner.substr(0, first), mesh.vertices.size(), "vertex");
+                if (first != std::string_view::npos) {
+                    std::size_t second = corner.find('/', first + 1);
+                    if (second != std::string_view::npos) {
+                        std::string_view normal = corner.substr(second + 1);
+                        if (!normal.empty()) normalOfVertex[v] = toIndex(normal, fileNormals.size(), "normal");
+                    }
+                }
+                polygon.push_back(v);
+            }
+            for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+                mesh.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
+        }
+    }
+    if (in.bad()) fail(file, lineNumber, "read error");
+    if (mesh.triangles.empty()) fail(file, lineNumber, "no faces (expected at least one 'f' line)");
+    if (smooth) {
+        bool all = !fileNormals.empty();
+        for (std::uint32_t n : normalOfVertex) all = all && n != UINT32_MAX;
+        if (all) {
+            for (std::uint32_t n : normalOfVertex) mesh.normals.push_back(fileNormals[n]);
+        } else {
+            addAreaWeightedNormals(mesh);
+        }
+    }
+    return mesh;
+}
+
+// One element of a PLY header: its name, count and properties (a list property is marked).
+struct PlyElement {
+    std::string name;
+    std::uint64_t count = 0;
+    std::vector<std::string> properties;
+    std::vector<bool> isList;
+    long long headerLine = 0;
+};
+
+Mesh readPlyStream(std::istream& in, const std::filesystem::path& file, bool smooth) {
+    std::string line;
+    long long lineNumber = 1;
+    if (!std::getline(in, line) || words(line) != std::vector<std::string_view>{"ply"})
+        fail(file, 1, "not a PLY file (expected 'ply' on the first line)");
+    bool haveFormat = false, haveEnd = false;
+    std::vector<PlyElement> elements;
+    while (std::getline(in, line)) {
+        ++lineNumber;
+        const std::vector<std::string_view> w = words(line);
+        if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+        if (w[0] == "format") {
+            if (w.size() != 3 || w[1] != "ascii")
+                fail(file, lineNumber, "only ASCII PLY is supported (expected 'format ascii 1.0', got " +
+                                           shown(line) + ")");
+            haveFormat = true;
+        } else if (w[0] == "element") {
+            if (!haveFormat) fail(file, lineNumber, "'element' before the 'format' line");
+            if (w.size() != 3) fail(file, lineNumber, "expected 'element <name> <count>'");
+            auto count = parseInteger<std::uint64_t>(w[2]);
+            if (!count) fail(file, lineNumber, "element count " + shown(w[2]) + " is not a non-negative integer");
+            const std::uint64_t limit = w[1] == "face" ? kMaxMeshTriangles : kMaxMeshVertices;
+            if (*count > limit)
+                fail(file, lineNumber, "element '" + std::string(w[1]) + "' claims " + std::to_string(*count) +
+                                           " items, more than the limit of " + std::to_string(limit));
+            for (const auto& e : elements)
+                if (e.name == w[1]) fail(file, lineNumber, "element '" + e.name + "' declared twice");
+            elements.push_back({std::string(w[1]), *count, {}, {}, lineNumber});
+        } else if (w[0] == "property") {
+            if (elements.empty()) fail(file, lineNumber, "'property' before any 'element'");
+            const bool list = w.size() >= 2 && w[1] == "list";
+            if (w.size() != (list ? 5u : 3u))
+                fail(file, lineNumber, list ? "expected 'property list <count type> <index type> <name>'"
+                                            : "expected 'property <type> <name>'");
+            elements.back().properties.emplace_back(w.back());
+            elements.back().isList.push_back(list);
+        } else if (w[0] == "end_header") {
+            haveEnd = true;
+            break;
+        } else {
+            fail(file, lineNumber, "unknown header line " + shown(line));
+        }
+    }
+    if (!haveEnd) fail(file, lineNumber, "the file ends before 'end_header'");
+
+    const PlyElement* vertexElement = nullptr;
+    for (const auto& e : elements) vertexElement = e.name == "vertex" ? &e : vertexElement;
+    if (!vertexElement) fail(file, lineNumber, "no 'element vertex' in the header");
+    auto column = [&](const std::string& name) -> int {
+        for (std::size_t k = 0; k < vertexElement->properties.size(); ++k)
+            if (vertexElement->properties[k] == name) return static_cast<int>(k);
+        return -1;
+    };
+    const int cx = column("x"), cy = column("y"), cz = column("z");
+    const int cnx = column("nx"), cny = column("ny"), cnz = column("nz");
+    if (cx < 0 || cy < 0 || cz < 0)
+        fail(file, vertexElement->headerLine, "element 'vertex' lacks property x, y or z");
+    for (bool list : vertexElement->isList)
+        if (list) fail(file, vertexElement->headerLine, "a list property on element 'vertex' is not supported");
+
+    Mesh mesh;
+    mesh.smooth = smooth;
+    bool vertexDone = false, haveFaces = false;
+    for (const auto& e : elements) {
+        const bool isFace = e.name == "face";
+        if (isFace) {
+            if (e.properties.empty() || !e.isList[0] ||
+                (e.properties[0] != "vertex_indices" && e.properties[0] != "vertex_index"))
+                fail(file, e.headerLine, "element 'face' must start with 'property list ... vertex_indices'");
+            if (!vertexDone) fail(file, e.headerLine, "element 'face' must come after element 'vertex'");
+            haveFaces = true;
+        }
+        for (std::uint64_t k = 0; k < e.count; ++k) {
+            ++lineNumber;
+            if (!std::getline(in, line))
+                fail(file, lineNumber, "the file ends inside element '" + e.name + "' (item " + std::to_string(k) +
+                                           " of " + std::to_string(e.count) + ")");
+            if (e.name == "vertex") {
+                const std::vector<std::string_view> w = words(line);
+                if (w.size() < e.properties.size())
+                    fail(file, lineNumber, "expected " + std::to_string(e.properties.size()) + " vertex values, got " +
+                                               std::to_string(w.size()));
+                std::vector<double> values(e.properties.size());
+                for (std::size_t c = 0; c < values.size(); ++c) {
+                    auto parsed = parseCoordinate(w[c]);
+                    if (!parsed)
+                        fail(file, lineNumber, "expected a finite number (within float range) for vertex property '" +
+                                                   e.properties[c] + "', got " + shown(w[c]));
+                    values[c] = *parsed;
+                }
+                mesh.vertices.push_back(vecCast<float>(Vec3<double>{values[cx], values[cy], values[cz]}));
+                if (smooth && cnx >= 0 && cny >= 0 && cnz >= 0) {
+                    mesh.normals.push_back(vecCast<float>(Vec3<double>{values[cnx], values[cny], values[cnz]}));
+                    requireNonZero(mesh.normals.back(), file, lineNumber);
+                }
+            } else if (isFace) {
+                const std::vector<std::string_view> w = words(line);
+                auto count = w.empty() ? std::nullopt : parseInteger<std::uint64_t>(w[0]);
+                if (!count) fail(file, lineNumber, "expected the face's vertex count, got " + (w.empty() ? "an empty line" : shown(w[0])));
+                if (*count < 3) fail(file, lineNumber, "a face needs at least 3 vertices, got " + std::to_string(*count));
+                if (w.size() - 1 < *count)
+                    fail(file, lineNumber, "the face lists " + std::to_string(w.size() - 1) + " vertex indices, its count says " +
+                                               std::to_string(*count));
+                checkTriangleLimit(mesh, *count - 2, file, lineNumber);
+                std::vector<std::uint32_t> polygon;
+                for (std::size_t c = 1; c <= *count; ++c) {
+                    auto index = parseInteger<std::uint32_t>(w[c]);
+                    if (!index || *index >= mesh.vertices.size())
+                        fail(file, lineNumber, "vertex index " + shown(w[c]) + " is not an integer in [0, " +
+                                                   std::to_string(mesh.vertices.size()) + ")");
+                    polygon.push_back(*index);
+                }
+                for (std::size_t c = 1; c + 1 < polygon.size(); ++c)
+                    mesh.triangles.push_back({polygon[0], polygon[c], polygon[c + 1]});
+            }
+        }
+        vertexDone = vertexDone || e.name == "vertex";
+    }
+    if (!haveFaces) fail(file, lineNumber, "no 'element face' in the header");
+    if (mesh.triangles.empty()) fail(file, lineNumber, "no faces");
+    if (smooth && mesh.normals.empty()) addAreaWeightedNormals(mesh);
+    return mesh;
+}
+
+std::ifstream openMesh(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) fail(file, 0, "cannot open the mesh file");
+    return in;
 }
 
 }  // namespace
@@ -76,135 +342,23 @@ Mesh generateCubeSphere(const CubeSphereGenerator& g, bool smooth) {
 }
 
 Mesh readObj(const std::filesystem::path& file, bool smooth) {
-    std::ifstream in(file);
-    if (!in) fail(file, 0, "cannot open mesh file");
-    Mesh mesh;
-    mesh.smooth = smooth;
-    std::vector<Vec3<float>> fileNormals;
-    std::vector<std::uint32_t> normalOfVertex;
-    std::string line;
-    int lineNumber = 0;
-    auto toIndex = [&](long index, std::size_t count) -> std::uint32_t {
-        long resolved = index > 0 ? index - 1 : static_cast<long>(count) + index;
-        if (index == 0 || resolved < 0 || resolved >= static_cast<long>(count))
-            fail(file, lineNumber, "index " + std::to_string(index) + " out of range");
-        return static_cast<std::uint32_t>(resolved);
-    };
-    while (std::getline(in, line)) {
-        ++lineNumber;
-        std::istringstream words(line);
-        std::string tag;
-        if (!(words >> tag) || tag[0] == '#') continue;
-        if (tag == "v" || tag == "vn") {
-            double x, y, z;
-            if (!(words >> x >> y >> z)) fail(file, lineNumber, "expected three numbers");
-            Vec3<float> p = vecCast<float>(Vec3<double>{x, y, z});
-            if (tag == "v") {
-                mesh.vertices.push_back(p);
-                normalOfVertex.push_back(UINT32_MAX);
-            } else {
-                fileNormals.push_back(p);
-            }
-        } else if (tag == "f") {
-            std::vector<std::uint32_t> polygon;
-            std::string corner;
-            while (words >> corner) {
-                std::uint32_t v = toIndex(std::stol(corner), mesh.vertices.size());
-                std::size_t first = corner.find('/');
-                if (first != std::string::npos) {
-                    std::size_t second = corner.find('/', first + 1);
-                    if (second != std::string::npos && second + 1 < corner.size())
-                        normalOfVertex[v] = toIndex(std::stol(corner.substr(second + 1)), fileNormals.size());
-                }
-                polygon.push_back(v);
-            }
-            if (polygon.size() < 3) fail(file, lineNumber, "a face needs at least 3 vertices");
-            for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
-                mesh.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
-        }
-    }
-    checkIndices(mesh, file);
-    if (smooth) {
-        bool all = !fileNormals.empty();
-        for (std::uint32_t n : normalOfVertex) all = all && n != UINT32_MAX;
-        if (all) {
-            for (std::uint32_t n : normalOfVertex) mesh.normals.push_back(fileNormals[n]);
-        } else {
-            addAreaWeightedNormals(mesh);
-        }
-    }
-    return mesh;
+    std::ifstream in = openMesh(file);
+    return readObjStream(in, file, smooth);
 }
 
 Mesh readPly(const std::filesystem::path& file, bool smooth) {
-    std::ifstream in(file);
-    if (!in) fail(file, 0, "cannot open mesh file");
-    std::string line;
-    int lineNumber = 0;
-    std::size_t vertexCount = 0, faceCount = 0;
-    std::vector<std::string> vertexProperties;
-    std::string element;
-    if (!std::getline(in, line) || line.rfind("ply", 0) != 0) fail(file, 1, "not a PLY file");
-    ++lineNumber;
-    while (std::getline(in, line)) {
-        ++lineNumber;
-        std::istringstream words(line);
-        std::string tag;
-        words >> tag;
-        if (tag == "format") {
-            std::string format;
-            words >> format;
-            if (format != "ascii") fail(file, lineNumber, "only ASCII PLY is supported");
-        } else if (tag == "element") {
-            std::size_t count = 0;
-            words >> element >> count;
-            if (element == "vertex") vertexCount = count;
-            if (element == "face") faceCount = count;
-        } else if (tag == "property" && element == "vertex") {
-            std::string type, name;
-            words >> type >> name;
-            vertexProperties.push_back(name);
-        } else if (tag == "end_header") {
-            break;
-        }
-    }
-    auto column = [&](const std::string& name) -> int {
-        for (std::size_t k = 0; k < vertexProperties.size(); ++k)
-            if (vertexProperties[k] == name) return static_cast<int>(k);
-        return -1;
-    };
-    const int cx = column("x"), cy = column("y"), cz = column("z");
-    const int cnx = column("nx"), cny = column("ny"), cnz = column("nz");
-    if (cx < 0 || cy < 0 || cz < 0) fail(file, lineNumber, "vertex element lacks x, y or z");
-    Mesh mesh;
-    mesh.smooth = smooth;
-    for (std::size_t k = 0; k < vertexCount; ++k) {
-        ++lineNumber;
-        if (!std::getline(in, line)) fail(file, lineNumber, "file ends inside the vertex list");
-        std::istringstream words(line);
-        std::vector<double> values(vertexProperties.size());
-        for (double& value : values)
-            if (!(words >> value)) fail(file, lineNumber, "expected a number");
-        mesh.vertices.push_back(vecCast<float>(Vec3<double>{values[cx], values[cy], values[cz]}));
-        if (smooth && cnx >= 0 && cny >= 0 && cnz >= 0)
-            mesh.normals.push_back(vecCast<float>(Vec3<double>{values[cnx], values[cny], values[cnz]}));
-    }
-    for (std::size_t k = 0; k < faceCount; ++k) {
-        ++lineNumber;
-        if (!std::getline(in, line)) fail(file, lineNumber, "file ends inside the face list");
-        std::istringstream words(line);
-        std::size_t count = 0;
-        words >> count;
-        std::vector<std::uint32_t> polygon(count);
-        for (auto& v : polygon)
-            if (!(words >> v)) fail(file, lineNumber, "expected a vertex index");
-        if (count < 3) fail(file, lineNumber, "a face needs at least 3 vertices");
-        for (std::size_t c = 1; c + 1 < count; ++c)
-            mesh.triangles.push_back({polygon[0], polygon[c], polygon[c + 1]});
-    }
-    checkIndices(mesh, file);
-    if (smooth && mesh.normals.empty()) addAreaWeightedNormals(mesh);
-    return mesh;
+    std::ifstream in = openMesh(file);
+    return readPlyStream(in, file, smooth);
+}
+
+Mesh parseObj(const std::string& text, const std::filesystem::path& file, bool smooth) {
+    std::istringstream in(text);
+    return readObjStream(in, file, smooth);
+}
+
+Mesh parsePly(const std::string& text, const std::filesystem::path& file, bool smooth) {
+    std::istringstream in(text);
+    return readPlyStream(in, file, smooth);
 }
 
 }  // namespace shadecheck::render

@@ -7,11 +7,26 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "models/vec.h"
 
 namespace shadecheck::render {
+
+// A malformed or unreadable mesh file. The message is "file:line: problem" and says what was
+// expected there.
+class MeshError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// The largest mesh a file may describe: 2^24 vertices and 2^24 triangles (192 MiB of vertex data
+// and 192 MiB of indices before Embree's BVH). A header or generator claiming more is refused
+// before anything is allocated, with these limits in the message.
+inline constexpr std::uint64_t kMaxMeshVertices = 1ull << 24;
+inline constexpr std::uint64_t kMaxMeshTriangles = 1ull << 24;
 
 // A sphere built from a cube whose six faces are split into n×n quads (two triangles each) and
 // whose vertices are pushed onto the sphere: for face grid point p on the cube [-1,1]^3,
@@ -39,11 +54,16 @@ Vec3<double> cubeSpherePoint(int face, int i, int j, int n);
 
 Mesh generateCubeSphere(const CubeSphereGenerator& g, bool smooth);
 
-// Wavefront OBJ: `v`, `vn`, `f` (polygons are fanned into triangles; `v/t/n` forms accepted).
-// Throws std::runtime_error naming the file and line.
+// Wavefront OBJ: `v`, `vn`, `f` (polygons are fanned into triangles; `v/t/n` forms accepted;
+// other statements are ignored). Throws MeshError naming the file and line.
 Mesh readObj(const std::filesystem::path& file, bool smooth);
 
-// ASCII PLY with float/double vertex x y z [nx ny nz] and face vertex lists.
+// ASCII PLY 1.0 with float/double vertex x y z [nx ny nz] and face vertex lists. Throws MeshError
+// naming the file and line.
 Mesh readPly(const std::filesystem::path& file, bool smooth);
+
+// The same readers on text already in memory (`file` is used in messages only): for the fuzzers.
+Mesh parseObj(const std::string& text, const std::filesystem::path& file, bool smooth);
+Mesh parsePly(const std::string& text, const std::filesystem::path& file, bool smooth);
 
 }  // namespace shadecheck::render

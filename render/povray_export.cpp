@@ -1,9 +1,10 @@
 #include "render/povray_export.h"
 
 #include <charconv>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "io/atomic_file.h"
 
 namespace shadecheck::render {
 namespace {
@@ -161,11 +162,7 @@ std::string toPovray(const Scene& scene) {
     return out.str();
 }
 
-void writePovray(const Scene& scene, const std::filesystem::path& file) {
-    std::ofstream out(file, std::ios::binary);
-    out << toPovray(scene);
-    if (!out) throw std::runtime_error(file.string() + ": cannot write the POV-Ray file");
-}
+void writePovray(const Scene& scene, const std::filesystem::path& file) { writeFileAtomically(file, toPovray(scene)); }
 
 std::string povrayCommand(const Scene& scene, const std::filesystem::path& pov, const std::filesystem::path& exr) {
     return "povray +I" + pov.string() + " +O" + exr.string() + " +FE +W" + std::to_string(scene.width) + " +H" +

@@ -11,6 +11,8 @@ namespace shadecheck::render {
 
 std::string toPovray(const Scene& scene);
 
+// Through a temporary file and a rename (io/atomic_file.h): an interrupted write leaves the
+// previous file whole. Throws FileWriteError naming the file.
 void writePovray(const Scene& scene, const std::filesystem::path& file);
 
 // The POV-Ray command line that renders `pov` into the half-float EXR `exr` exactly as the

@@ -5,6 +5,7 @@
 #include <functional>
 #include <initializer_list>
 #include <sstream>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
@@ -29,7 +30,15 @@ struct Node {
     bool has(const std::string& key) const { return value.contains(key); }
 };
 
+// A value as it appears in a message, cut short. An array or object is dumped only when its
+// items are scalars: dump() recurses, and a deeply nested value must not exhaust the stack.
 std::string shortDump(const Json& value) {
+    if (value.is_structured()) {
+        for (const auto& item : value)
+            if (item.is_structured())
+                return value.is_array() ? "an array of " + std::to_string(value.size()) + " items"
+                                        : "an object of " + std::to_string(value.size()) + " keys";
+    }
     std::string text = value.dump();
     return text.size() > 40 ? text.substr(0, 37) + "..." : text;
 }
@@ -78,6 +87,9 @@ double numberIn(const Node& node, double lo, double hi, bool loOpen = false, boo
 
 int integerIn(const Node& node, int lo, int hi) {
     if (!node.value.is_number_integer()) node.fail("expected an integer, got " + shortDump(node.value));
+    if (node.value.is_number_unsigned() && node.value.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
+        node.fail("value " + std::to_string(node.value.get<std::uint64_t>()) + " out of range [" +
+                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
     long long v = node.value.get<long long>();
     if (v < lo || v > hi)
         node.fail("value " + std::to_string(v) + " out of range [" + std::to_string(lo) + ", " +
@@ -300,6 +312,8 @@ std::shared_ptr<const Mesh> parseMesh(const Node& node, const std::filesystem::p
             else fileNode.fail("unknown mesh file type '" + ext + "' (.obj, .ply)");
         } catch (const SceneError&) {
             throw;
+        } catch (const MeshError& e) {
+            fileNode.fail(e.what());
         } catch (const std::exception& e) {
             fileNode.fail(e.what());
         }
@@ -432,8 +446,8 @@ Scene parseRoot(const Node& root, const std::filesystem::path& baseDir) {
     requireObject(image, {"width", "height"});
     requireKey(image, "width");
     requireKey(image, "height");
-    s.width = integerIn(image.at("width"), 1, 8192);
-    s.height = integerIn(image.at("height"), 1, 8192);
+    s.width = integerIn(image.at("width"), 1, kMaxImageSide);
+    s.height = integerIn(image.at("height"), 1, kMaxImageSide);
     requireKey(root, "camera");
     s.camera = parseCamera(root.at("camera"), double(s.width) / double(s.height));
     if (root.has("global_settings")) s.global = parseGlobal(root.at("global_settings"));
@@ -463,13 +477,19 @@ Scene parseScene(const std::string& text, const std::string& file, const std::fi
     Json json;
     try {
         json = Json::parse(text);
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number like 1e999
         throw SceneError(file + ": not valid JSON: " + e.what());
     }
     return parseRoot(Node{json, "", file}, baseDir);
 }
 
 Scene loadScene(const std::filesystem::path& file) {
+    std::error_code error;
+    const std::uintmax_t bytes = std::filesystem::file_size(file, error);
+    if (error) throw SceneError(file.string() + ": cannot read the scene file: " + error.message());
+    if (bytes > kMaxSceneFileBytes)
+        throw SceneError(file.string() + ": the scene file has " + std::to_string(bytes) + " bytes, more than the limit of " +
+                         std::to_string(kMaxSceneFileBytes));
     std::ifstream in(file, std::ios::binary);
     if (!in) throw SceneError(file.string() + ": cannot open the scene file");
     std::ostringstream text;

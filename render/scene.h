@@ -2,6 +2,7 @@
 // source of truth; docs/scene-format.md documents every key). POV-Ray's names and defaults.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -24,6 +25,11 @@ class SceneError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+// Limits checked before anything is allocated: an image side in pixels (8192² pixels of float
+// RGB are 768 MiB), and a scene file's size (inline meshes included; big meshes belong in files).
+inline constexpr int kMaxImageSide = 8192;
+inline constexpr std::uintmax_t kMaxSceneFileBytes = 64ull << 20;
 
 enum class CameraType { Perspective, Orthographic };
 

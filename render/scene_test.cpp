@@ -168,7 +168,7 @@ TEST(SceneParse, BadObjIndexNamesSceneMeshFileAndLine) {
         e = error.what();
     }
     EXPECT_NE(e.find("bad.json: /objects/0/file: "), std::string::npos) << e;
-    EXPECT_NE(e.find("bad.obj:4: index 9 out of range"), std::string::npos) << e;
+    EXPECT_NE(e.find("bad.obj:4: vertex index 9 out of range"), std::string::npos) << e;
     std::filesystem::remove_all(dir);
 }
 

@@ -13,6 +13,9 @@
 // I is povray (default), direct or furnace. It is a separate tool, not a `shadecheck` subcommand,
 // because OpenImageIO adds about 0.7 s of start-up to every process that links it.
 // Exit codes: 0 success (compare: pass), 1 compare failed, 2 bad input or usage.
+#include <unistd.h>
+
+#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -25,7 +28,8 @@
 #include "render/povray_export.h"
 #include "render/renderer.h"
 #include "render/scene.h"
-#include "report/atomic_file.h"
+#include "io/atomic_file.h"
+#include "io/deferred_termination.h"
 #include "report/json_report.h"
 
 namespace {
@@ -80,19 +84,39 @@ shadecheck::ValidationResult toResult(const shadecheck::render::ImageComparison&
     return r;
 }
 
-// Parses the options after the two positional arguments; false on a usage error.
-bool parseOptions(const std::vector<std::string>& args, std::size_t first, ToolOptions& o) {
+// Bad command-line arguments: the message names the option and the value.
+class UsageError : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
+// The largest --samples: 2^20 samples per pixel already takes hours at the largest image.
+constexpr int kMaxSamplesPerPixel = 1 << 20;
+
+int integerOption(const std::string& option, const std::string& text, int lo, int hi) {
+    int value = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || value < lo || value > hi)
+        throw UsageError(option + ": '" + text + "' is not an integer in [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "]");
+    return value;
+}
+
+// Parses the options after the two positional arguments; throws UsageError.
+void parseOptions(const std::vector<std::string>& args, std::size_t first, ToolOptions& o) {
+    using shadecheck::render::kMaxImageSide;
     for (std::size_t k = first; k < args.size(); ++k) {
         const std::string& a = args[k];
         const std::size_t left = args.size() - k - 1;
         if (a == "--size" && left >= 2) {
-            o.width = std::stoi(args[++k]);
-            o.height = std::stoi(args[++k]);
+            o.width = integerOption("--size (width)", args[++k], 1, kMaxImageSide);
+            o.height = integerOption("--size (height)", args[++k], 1, kMaxImageSide);
         } else if (a == "--integrator" && left >= 1) {
             o.integrator = args[++k];
-            if (o.integrator != "povray" && o.integrator != "direct" && o.integrator != "furnace") return false;
+            if (o.integrator != "povray" && o.integrator != "direct" && o.integrator != "furnace")
+                throw UsageError("--integrator: unknown integrator '" + o.integrator + "' (povray, direct, furnace)");
         } else if (a == "--samples" && left >= 1) {
-            o.samples = std::stoi(args[++k]);
+            o.samples = integerOption("--samples", args[++k], 1, kMaxSamplesPerPixel);
         } else if (a == "--diff" && left >= 1) {
             o.difference = args[++k];
         } else if (a == "--distant-approximation") {
@@ -101,11 +125,52 @@ bool parseOptions(const std::vector<std::string>& args, std::size_t first, ToolO
             o.imagesDir = args[++k];
         } else if (a == "--result" && left >= 1) {
             o.resultFile = args[++k];
+        } else if (a.starts_with("--") && (a == "--size" || a == "--integrator" || a == "--samples" || a == "--diff" ||
+                                           a == "--images" || a == "--result")) {
+            throw UsageError(a + ": expects " + (a == "--size" ? "two values (W H)" : "a value"));
         } else {
-            return false;
+            throw UsageError("unexpected argument '" + a + "'");
         }
     }
-    return o.width >= 0 && o.height >= 0 && o.samples > 0;
+}
+
+// True for the committed files of a reference scene (a folder holding scene.json): only
+// scripts/regenerate-references replaces them, by its own temporary names.
+bool isReferenceFile(const std::filesystem::path& file) {
+    const std::string name = file.filename().string();
+    if (name != "povray.exr" && name != "scene.pov" && name != "scene.json") return false;
+    const std::filesystem::path dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+    return std::filesystem::exists(dir / "scene.json");
+}
+
+void refuseReferenceOutput(const std::filesystem::path& file) {
+    if (isReferenceFile(file))
+        throw UsageError("refusing to overwrite the reference file '" + file.string() +
+                         "' (only scripts/regenerate-references writes references)");
+}
+
+// An image written to a temporary name beside `file` and renamed into place, with SIGINT and
+// SIGTERM held off meanwhile: an interrupted run leaves the previous image whole.
+template <typename Write>
+void writeImageAtomically(const std::filesystem::path& file, Write&& write) {
+    refuseReferenceOutput(file);
+    shadecheck::DeferredTermination deferred;
+    const std::filesystem::path dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+    // The image format follows the extension, so the temporary name keeps it.
+    const std::filesystem::path temp =
+        dir / ("." + file.stem().string() + ".tmp-" + std::to_string(::getpid()) + file.extension().string());
+    try {
+        write(temp);
+        if (deferred.interrupted()) {  // the old image stays; the signal ends the process on return
+            std::filesystem::remove(temp);
+            return;
+        }
+        std::filesystem::rename(temp, file);
+    } catch (...) {
+        std::error_code ignored;
+        std::filesystem::remove(temp, ignored);
+        throw;
+    }
 }
 
 shadecheck::render::Image renderWith(shadecheck::render::Scene scene, const ToolOptions& o) {
@@ -128,6 +193,7 @@ int main(int argc, char** argv) {
         const std::string& command = args[0];
         ToolOptions options;
         if (command == "export" && args.size() == 3) {
+            refuseReferenceOutput(args[2]);
             writePovray(scene, args[2]);
             return 0;
         }
@@ -135,31 +201,48 @@ int main(int argc, char** argv) {
             std::cout << povrayCommand(scene, args[2], args[3]) << "\n";
             return 0;
         }
-        if (command == "render" && parseOptions(args, 3, options) && options.difference.empty()) {
+        if (command == "render") {
+            parseOptions(args, 3, options);
+            if (!options.difference.empty()) throw UsageError("--diff: only for compare");
+            refuseReferenceOutput(args[2]);
             const auto start = std::chrono::steady_clock::now();
             const Image image = renderWith(scene, options);
             const auto rendered = std::chrono::steady_clock::now();
-            if (args[2].ends_with(".png")) writePng(image, args[2]);
-            else writeExr(image, args[2], ExrPrecision::Float);
+            writeImageAtomically(args[2], [&](const std::filesystem::path& to) {
+                if (args[2].ends_with(".png")) writePng(image, to);
+                else writeExr(image, to, ExrPrecision::Float);
+            });
             const auto written = std::chrono::steady_clock::now();
             std::cerr << "render " << std::chrono::duration<double>(rendered - start).count() << " s, write "
                       << std::chrono::duration<double>(written - rendered).count() << " s\n";
             return 0;
         }
-        if (command == "compare" && parseOptions(args, 3, options) && options.width == 0) {
+        if (command == "compare") {
+            parseOptions(args, 3, options);
+            if (options.width != 0) throw UsageError("--size: only for render");
+            if (!options.difference.empty()) refuseReferenceOutput(options.difference);
+            if (!options.resultFile.empty()) refuseReferenceOutput(options.resultFile);
+            Image reference;
+            try {
+                reference = readImage(args[2]);
+            } catch (const std::exception& e) {
+                throw UsageError(std::string("reference image: ") + e.what());
+            }
             const Image ours = renderWith(scene, options);
-            const Image reference = readImage(args[2]);
             ImageComparison c = compareImages(scene.name, ours, reference, scene.thresholds);
             c.reproduce = "shadecheck_scene compare " + args[1] + " " + args[2] + " --integrator " + options.integrator;
             std::cout << formatComparison(c);
-            if (!options.difference.empty())
-                writePng(differenceImage(ours, reference, scene.thresholds.absolute), options.difference);
+            auto png = [](const Image& image) {
+                return [&image](const std::filesystem::path& to) { writePng(image, to); };
+            };
+            const Image difference = differenceImage(ours, reference, scene.thresholds.absolute);
+            if (!options.difference.empty()) writeImageAtomically(options.difference, png(difference));
             if (!options.imagesDir.empty()) {
                 std::filesystem::create_directories(options.imagesDir);
                 const std::filesystem::path dir = options.imagesDir;
-                writePng(ours, dir / "ours.png");
-                writePng(reference, dir / "povray.png");
-                writePng(differenceImage(ours, reference, scene.thresholds.absolute), dir / "difference.png");
+                writeImageAtomically(dir / "ours.png", png(ours));
+                writeImageAtomically(dir / "povray.png", png(reference));
+                writeImageAtomically(dir / "difference.png", png(difference));
             }
             if (!options.resultFile.empty())
                 shadecheck::writeFileAtomically(options.resultFile, shadecheck::resultToJsonLine(toResult(c, options.integrator)) + "\n");
@@ -169,7 +252,7 @@ int main(int argc, char** argv) {
     } catch (const SceneError& e) {
         std::cerr << "shadecheck_scene: " << e.what() << "\n";
         return 2;
-    } catch (const std::invalid_argument& e) {
+    } catch (const std::invalid_argument& e) {  // UsageError, ParameterError
         std::cerr << "shadecheck_scene: " << e.what() << "\n";
         return 2;
     } catch (const std::exception& e) {

@@ -69,6 +69,34 @@ json resultToJson(const ValidationResult& r) {
     return out;
 }
 
+// A value for an error message: its JSON type and its text, cut short if long.
+std::string describe(const json& v) {
+    constexpr std::size_t kShown = 60;
+    std::string text = v.dump();
+    if (text.size() > kShown) text = text.substr(0, kShown) + "...";
+    return std::string(v.type_name()) + " " + text;
+}
+
+// Parses `text`, or throws naming the source, the byte offset (counted from 0, where the parser
+// stopped) and what the parser expected there. An empty text gets its own message.
+json parseOrFail(std::string_view text, const std::string& sourceName) {
+    if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+        throw ReportFormatError(sourceName + ": not valid JSON: the file is empty (expected a shadecheck report object)");
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        // e.what() is "[json.exception.parse_error.101] parse error at line L, column C: ...";
+        // drop the library's tag, keep the line, column and expectation. e.byte counts from 1.
+        std::string what = e.what();
+        const std::size_t tag = what.find("] ");
+        if (tag != std::string::npos) what = what.substr(tag + 2);
+        const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+        const std::string truncated = offset + 1 >= text.size() ? " (the file ends early: truncated?)" : "";
+        throw ReportFormatError(sourceName + ": not valid JSON at byte " + std::to_string(offset) + " of " +
+                                std::to_string(text.size()) + truncated + ": " + what);
+    }
+}
+
 // Reads fields with the file and JSON pointer in every error.
 class Reader {
 public:
@@ -79,7 +107,7 @@ public:
     }
 
     const json& field(const json& object, const json::json_pointer& at, const std::string& key) const {
-        if (!object.is_object()) fail(at, "expected an object");
+        if (!object.is_object()) fail(at, "expected an object, got " + describe(object));
         auto it = object.find(key);
         if (it == object.end()) fail(at, "missing field '" + key + "'");
         return *it;
@@ -87,19 +115,19 @@ public:
 
     std::string string(const json& object, const json::json_pointer& at, const std::string& key) const {
         const json& v = field(object, at, key);
-        if (!v.is_string()) fail(at / key, "expected a string, got " + std::string(v.type_name()));
+        if (!v.is_string()) fail(at / key, "expected a string, got " + describe(v));
         return v.get<std::string>();
     }
 
     bool boolean(const json& object, const json::json_pointer& at, const std::string& key) const {
         const json& v = field(object, at, key);
-        if (!v.is_boolean()) fail(at / key, "expected true or false, got " + std::string(v.type_name()));
+        if (!v.is_boolean()) fail(at / key, "expected true or false, got " + describe(v));
         return v.get<bool>();
     }
 
     std::uint64_t unsignedInt(const json& object, const json::json_pointer& at, const std::string& key) const {
         const json& v = field(object, at, key);
-        if (!v.is_number_unsigned()) fail(at / key, "expected a non-negative integer, got " + v.dump());
+        if (!v.is_number_unsigned()) fail(at / key, "expected a non-negative integer, got " + describe(v));
         return v.get<std::uint64_t>();
     }
 
@@ -108,7 +136,7 @@ public:
         if (v == "nan") return std::nan("");
         if (v == "inf") return HUGE_VAL;
         if (v == "-inf") return -HUGE_VAL;
-        fail(at, "expected a number, got " + v.dump());
+        fail(at, "expected a number, got " + describe(v));
     }
 
     double real(const json& object, const json::json_pointer& at, const std::string& key) const {
@@ -117,7 +145,7 @@ public:
 
     const json& array(const json& object, const json::json_pointer& at, const std::string& key) const {
         const json& v = field(object, at, key);
-        if (!v.is_array()) fail(at / key, "expected an array, got " + std::string(v.type_name()));
+        if (!v.is_array()) fail(at / key, "expected an array, got " + describe(v));
         return v;
     }
 
@@ -189,7 +217,7 @@ ValidationResult resultFromJson(const Reader& in, const json& j, const json::jso
     }
     const json& notes = in.array(j, at, "notes");
     for (std::size_t i = 0; i < notes.size(); ++i) {
-        if (!notes[i].is_string()) in.fail(at / "notes" / i, "expected a string");
+        if (!notes[i].is_string()) in.fail(at / "notes" / i, "expected a string, got " + describe(notes[i]));
         r.notes.push_back(notes[i].get<std::string>());
     }
     const json& runs = in.array(j, at, "runs");
@@ -235,8 +263,7 @@ std::string toJsonText(const Report& report) {
 }
 
 Report parseJsonReport(std::string_view text, const std::string& sourceName) {
-    json j = json::parse(text, nullptr, false);
-    if (j.is_discarded()) throw ReportFormatError(sourceName + ": not valid JSON");
+    const json j = parseOrFail(text, sourceName);
     Reader in(sourceName);
     json::json_pointer root;
     if (in.string(j, root, "schema") != "shadecheck-report") in.fail(root / "schema", "not a shadecheck report");
@@ -269,14 +296,14 @@ Report parseJsonReport(std::string_view text, const std::string& sourceName) {
 std::string resultToJsonLine(const ValidationResult& result) { return resultToJson(result).dump(); }
 
 ValidationResult parseResultJsonLine(std::string_view line, const std::string& sourceName) {
-    json j = json::parse(line, nullptr, false);
-    if (j.is_discarded()) throw ReportFormatError(sourceName + ": not valid JSON");
+    const json j = parseOrFail(line, sourceName);
     return resultFromJson(Reader(sourceName), j, json::json_pointer());
 }
 
 Report readJsonReport(const std::filesystem::path& path) {
     std::ifstream file(path, std::ios::binary);
-    if (!file) throw ReportFormatError(path.string() + ": cannot open");
+    if (!file || std::filesystem::is_directory(path))
+        throw ReportFormatError(path.string() + ": cannot open the report file");
     std::ostringstream text;
     text << file.rdbuf();
     return parseJsonReport(text.str(), path.string());

@@ -65,7 +65,24 @@ TEST(JsonReport, MalformedReportsNameTheFileAndThePath) {
     expectError(badVerdict, "/results/0/verdict: unknown verdict 'maybe'");
     std::string badSeed = good;
     badSeed.replace(badSeed.find("\"seed\": 42"), 10, "\"seed\": -4");
-    expectError(badSeed, "/results/0/seed: expected a non-negative integer, got -4");
+    expectError(badSeed, "/results/0/seed: expected a non-negative integer, got number -4");
+}
+
+TEST(JsonReport, TruncatedEmptyOrMistypedReportsNameTheByteOffsetOrThePathAndValue) {
+    const std::string good = toJsonText(testing::sampleReport());
+    // Cut inside the first result: the parser stops at the end of the text (offset = its size).
+    const std::string cut = good.substr(0, good.find("\"verdict\"") + 5);
+    expectError(cut, "shard-2.json: not valid JSON at byte " + std::to_string(cut.size()) + " of " +
+                         std::to_string(cut.size()) + " (the file ends early: truncated?)");
+    expectError("", "shard-2.json: not valid JSON: the file is empty");
+    expectError(" \n", "shard-2.json: not valid JSON: the file is empty");
+    // The second comma is where no value may follow: its offset, counted from 0.
+    const std::string doubled = "{\"schema\": \"shadecheck-report\",,}";
+    expectError(doubled, "shard-2.json: not valid JSON at byte " + std::to_string(doubled.find(",,") + 1) + " of " +
+                             std::to_string(doubled.size()) + ": parse error at line 1, column ");
+    std::string mistyped = good;
+    mistyped.replace(mistyped.find("\"claimed\": "), 11, "\"claimed\": \"yes\", \"x\":");
+    expectError(mistyped, "shard-2.json: /results/0/claimed: expected true or false, got string \"yes\"");
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "report/atomic_file.h"
+#include "io/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstring>
 #include <string>
+
+#include "io/deferred_termination.h"
 
 namespace shadecheck {
 namespace {
@@ -18,6 +20,8 @@ namespace {
 }  // namespace
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
+    // SIGINT or SIGTERM from here on cancels the write (before the rename) or waits for it (after).
+    DeferredTermination deferred;
     std::filesystem::path directory = path.parent_path().empty() ? "." : path.parent_path();
     // Built by appending: GCC 12 at -O3 reports a false -Wrestrict on "." + name + suffix.
     std::string pattern = directory.string();
@@ -46,6 +50,10 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
         int error = errno;
         ::unlink(pattern.c_str());
         fail(path, "flushing", error);
+    }
+    if (deferred.interrupted()) {  // the old file stays; the signal ends the process on return
+        ::unlink(pattern.c_str());
+        return;
     }
     if (::rename(pattern.c_str(), path.c_str()) != 0) {
         int error = errno;

@@ -1,0 +1,22 @@
+# libFuzzer targets for the readers of untrusted files: scenes, OBJ and PLY meshes, MERL tables.
+# Built only in the fuzz preset (clang, -fsanitize=fuzzer,address,undefined); run by
+# fuzz/run-fuzzers, which the full test tier calls.
+foreach(target IN ITEMS scene obj ply merl)
+  if(target STREQUAL "merl")
+    set(source merl_fuzzer.cpp)
+    set(library shadecheck::measured)
+  elseif(target STREQUAL "scene")
+    set(source scene_fuzzer.cpp)
+    set(library shadecheck::render)
+  else()
+    set(source mesh_fuzzer.cpp)
+    set(library shadecheck::render)
+  endif()
+  add_executable(${target}_fuzzer ${source})
+  target_link_libraries(${target}_fuzzer PRIVATE ${library} shadecheck::options)
+  target_compile_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_compile_definitions(scene_fuzzer PRIVATE SHADECHECK_FUZZ_MESH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/meshes")
+target_compile_definitions(ply_fuzzer PRIVATE SHADECHECK_FUZZ_PLY=1)
+target_compile_definitions(obj_fuzzer PRIVATE SHADECHECK_FUZZ_PLY=0)

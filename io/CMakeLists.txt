@@ -1,0 +1,12 @@
+# Files that survive interruption: the atomic write (temporary file + rename) and the signal
+# deferral around it. Uses nothing else of the project, so every writer (render, measured, report,
+# cli, bench) can use it without breaking the dependency rule.
+add_library(shadecheck_io STATIC
+  atomic_file.cpp
+  deferred_termination.cpp)
+add_library(shadecheck::io ALIAS shadecheck_io)
+target_link_libraries(shadecheck_io PUBLIC shadecheck::options)
+
+if(SHADECHECK_BUILD_TESTS)
+  shadecheck_add_gtest(io_test AREA io SOURCES atomic_file_test.cpp LIBRARIES shadecheck::io)
+endif()
