@@ -16,7 +16,7 @@ add_library(shadecheck_render STATIC
 add_library(shadecheck::render ALIAS shadecheck_render)
 target_link_libraries(shadecheck_render
   PUBLIC shadecheck::models shadecheck::options
-  PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json)
+  PRIVATE shadecheck::io embree TBB::tbb nlohmann_json::nlohmann_json)
 
 # Image files, apart from the renderer: OpenImageIO pulls in ~250 shared libraries and costs about
 # 0.7 s of start-up in every process that links it.
@@ -38,7 +38,8 @@ if(SHADECHECK_BUILD_TESTS)
       povray_integrator_test.cpp
       direct_integrator_test.cpp
       furnace_integrator_test.cpp
-    LIBRARIES shadecheck::render nlohmann_json::nlohmann_json)
+      packet_test.cpp
+    LIBRARIES shadecheck::render embree nlohmann_json::nlohmann_json)
   target_compile_definitions(render_test PRIVATE
     SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
 

@@ -10,6 +10,8 @@ Camera makeCamera(const CameraSpec& spec, int width, int height) {
     c.type = spec.type;
     c.width = width;
     c.height = height;
+    c.invWidth = 1.0 / width;
+    c.invHeight = 1.0 / height;
     c.location = spec.location;
     c.right = spec.right;
     c.up = spec.up;
@@ -42,17 +44,6 @@ Camera makeCamera(const CameraSpec& spec, int width, int height) {
         c.up = c.up * (k1 / k2);
     }
     return c;
-}
-
-Ray Camera::primaryRay(int i, int j) const {
-    // Pixel centres with y flipped: POV-Ray's TracePixel::CreateCameraRay (§1.3).
-    const double x = i + 0.5;
-    const double y = j - 0.5;
-    const double x0 = x / width - 0.5;
-    const double y0 = ((height - 1) - y) / height - 0.5;
-    if (type == CameraType::Orthographic)
-        return {location + x0 * right + y0 * up, normalize(direction)};
-    return {location, normalize(direction + x0 * right + y0 * up)};
 }
 
 }  // namespace shadecheck::render

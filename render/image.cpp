@@ -1,9 +1,34 @@
 #include "render/image.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 
 namespace shadecheck::render {
+namespace {
+
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+
+bool onHugePages(std::size_t bytes) { return bytes >= kHugePage; }
+
+}  // namespace
+
+void* allocatePixelBytes(std::size_t bytes) {
+    if (!onHugePages(bytes)) return ::operator new(bytes);
+    const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+    void* p = std::aligned_alloc(kHugePage, rounded);
+    if (!p) throw std::bad_alloc();
+    ::madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without huge pages it is ordinary memory
+    return p;
+}
+
+void freePixelBytes(void* p, std::size_t bytes) noexcept {
+    if (!onHugePages(bytes)) ::operator delete(p);
+    else std::free(p);
+}
 
 float roundToHalf(float x) {
     if (!std::isfinite(x)) return x;

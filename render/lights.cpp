@@ -16,21 +16,6 @@ double smoothstep(double low, double high, double x) {
 
 }  // namespace
 
-LightSample sampleUnattenuatedLight(const Light& light, const Vec3d& point) {
-    LightSample s;
-    if (light.type == LightType::Parallel) {
-        const Vec3d axis = normalize(light.pointAt - light.position);
-        s.toLight = -axis;
-        s.distance = -dot(axis, light.position - point);
-    } else {
-        const Vec3d v = light.position - point;
-        s.distance = length(v);
-        s.toLight = v / s.distance;
-    }
-    s.color = light.color;
-    return s;
-}
-
 LightSample sampleLight(const Light& light, const Vec3d& point) {
     LightSample s = sampleUnattenuatedLight(light, point);
     double attenuation = 1.0;

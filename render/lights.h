@@ -14,7 +14,21 @@ struct LightSample {
 
 LightSample sampleLight(const Light& light, const Vec3d& point);
 
-// The same for a light with no spot cone and no fade (the colour as given).
-LightSample sampleUnattenuatedLight(const Light& light, const Vec3d& point);
+// The same for a light with no spot cone and no fade (the colour as given). Inline: it runs per
+// light per shaded point.
+inline LightSample sampleUnattenuatedLight(const Light& light, const Vec3d& point) {
+    LightSample s;
+    if (light.type == LightType::Parallel) {
+        const Vec3d axis = normalize(light.pointAt - light.position);
+        s.toLight = -axis;
+        s.distance = -dot(axis, light.position - point);
+    } else {
+        const Vec3d v = light.position - point;
+        s.distance = length(v);
+        s.toLight = (1.0 / s.distance) * v;  // one division, not three
+    }
+    s.color = light.color;
+    return s;
+}
 
 }  // namespace shadecheck::render

@@ -42,6 +42,8 @@ double povrayFresnel(double c, double ior) {
 
 PovrayIntegrator::PovrayIntegrator(const Scene& scene, const RayTracer& tracer, DistantApproximation distant)
     : scene_(scene), tracer_(tracer) {
+    specularExponents_.reserve(scene.objects.size());
+    for (const Object& object : scene.objects) specularExponents_.push_back(1.0 / object.finish.roughness);
     if (!distant.enabled) return;
     const CameraSpec& camera = scene.camera;
     const Vec3d centre = camera.lookAt ? *camera.lookAt : camera.location + normalize(camera.direction.value_or(Vec3d{0, 0, 1}));
@@ -62,47 +64,78 @@ Rgbd PovrayIntegrator::traceWith(const Ray& ray, int level, double weight) const
     return shade<Features>(ray, *hit, level + 1, weight);
 }
 
+PovrayIntegrator::SurfacePoint PovrayIntegrator::surfaceAt(const Ray& ray, const Hit& hit) {
+    const Vec3d& d = ray.direction;
+    // §2.1: flip the normal toward the viewer before any lighting.
+    return {ray.origin + hit.t * d, dot(hit.normal, d) > 0.0 ? -hit.normal : hit.normal};
+}
+
+Rgbd PovrayIntegrator::ambientAndEmission(const Object& object) const {
+    const Rgbd& pigment = object.pigment;
+    return pigment * object.finish.ambient * scene_.global.ambientLight + pigment * object.finish.emission;
+}
+
 template <unsigned Features>
-Rgbd PovrayIntegrator::directLight(const Object& object, const Vec3d& point, const Vec3d& normal,
-                                   const Vec3d& d) const {
+void PovrayIntegrator::queryLight(const Light& light, const SurfacePoint& s, LightQuery& q) const {
+    q.contributes = q.needsShadowRay = false;
+    // §3.1-3.3: direction toward the light, distance and attenuated colour.
+    q.sample = (Features & kAttenuation) ? sampleLight(light, s.point) : sampleUnattenuatedLight(light, s.point);
+    if (nearZero(q.sample.color)) return;
+    // §2.4: lights behind the (viewer-facing) surface contribute nothing at all.
+    q.cosThetaI = dot(s.normal, q.sample.toLight);
+    if (q.cosThetaI < kEpsilon) return;
+    q.contributes = true;
+    q.needsShadowRay = (Features & kShadows) && !light.shadowless;
+}
+
+template <unsigned Features>
+void PovrayIntegrator::addLightContribution(const Object& object, std::size_t lightIndex, const LightQuery& q,
+                                            const Vec3d& normal, const Vec3d& d, Rgbd& total) const {
     const Finish& f = object.finish;
     const Rgbd& pigment = object.pigment;
+    const Light& light = scene_.lights[lightIndex];
+    const Vec3d& toLight = q.sample.toLight;
+    const Rgbd& lightColor = q.sample.color;
+    const double cosThetaI = q.cosThetaI;
     Rgbd sum(0.0);
+    if (f.diffuse > 0.0) {
+        const double intensity =
+            f.diffuse * (!(Features & kBrilliance) || f.brilliance == 1.0 ? cosThetaI : std::pow(cosThetaI, f.brilliance));
+        sum += intensity * (pigment * lightColor);
+    }
+    if (!(Features & kHighlights) || light.shadowless) {  // fill lights give no highlights (§3.4)
+        total += sum;
+        return;
+    }
+    const Rgbd highlight = (Features & kMetallic) && f.metallic > 0.0 ? lightColor * metallicTint(f.metallic, cosThetaI, pigment) : lightColor;
+    if (f.phong > 0.0) {
+        const Vec3d reflected = d - 2.0 * dot(d, normal) * normal;
+        const double c = dot(reflected, toLight);
+        if (c > 0.0 && !(f.phongSize >= 60.0 && c <= 0.0008))
+            sum += (f.phong * std::pow(c, f.phongSize)) * highlight;
+    }
+    if (f.specular > 0.0) {
+        const Vec3d halfway = constantHalfVectors_.empty() ? 0.5 * (toLight - d) : constantHalfVectors_[lightIndex];
+        const double halfLength = length(halfway);
+        if (halfLength > 0.0) {
+            const double c = dot(halfway, normal) / halfLength;
+            if (c > 0.0) sum += (f.specular * std::pow(c, specularExponents_[std::size_t(&object - scene_.objects.data())])) * highlight;
+        }
+    }
+    total += sum;
+}
+
+template <unsigned Features>
+Rgbd PovrayIntegrator::directLight(const Object& object, const SurfacePoint& s, const Vec3d& d) const {
+    Rgbd sum(0.0);
+    LightQuery q;
     for (std::size_t lightIndex = 0; lightIndex < scene_.lights.size(); ++lightIndex) {
-        const Light& light = scene_.lights[lightIndex];
-        // §3.1-3.3: direction toward the light, distance and attenuated colour.
-        const LightSample ls = (Features & kAttenuation) ? sampleLight(light, point) : sampleUnattenuatedLight(light, point);
-        const Vec3d& toLight = ls.toLight;
-        const double dist = ls.distance;
-        const Rgbd& lightColor = ls.color;
-        if (nearZero(lightColor)) continue;
-        // §2.4: lights behind the (viewer-facing) surface contribute nothing at all.
-        const double cosThetaI = dot(normal, toLight);
-        if (cosThetaI < kEpsilon) continue;
-        if ((Features & kShadows) && !light.shadowless &&
-            tracer_.occluded({point, toLight}, kShadowTolerance, dist - kShadowTolerance))
+        queryLight<Features>(scene_.lights[lightIndex], s, q);
+        if (!q.contributes) continue;
+        if (q.needsShadowRay &&
+            tracer_.occluded({s.point, q.sample.toLight}, kShadowTolerance, q.sample.distance - kShadowTolerance))
             continue;
-        if (f.diffuse > 0.0) {
-            const double intensity =
-                f.diffuse * (!(Features & kBrilliance) || f.brilliance == 1.0 ? cosThetaI : std::pow(cosThetaI, f.brilliance));
-            sum += intensity * (pigment * lightColor);
-        }
-        if (!(Features & kHighlights) || light.shadowless) continue;  // fill lights give no highlights (§3.4)
-        const Rgbd highlight = (Features & kMetallic) && f.metallic > 0.0 ? lightColor * metallicTint(f.metallic, cosThetaI, pigment) : lightColor;
-        if (f.phong > 0.0) {
-            const Vec3d reflected = d - 2.0 * dot(d, normal) * normal;
-            const double c = dot(reflected, toLight);
-            if (c > 0.0 && !(f.phongSize >= 60.0 && c <= 0.0008))
-                sum += (f.phong * std::pow(c, f.phongSize)) * highlight;
-        }
-        if (f.specular > 0.0) {
-            const Vec3d halfway = constantHalfVectors_.empty() ? 0.5 * (toLight - d) : constantHalfVectors_[lightIndex];
-            const double halfLength = length(halfway);
-            if (halfLength > 0.0) {
-                const double c = dot(halfway, normal) / halfLength;
-                if (c > 0.0) sum += (f.specular * std::pow(c, 1.0 / f.roughness)) * highlight;
-            }
-        }
+        addLightContribution<Features>(object, lightIndex, q, s.normal, d, sum);
     }
     return sum;
 }
@@ -110,18 +143,20 @@ Rgbd PovrayIntegrator::directLight(const Object& object, const Vec3d& point, con
 template <unsigned Features>
 Rgbd PovrayIntegrator::shade(const Ray& ray, const Hit& hit, int level, double weight) const {
     const Object& object = scene_.objects[hit.object];
+    const SurfacePoint s = surfaceAt(ray, hit);
+    Rgbd color = ambientAndEmission(object);
+    color += directLight<Features>(object, s, ray.direction);
+    return addReflection<Features>(ray, object, s, level, weight, color);
+}
+
+template <unsigned Features>
+Rgbd PovrayIntegrator::addReflection(const Ray& ray, const Object& object, const SurfacePoint& s, int level,
+                                     double weight, Rgbd color) const {
     const Finish& f = object.finish;
-    const Vec3d& d = ray.direction;
-    const Vec3d point = ray.origin + hit.t * d;
-    // §2.1: flip the normal toward the viewer before any lighting.
-    const Vec3d normal = dot(hit.normal, d) > 0.0 ? -hit.normal : hit.normal;
-    const Rgbd& pigment = object.pigment;
-
-    Rgbd color = pigment * f.ambient * scene_.global.ambientLight + pigment * f.emission;
-    color += directLight<Features>(object, point, normal, d);
-
     const Reflection& r = f.reflection;
     if (!(Features & kReflection) || !r.enabled()) return color;
+    const Vec3d& d = ray.direction;
+    const Vec3d& normal = s.normal;
     // §4.2: reflectivity and the child ray's weight.
     const double cosTheta = -dot(d, normal);
     Rgbd rho;
@@ -137,12 +172,64 @@ Rgbd PovrayIntegrator::shade(const Ray& ray, const Hit& hit, int level, double w
         rho = reflectance * r.max + (1.0 - reflectance) * r.min;
         childWeight = weight * maxChannel(rho);
     }
-    if ((Features & kMetallic) && r.metallic != 0.0) rho *= metallicTint(r.metallic, cosTheta, pigment);
+    if ((Features & kMetallic) && r.metallic != 0.0) rho *= metallicTint(r.metallic, cosTheta, object.pigment);
     if (rho.r == 0.0 && rho.g == 0.0 && rho.b == 0.0) return color;
     const Vec3d reflected = normalize(d - 2.0 * dot(d, normal) * normal);
-    Rgbd traced = traceWith<Features>({point, reflected}, level, childWeight);
+    Rgbd traced = traceWith<Features>({s.point, reflected}, level, childWeight);
     if (r.exponent != 1.0) traced = perChannel(traced, [&](double x) { return std::pow(x, 1.0 / r.exponent); });
     return color + rho * traced;
+}
+
+template <unsigned Features>
+void PovrayIntegrator::tracePacketWith(const RayPacket& packet, PacketScratch& scratch,
+                                       std::array<Rgbd, kPacketSize>& colors) const {
+    constexpr int level = 0;
+    constexpr double weight = 1.0;
+    colors.fill(Rgbd(0.0));
+    // As traceWith at level 0: max depth and ADC return black (§4.3).
+    if (level >= scene_.global.maxTraceLevel || weight < scene_.global.adcBailout) return;
+    PacketHits& hits = scratch.hits;
+    tracer_.intersect(packet, kMinIsectDepth, hits);
+    std::array<SurfacePoint, kPacketSize>& surfaces = scratch.surfaces;
+    std::uint32_t shaded = 0;
+    for (int k = 0; k < kPacketSize; ++k) {
+        if (!((packet.active >> k) & 1u)) continue;
+        if (!hits[k]) {
+            colors[k] = scene_.global.background;
+            continue;
+        }
+        surfaces[k] = surfaceAt(packet.rays[k], *hits[k]);
+        shaded |= 1u << k;
+    }
+    // Per light, in the scalar path's order: the queries, one shadow packet, the contributions.
+    std::array<Rgbd, kPacketSize>& direct = scratch.direct;
+    direct.fill(Rgbd(0.0));
+    std::array<LightQuery, kPacketSize>& queries = scratch.queries;
+    RayPacket& shadow = scratch.shadow;
+    for (std::size_t lightIndex = 0; lightIndex < scene_.lights.size() && shaded; ++lightIndex) {
+        shadow.active = 0;
+        for (int k = 0; k < kPacketSize; ++k) {
+            if (!((shaded >> k) & 1u)) continue;
+            queryLight<Features>(scene_.lights[lightIndex], surfaces[k], queries[k]);
+            if (!queries[k].needsShadowRay) continue;
+            shadow.rays[k] = {surfaces[k].point, queries[k].sample.toLight};
+            shadow.tMax[k] = queries[k].sample.distance - kShadowTolerance;
+            shadow.active |= 1u << k;
+        }
+        const std::uint32_t blocked = shadow.active ? tracer_.occluded(shadow, kShadowTolerance) : 0u;
+        for (int k = 0; k < kPacketSize; ++k) {
+            if (!((shaded >> k) & 1u) || !queries[k].contributes || ((blocked >> k) & 1u)) continue;
+            addLightContribution<Features>(scene_.objects[hits[k]->object], lightIndex, queries[k], surfaces[k].normal,
+                                           packet.rays[k].direction, direct[k]);
+        }
+    }
+    for (int k = 0; k < kPacketSize; ++k) {
+        if (!((shaded >> k) & 1u)) continue;
+        const Object& object = scene_.objects[hits[k]->object];
+        Rgbd color = ambientAndEmission(object);
+        color += direct[k];
+        colors[k] = addReflection<Features>(packet.rays[k], object, surfaces[k], level + 1, weight, color);
+    }
 }
 
 namespace {
@@ -152,11 +239,19 @@ constexpr std::array<PovrayPath, sizeof...(Sets)> makePaths(std::integer_sequenc
     return {&PovrayIntegrator::traceWith<Sets>...};
 }
 
+template <unsigned... Sets>
+constexpr std::array<PovrayPacketPath, sizeof...(Sets)> makePacketPaths(std::integer_sequence<unsigned, Sets...>) {
+    return {&PovrayIntegrator::tracePacketWith<Sets>...};
+}
+
 // One compiled path per feature set, indexed by the set's bits.
 constexpr auto kPaths = makePaths(std::make_integer_sequence<unsigned, kAllFeatures + 1>{});
+constexpr auto kPacketPaths = makePacketPaths(std::make_integer_sequence<unsigned, kAllFeatures + 1>{});
 
 }  // namespace
 
 PovrayPath povrayPathFor(unsigned features) { return kPaths.at(features & kAllFeatures); }
+
+PovrayPacketPath povrayPacketPathFor(unsigned features) { return kPacketPaths.at(features & kAllFeatures); }
 
 }  // namespace shadecheck::render

@@ -1,6 +1,7 @@
 #include "render/ray_tracer.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -16,17 +17,24 @@ constexpr double kEpsilon = 1e-10;
 constexpr unsigned kMaskVisible = 1u;
 constexpr unsigned kMaskShadow = 2u;
 
-// The double-precision ray travels beside Embree's float ray (Embree's documented way of passing
-// per-ray data to user geometry: extend the intersect context).
+// The double-precision rays travel beside Embree's float rays (Embree's documented way of passing
+// per-ray data to user geometry: extend the intersect context). Lane k of a packet query is ray k;
+// a single-ray query uses lane 0.
 struct DoubleContext {
     RTCIntersectContext base;
-    Ray ray;
-    double tMin = 0.0, tMax = 0.0;
-    bool shadow = false;
-    // Best user-geometry hit so far.
-    double bestT = 0.0;
-    unsigned bestGeometry = RTC_INVALID_GEOMETRY_ID;
-    Vec3d bestNormal;
+    const Ray* rays = nullptr;
+    const double* tMax = nullptr;  // per lane
+    double tMin = 0.0;
+    // Best user-geometry hit so far, per lane (t and normal are valid where bestGeometry is set;
+    // left uninitialised otherwise: zeroing them for every query was a measurable cost).
+    double bestT[kPacketSize];
+    double bestNormal[kPacketSize][3];
+    std::array<unsigned, kPacketSize> bestGeometry;
+
+    DoubleContext(const Ray* r, const double* maxima, double minimum) : rays(r), tMax(maxima), tMin(minimum) {
+        rtcInitIntersectContext(&base);
+        bestGeometry.fill(RTC_INVALID_GEOMETRY_ID);
+    }
 };
 
 // Roots of a shape along a ray, nearest first, with their normals; at most two.
@@ -59,13 +67,18 @@ Roots sphereRoots(const Primitive& s, const Ray& ray) {
     return roots;
 }
 
-// POV-Ray's Plane::Intersect: normal·P = distance.
+// POV-Ray's Plane::Intersect: normal·P = distance. The root, or +∞ for none.
+inline double planeDepth(const Primitive& p, const Ray& ray) {
+    const double nd = dot(p.normal, ray.direction);
+    if (std::abs(nd) < kEpsilon) return std::numeric_limits<double>::infinity();
+    const double depth = (p.distance - dot(p.normal, ray.origin)) / nd;
+    return depth >= kDepthTolerance && depth <= kMaxDistance ? depth : std::numeric_limits<double>::infinity();
+}
+
 Roots planeRoots(const Primitive& p, const Ray& ray) {
     Roots roots;
-    const double nd = dot(p.normal, ray.direction);
-    if (std::abs(nd) < kEpsilon) return roots;
-    const double depth = (p.distance - dot(p.normal, ray.origin)) / nd;
-    if (depth >= kDepthTolerance && depth <= kMaxDistance) {
+    const double depth = planeDepth(p, ray);
+    if (depth < std::numeric_limits<double>::infinity()) {
         roots.t[0] = depth;
         roots.normal[0] = p.normal;
         roots.count = 1;
@@ -145,43 +158,52 @@ void boundsCallback(const RTCBoundsFunctionArguments* args) {
 }
 
 void intersectCallback(const RTCIntersectFunctionNArguments* args) {
-    if (args->N != 1 || args->valid[0] != -1) return;
     auto* ctx = reinterpret_cast<DoubleContext*>(args->context);
     const auto& p = *static_cast<const Primitive*>(args->geometryUserPtr);
-    auto* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
-    const unsigned geometry = rayhit->hit.geomID;
-    double best = ctx->tMax;
-    if (geometry != RTC_INVALID_GEOMETRY_ID)
-        best = geometry == ctx->bestGeometry ? ctx->bestT : double(rayhit->ray.tfar);
-    const Roots roots = shapeRoots(p, ctx->ray);
-    for (int k = 0; k < roots.count; ++k) {
-        if (roots.t[k] >= ctx->tMin && roots.t[k] < best) {
-            ctx->bestT = roots.t[k];
-            ctx->bestNormal = roots.normal[k];
-            ctx->bestGeometry = p.object;
-            rayhit->ray.tfar = std::nextafter(float(roots.t[k]), INFINITY);
-            rayhit->hit.geomID = p.object;
-            rayhit->hit.primID = args->primID;
-            rayhit->hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-            rayhit->hit.u = rayhit->hit.v = 0.0f;
-            rayhit->hit.Ng_x = float(roots.normal[k].x);
-            rayhit->hit.Ng_y = float(roots.normal[k].y);
-            rayhit->hit.Ng_z = float(roots.normal[k].z);
-            return;
+    const unsigned n = args->N;
+    RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, n);
+    RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, n);
+    for (unsigned lane = 0; lane < n; ++lane) {
+        if (args->valid[lane] != -1) continue;
+        const unsigned geometry = RTCHitN_geomID(hit, n, lane);
+        double best = ctx->tMax[lane];
+        if (geometry != RTC_INVALID_GEOMETRY_ID)
+            best = geometry == ctx->bestGeometry[lane] ? ctx->bestT[lane] : double(RTCRayN_tfar(ray, n, lane));
+        const Roots roots = shapeRoots(p, ctx->rays[lane]);
+        for (int k = 0; k < roots.count; ++k) {
+            if (roots.t[k] >= ctx->tMin && roots.t[k] < best) {
+                ctx->bestT[lane] = roots.t[k];
+                ctx->bestNormal[lane][0] = roots.normal[k].x;
+                ctx->bestNormal[lane][1] = roots.normal[k].y;
+                ctx->bestNormal[lane][2] = roots.normal[k].z;
+                ctx->bestGeometry[lane] = p.object;
+                RTCRayN_tfar(ray, n, lane) = std::nextafter(float(roots.t[k]), INFINITY);
+                RTCHitN_geomID(hit, n, lane) = p.object;
+                RTCHitN_primID(hit, n, lane) = args->primID;
+                RTCHitN_instID(hit, n, lane, 0) = RTC_INVALID_GEOMETRY_ID;
+                RTCHitN_u(hit, n, lane) = RTCHitN_v(hit, n, lane) = 0.0f;
+                RTCHitN_Ng_x(hit, n, lane) = float(roots.normal[k].x);
+                RTCHitN_Ng_y(hit, n, lane) = float(roots.normal[k].y);
+                RTCHitN_Ng_z(hit, n, lane) = float(roots.normal[k].z);
+                break;
+            }
         }
     }
 }
 
 void occludedCallback(const RTCOccludedFunctionNArguments* args) {
-    if (args->N != 1 || args->valid[0] != -1) return;
     auto* ctx = reinterpret_cast<DoubleContext*>(args->context);
     const auto& p = *static_cast<const Primitive*>(args->geometryUserPtr);
     if (!p.castsShadow) return;
-    const Roots roots = shapeRoots(p, ctx->ray);
-    for (int k = 0; k < roots.count; ++k) {
-        if (roots.t[k] > ctx->tMin && roots.t[k] < ctx->tMax) {
-            reinterpret_cast<RTCRay*>(args->ray)->tfar = -INFINITY;
-            return;
+    const unsigned n = args->N;
+    for (unsigned lane = 0; lane < n; ++lane) {
+        if (args->valid[lane] != -1) continue;
+        const Roots roots = shapeRoots(p, ctx->rays[lane]);
+        for (int k = 0; k < roots.count; ++k) {
+            if (roots.t[k] > ctx->tMin && roots.t[k] < ctx->tMax[lane]) {
+                RTCRayN_tfar(args->ray, n, lane) = -INFINITY;
+                break;
+            }
         }
     }
 }
@@ -196,24 +218,29 @@ bool triangleHit(const Mesh& mesh, unsigned prim, const Ray& ray, double& t, dou
     const Vec3d pv = cross(ray.direction, e2);
     const double det = dot(e1, pv);
     if (std::abs(det) < 1e-300) return false;
+    const double invDet = 1.0 / det;  // one division, not three
     const Vec3d tv = ray.origin - a;
-    u = dot(tv, pv) / det;
+    u = dot(tv, pv) * invDet;
     const Vec3d qv = cross(tv, e1);
-    v = dot(ray.direction, qv) / det;
-    t = dot(e2, qv) / det;
+    v = dot(ray.direction, qv) * invDet;
+    t = dot(e2, qv) * invDet;
     return u >= 0.0 && v >= 0.0 && u + v <= 1.0 && t > 0.0;
 }
 
-Vec3d meshNormal(const Mesh& mesh, unsigned prim, double u, double v) {
+// a / |a| as one division and three products (normalize divides thrice).
+Vec3d unitVector(const Vec3d& a) { return (1.0 / length(a)) * a; }
+
+Vec3d meshNormal(const Primitive& p, unsigned prim, double u, double v) {
+    const Mesh& mesh = *p.mesh;
     const auto& tri = mesh.triangles[prim];
     if (!mesh.smooth) {
         const Vec3d a = vecCast<double>(mesh.vertices[tri[0]]);
-        return normalize(cross(vecCast<double>(mesh.vertices[tri[1]]) - a, vecCast<double>(mesh.vertices[tri[2]]) - a));
+        return unitVector(cross(vecCast<double>(mesh.vertices[tri[1]]) - a, vecCast<double>(mesh.vertices[tri[2]]) - a));
     }
-    const Vec3d n0 = normalize(vecCast<double>(mesh.normals[tri[0]]));
-    const Vec3d n1 = normalize(vecCast<double>(mesh.normals[tri[1]]));
-    const Vec3d n2 = normalize(vecCast<double>(mesh.normals[tri[2]]));
-    return normalize((1.0 - u - v) * n0 + u * n1 + v * n2);
+    const Vec3d& n0 = p.unitNormals[tri[0]];
+    const Vec3d& n1 = p.unitNormals[tri[1]];
+    const Vec3d& n2 = p.unitNormals[tri[2]];
+    return unitVector((1.0 - u - v) * n0 + u * n1 + v * n2);
 }
 
 RTCRay floatRay(const Ray& ray, double tMin, double tMax, unsigned mask) {
@@ -250,11 +277,22 @@ RayTracer::RayTracer(const Scene& scene) {
         p.lower = {std::min(o.corner1.x, o.corner2.x), std::min(o.corner1.y, o.corner2.y), std::min(o.corner1.z, o.corner2.z)};
         p.upper = {std::max(o.corner1.x, o.corner2.x), std::max(o.corner1.y, o.corner2.y), std::max(o.corner1.z, o.corner2.z)};
         p.mesh = o.mesh.get();
+        if (p.mesh && p.mesh->smooth) {
+            p.unitNormals.reserve(p.mesh->normals.size());
+            for (const auto& n : p.mesh->normals) p.unitNormals.push_back(normalize(vecCast<double>(n)));
+        }
         p.object = static_cast<unsigned>(k);
         p.castsShadow = !o.noShadow;
-        primitives_.push_back(p);
+        primitives_.push_back(std::move(p));
     }
     for (auto& p : primitives_) {
+        // Planes are unbounded, so a BVH cannot cull them and their infinite boxes would spoil the
+        // bounds of everything else: they are tested apart, in double (POV-Ray too keeps infinite
+        // objects out of its bounding hierarchy).
+        if (p.shape == ShapeType::Plane) {
+            planes_.push_back(p.object);
+            continue;
+        }
         GeometryHandle geometry;
         if (p.shape == ShapeType::Mesh) {
             geometry = GeometryHandle(rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE));
@@ -287,42 +325,193 @@ RayTracer::RayTracer(const Scene& scene) {
     device_.check("committing the scene");
 }
 
-std::optional<Hit> RayTracer::intersect(const Ray& ray, double tMin) const {
-    DoubleContext ctx;
-    rtcInitIntersectContext(&ctx.base);
-    ctx.ray = ray;
-    ctx.tMin = tMin;
-    ctx.tMax = std::numeric_limits<double>::infinity();
-    RTCRayHit rayhit{};
-    rayhit.ray = floatRay(ray, tMin, ctx.tMax, kMaskVisible);
-    rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene_.get(), &ctx.base, &rayhit);
-    const unsigned geometry = rayhit.hit.geomID;
-    if (geometry == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    const Primitive& p = primitives_[geometry];
-    if (p.shape != ShapeType::Mesh) return Hit{ctx.bestT, int(geometry), ctx.bestNormal};
-    double t = rayhit.ray.tfar, u = rayhit.hit.u, v = rayhit.hit.v;
+namespace {
+
+// The hit Embree found for lane `lane` of a query, with a mesh hit refined in double precision,
+// written into `out` (in place: small structs copied through memory right after being written
+// stall on store forwarding in this loop).
+void finishHit(const std::vector<Primitive>& primitives, const Ray& ray, double tMin, unsigned geometry, unsigned prim,
+               float tFar, float uFloat, float vFloat, const DoubleContext& ctx, int lane, std::optional<Hit>& out) {
+    out.reset();
+    if (geometry == RTC_INVALID_GEOMETRY_ID) return;
+    const Primitive& p = primitives[geometry];
+    Hit& hit = out.emplace();
+    hit.object = int(geometry);
+    if (p.shape != ShapeType::Mesh) {
+        hit.t = ctx.bestT[lane];
+        hit.normal = {ctx.bestNormal[lane][0], ctx.bestNormal[lane][1], ctx.bestNormal[lane][2]};
+        return;
+    }
+    double t = tFar, u = uFloat, v = vFloat;
     double tDouble = 0.0, uDouble = 0.0, vDouble = 0.0;
-    if (triangleHit(*p.mesh, rayhit.hit.primID, ray, tDouble, uDouble, vDouble) && tDouble >= tMin) {
+    if (triangleHit(*p.mesh, prim, ray, tDouble, uDouble, vDouble) && tDouble >= tMin) {
         t = tDouble;
         u = uDouble;
         v = vDouble;
     }
-    return Hit{t, int(geometry), meshNormal(*p.mesh, rayhit.hit.primID, u, v)};
+    hit.t = t;
+    hit.normal = meshNormal(p, prim, u, v);
+}
+
+// The far end of the float ray when the nearest plane hit is at tPlane (> 0): one float step
+// beyond, so no bounded hit that may be nearer in double is cut off; the nearer of the two wins
+// afterwards. The next float up of a positive finite float is its bit pattern plus one (inline,
+// unlike std::nextafter, which is a libm call per ray).
+float farEnd(double tPlane) {
+    if (!(tPlane < 3.0e38)) return INFINITY;
+    return std::bit_cast<float>(std::bit_cast<std::uint32_t>(float(tPlane)) + 1u);
+}
+
+// `hit` becomes the plane's if the plane is nearer (the plane on a tie).
+void takeNearer(std::optional<Hit>& hit, double tPlane, int plane, const std::vector<Primitive>& primitives) {
+    if (plane < 0 || (hit && hit->t < tPlane)) return;
+    Hit& h = hit.emplace();
+    h.t = tPlane;
+    h.object = plane;
+    h.normal = primitives[unsigned(plane)].normal;
+}
+
+}  // namespace
+
+RayTracer::PlaneHit RayTracer::nearestPlane(const Ray& ray, double tMin) const {
+    PlaneHit best;
+    for (unsigned object : planes_) {
+        const double t = planeDepth(primitives_[object], ray);
+        if (t >= tMin && t < best.t) {
+            best.t = t;
+            best.object = int(object);
+        }
+    }
+    return best;
+}
+
+bool RayTracer::planeOccludes(const Ray& ray, double tMin, double tMax) const {
+    for (unsigned object : planes_) {
+        const Primitive& p = primitives_[object];
+        if (!p.castsShadow) continue;
+        const double t = planeDepth(p, ray);
+        if (t > tMin && t < tMax) return true;
+    }
+    return false;
+}
+
+std::optional<Hit> RayTracer::intersect(const Ray& ray, double tMin) const {
+    const PlaneHit plane = nearestPlane(ray, tMin);
+    // User geometry accepts only roots nearer than the plane.
+    DoubleContext ctx(&ray, &plane.t, tMin);
+    RTCRayHit rayhit{};
+    rayhit.ray = floatRay(ray, tMin, std::numeric_limits<double>::infinity(), kMaskVisible);
+    rayhit.ray.tfar = farEnd(plane.t);
+    rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene_.get(), &ctx.base, &rayhit);
+    std::optional<Hit> hit;
+    finishHit(primitives_, ray, tMin, rayhit.hit.geomID, rayhit.hit.primID, rayhit.ray.tfar, rayhit.hit.u, rayhit.hit.v,
+              ctx, 0, hit);
+    takeNearer(hit, plane.t, plane.object, primitives_);
+    return hit;
 }
 
 bool RayTracer::occluded(const Ray& ray, double tMin, double tMax) const {
     if (!(tMax > tMin)) return false;
-    DoubleContext ctx;
-    rtcInitIntersectContext(&ctx.base);
-    ctx.ray = ray;
-    ctx.tMin = tMin;
-    ctx.tMax = tMax;
-    ctx.shadow = true;
+    if (planeOccludes(ray, tMin, tMax)) return true;
+    DoubleContext ctx(&ray, &tMax, tMin);
     RTCRay r = floatRay(ray, tMin, tMax, kMaskShadow);
     rtcOccluded1(scene_.get(), &ctx.base, &r);
     return r.tfar == -INFINITY;
+}
+
+namespace {
+
+// Lane k of a float packet from the double ray (as floatRay does for one ray).
+template <typename FloatPacket>
+void setLane(FloatPacket& r, int k, const Ray& ray, double tMin, double tMax, unsigned mask) {
+    const RTCRay one = floatRay(ray, tMin, tMax, mask);
+    r.org_x[k] = one.org_x;
+    r.org_y[k] = one.org_y;
+    r.org_z[k] = one.org_z;
+    r.dir_x[k] = one.dir_x;
+    r.dir_y[k] = one.dir_y;
+    r.dir_z[k] = one.dir_z;
+    r.tnear[k] = one.tnear;
+    r.tfar[k] = one.tfar;
+    r.mask[k] = one.mask;
+    r.time[k] = 0.0f;
+    r.flags[k] = 0;
+    r.id[k] = unsigned(k);
+}
+
+}  // namespace
+
+void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits) const {
+    // The nearest plane hit per lane, as nearestPlane computes it.
+    std::array<double, kPacketSize> tMax;
+    std::array<int, kPacketSize> plane;
+    tMax.fill(std::numeric_limits<double>::infinity());
+    plane.fill(-1);
+    for (unsigned object : planes_) {
+        const Primitive& p = primitives_[object];
+        for (int k = 0; k < kPacketSize; ++k) {
+            const double t = planeDepth(p, packet.rays[k]);
+            if (t >= tMin && t < tMax[k]) {
+                tMax[k] = t;
+                plane[k] = int(object);
+            }
+        }
+    }
+    DoubleContext ctx(packet.rays.data(), tMax.data(), tMin);
+    ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) int valid[kPacketSize];
+    alignas(64) RTCRayHit16 rayhit;
+    for (int k = 0; k < kPacketSize; ++k) {
+        const bool active = (packet.active >> k) & 1u;
+        valid[k] = active ? -1 : 0;
+        setLane(rayhit.ray, k, active ? packet.rays[k] : Ray{{0, 0, 0}, {0, 0, 1}}, tMin, 1.0, kMaskVisible);
+        rayhit.ray.tfar[k] = farEnd(tMax[k]);
+        rayhit.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rayhit.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, scene_.get(), &ctx.base, &rayhit);
+    for (int k = 0; k < kPacketSize; ++k) {
+        if (!valid[k]) {
+            hits[k] = std::nullopt;
+            continue;
+        }
+        finishHit(primitives_, packet.rays[k], tMin, rayhit.hit.geomID[k], rayhit.hit.primID[k], rayhit.ray.tfar[k],
+                  rayhit.hit.u[k], rayhit.hit.v[k], ctx, k, hits[k]);
+        takeNearer(hits[k], tMax[k], plane[k], primitives_);
+    }
+}
+
+std::uint32_t RayTracer::occluded(const RayPacket& packet, double tMin) const {
+    DoubleContext ctx(packet.rays.data(), packet.tMax.data(), tMin);
+    ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) int valid[kPacketSize];
+    alignas(64) RTCRay16 rays;
+    // Lanes a shadow-casting plane blocks, as planeOccludes decides.
+    std::uint32_t byPlane = 0;
+    for (unsigned object : planes_) {
+        const Primitive& p = primitives_[object];
+        if (!p.castsShadow) continue;
+        for (int k = 0; k < kPacketSize; ++k) {
+            const double t = planeDepth(p, packet.rays[k]);
+            if (t > tMin && t < packet.tMax[k]) byPlane |= 1u << k;
+        }
+    }
+    std::uint32_t any = 0;
+    for (int k = 0; k < kPacketSize; ++k) {
+        const bool active = ((packet.active >> k) & 1u) && packet.tMax[k] > tMin && !((byPlane >> k) & 1u);
+        valid[k] = active ? -1 : 0;
+        any |= active ? 1u << k : 0u;
+        setLane(rays, k, active ? packet.rays[k] : Ray{{0, 0, 0}, {0, 0, 1}}, tMin, active ? packet.tMax[k] : 1.0,
+                kMaskShadow);
+    }
+    if (any == 0) return byPlane & packet.active;
+    rtcOccluded16(valid, scene_.get(), &ctx.base, &rays);
+    std::uint32_t blocked = byPlane & packet.active;
+    for (int k = 0; k < kPacketSize; ++k)
+        if (valid[k] && rays.tfar[k] == -INFINITY) blocked |= 1u << k;
+    return blocked;
 }
 
 }  // namespace shadecheck::render

@@ -3,6 +3,7 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
+#include <array>
 #include <optional>
 
 #include "render/camera.h"
@@ -14,26 +15,55 @@
 namespace shadecheck::render {
 
 Image renderScene(const Scene& scene, const RenderOptions& options) {
+    const RayTracer tracer(scene);
+    return renderScene(scene, tracer, options);
+}
+
+Image renderScene(const Scene& scene, const RayTracer& tracer, const RenderOptions& options) {
     const int width = options.width > 0 ? options.width : scene.width;
     const int height = options.height > 0 ? options.height : scene.height;
     const Camera camera = makeCamera(scene.camera, width, height);
-    const RayTracer tracer(scene);
     const PovrayIntegrator povray(scene, tracer, {options.distantApproximation});
     std::optional<DirectIntegrator> direct;
     if (options.integrator == Integrator::Direct) direct.emplace(scene, tracer);
-    const PovrayPath path = povrayPathFor(options.specialise ? sceneFeatures(scene) : kAllFeatures);
-    Image image(width, height);
+    const unsigned features = options.specialise ? sceneFeatures(scene) : kAllFeatures;
+    Image image = Image::uninitialised(width, height);  // both paths below write every pixel once
     const std::size_t tile = static_cast<std::size_t>(options.tileSize);
+    auto store = [&image](int x, int y, const Rgbd& c) {
+        float* p = image.at(x, y);
+        p[0] = float(c.r);
+        p[1] = float(c.g);
+        p[2] = float(c.b);
+    };
+    if (direct) {
+        tbb::parallel_for(
+            tbb::blocked_range2d<int>(0, height, tile, 0, width, tile), [&](const tbb::blocked_range2d<int>& r) {
+                for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+                    for (int x = r.cols().begin(); x < r.cols().end(); ++x) store(x, y, direct->trace(camera.primaryRay(x, y)));
+            });
+        return image;
+    }
+    // povray: blocks of kBlockSide × kBlockSide pixels traced as one packet of primary rays.
+    constexpr int kBlockSide = 4;
+    static_assert(kBlockSide * kBlockSide == kPacketSize);
+    const PovrayPacketPath path = povrayPacketPathFor(features);
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, height, tile, 0, width, tile), [&](const tbb::blocked_range2d<int>& r) {
-            for (int y = r.rows().begin(); y < r.rows().end(); ++y) {
-                for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
-                    const Ray ray = camera.primaryRay(x, y);
-                    const Rgbd c = direct ? direct->trace(ray) : (povray.*path)(ray, 0, 1.0);
-                    float* p = image.at(x, y);
-                    p[0] = float(c.r);
-                    p[1] = float(c.g);
-                    p[2] = float(c.b);
+            RayPacket packet;
+            PovrayIntegrator::PacketScratch scratch;
+            std::array<Rgbd, kPacketSize> colors;
+            for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += kBlockSide) {
+                for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += kBlockSide) {
+                    packet.active = 0;
+                    for (int k = 0; k < kPacketSize; ++k) {
+                        const int x = x0 + k % kBlockSide, y = y0 + k / kBlockSide;
+                        if (x >= r.cols().end() || y >= r.rows().end()) continue;
+                        packet.rays[k] = camera.primaryRay(x, y);
+                        packet.active |= 1u << k;
+                    }
+                    (povray.*path)(packet, scratch, colors);
+                    for (int k = 0; k < kPacketSize; ++k)
+                        if ((packet.active >> k) & 1u) store(x0 + k % kBlockSide, y0 + k / kBlockSide, colors[k]);
                 }
             }
         });

@@ -8,6 +8,8 @@
 
 namespace shadecheck::render {
 
+class RayTracer;
+
 // povray: POV-Ray's finish (povray_integrator.h); direct: the objects' materials under the
 // scene's lights (direct_integrator.h). The furnace integrator has its own entry point.
 enum class Integrator { Povray, Direct };
@@ -23,6 +25,11 @@ struct RenderOptions {
     bool distantApproximation = false;
 };
 
+// Builds the scene's ray tracer (Embree BVH) and renders.
 Image renderScene(const Scene& scene, const RenderOptions& options = {});
+
+// Renders with a tracer already built for `scene`, so the BVH build is not part of the call (the
+// benchmarks time build and trace apart).
+Image renderScene(const Scene& scene, const RayTracer& tracer, const RenderOptions& options = {});
 
 }  // namespace shadecheck::render

@@ -1,0 +1,378 @@
+// shadecheck_bench_render: our `povray` integrator against POV-Ray 3.7 on the same reference scenes,
+// at the same resolution and thread count, in interleaved repetitions; medians and ratios as JSON.
+// Every run also compares our image with POV-Ray's (the scene's thresholds), so speed is never
+// bought with a wrong image.
+//
+//   shadecheck_bench_render [scene-dir|scene.json ...] [--size W H] [--threads 1,2]
+//                           [--repetitions N] [--json FILE] [--work-dir DIR] [--ours-only]
+//
+// Defaults: references/19_mesh_100k, 1024×1024, threads 1 and 2, 5 repetitions. --ours-only skips
+// POV-Ray (no ratios, no image check): our times alone, e.g. under a profiler.
+// Times (seconds, medians over the repetitions):
+//   POV-Ray: trace and parse, wall and CPU, as POV-Ray reports them (+GA statistics); whole
+//            process: wall time of the povray command (parse, bounding, trace, writing the EXR).
+//   ours:    load (JSON parse and mesh generation), BVH build (Embree commit), trace (scene built
+//            to image done, wall and CPU of the process); whole process: wall time of this tool
+//            run as a child that loads, builds, renders and writes the EXR.
+// The trace ratio compares trace with trace (our BVH build is reported apart, and beside it the
+// ratio with the build counted); the whole-process ratio compares the two commands.
+// Exit codes: 0 every image within its thresholds, 1 an image is not, 2 usage or bad input,
+// 3 internal error (POV-Ray failed, no statistics in its output).
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bench/median.h"
+#include "bench/povray_statistics.h"
+#include "render/image_compare.h"
+#include "render/image_io.h"
+#include "render/povray_export.h"
+#include "render/ray_tracer.h"
+#include "render/renderer.h"
+#include "render/scene.h"
+
+namespace {
+
+using namespace shadecheck;
+using namespace shadecheck::render;
+using Json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+class UsageError : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
+class InternalError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct Options {
+    std::vector<std::filesystem::path> scenes;
+    int width = 1024, height = 1024;
+    std::vector<int> threads{1, 2};
+    int repetitions = 5;
+    std::filesystem::path json;
+    std::filesystem::path workDir;
+    bool oursOnly = false;
+};
+
+int integerArgument(const std::string& option, const std::string& text, int lo, int hi) {
+    std::size_t used = 0;
+    int value = 0;
+    try {
+        value = std::stoi(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || value < lo || value > hi)
+        throw UsageError(option + ": '" + text + "' is not an integer in [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "]");
+    return value;
+}
+
+Options parseArguments(const std::vector<std::string>& args) {
+    Options o;
+    for (std::size_t k = 0; k < args.size(); ++k) {
+        const std::string& a = args[k];
+        const std::size_t left = args.size() - k - 1;
+        if (a == "--size" && left >= 2) {
+            o.width = integerArgument("--size (width)", args[++k], 1, kMaxImageSide);
+            o.height = integerArgument("--size (height)", args[++k], 1, kMaxImageSide);
+        } else if (a == "--threads" && left >= 1) {
+            o.threads.clear();
+            std::stringstream list(args[++k]);
+            for (std::string item; std::getline(list, item, ',');) o.threads.push_back(integerArgument("--threads", item, 1, 256));
+            if (o.threads.empty()) throw UsageError("--threads: expected a list such as 1,2");
+        } else if (a == "--repetitions" && left >= 1) {
+            o.repetitions = integerArgument("--repetitions", args[++k], 1, 1000);
+        } else if (a == "--json" && left >= 1) {
+            o.json = args[++k];
+        } else if (a == "--work-dir" && left >= 1) {
+            o.workDir = args[++k];
+        } else if (a == "--ours-only") {
+            o.oursOnly = true;
+        } else if (a.starts_with("--")) {
+            throw UsageError(a + ": unknown option or missing value");
+        } else {
+            std::filesystem::path p = a;
+            if (std::filesystem::is_directory(p)) p /= "scene.json";
+            if (!std::filesystem::is_regular_file(p)) throw UsageError(a + ": no such scene file or folder");
+            o.scenes.push_back(p);
+        }
+    }
+    if (o.scenes.empty()) o.scenes.push_back(std::filesystem::path(SHADECHECK_REFERENCES_DIR) / "19_mesh_100k" / "scene.json");
+    return o;
+}
+
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+double processCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// Appended, not `"'" + p.string()`: GCC 12's false -Wrestrict on that form.
+std::string quote(const std::filesystem::path& p) {
+    std::string quoted = "'";
+    quoted += p.string();
+    quoted += '\'';
+    return quoted;
+}
+
+// Runs a shell command with output to `log`; returns its wall time. Throws InternalError naming the
+// command and the log when it fails.
+double runTimed(const std::string& command, const std::filesystem::path& log) {
+    const std::string full = command + " >" + quote(log) + " 2>&1";
+    const auto start = Clock::now();
+    const int status = std::system(full.c_str());
+    const double wall = seconds(Clock::now() - start);
+    if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        throw InternalError("command failed (status " + std::to_string(status) + "): " + full + " (see " + log.string() + ")");
+    return wall;
+}
+
+std::string readText(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct PovrayRun {
+    double traceWall = 0.0, traceCpu = 0.0, parseWall = 0.0, processWall = 0.0;
+};
+
+PovrayRun runPovray(const Scene& scene, const std::filesystem::path& pov, const std::filesystem::path& exr,
+                    int threads, const std::filesystem::path& log) {
+    // The references' command line (-A -D +Q9 +FE, half EXR), with POV-Ray's thread count set and its
+    // statistics stream switched back on (+GA after the command's -GA); the image is unaffected.
+    const std::string command = povrayCommand(scene, pov, exr) + " +GA +WT" + std::to_string(threads);
+    PovrayRun run;
+    run.processWall = runTimed(command, log);
+    const bench::PovrayStatistics stats = bench::parsePovrayStatistics(readText(log));
+    if (!stats.trace || !stats.parse)
+        throw InternalError("no 'Trace Time' and 'Parse Time' statistics in POV-Ray's output " + log.string() +
+                            " (command: " + command + ")");
+    if (stats.trace->threads != threads)
+        throw InternalError(log.string() + ": POV-Ray traced with " + std::to_string(stats.trace->threads) +
+                            " thread(s), asked for " + std::to_string(threads));
+    run.traceWall = stats.trace->wallSeconds;
+    run.traceCpu = stats.trace->cpuSeconds;
+    run.parseWall = stats.parse->wallSeconds;
+    return run;
+}
+
+struct OurRun {
+    double load = 0.0, build = 0.0, traceWall = 0.0, traceCpu = 0.0, processWall = 0.0;
+    Image image;
+};
+
+OurRun runOurs(const std::filesystem::path& sceneFile, int width, int height, int threads) {
+    OurRun run;
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    const auto start = Clock::now();
+    const Scene scene = loadScene(sceneFile);
+    const auto loaded = Clock::now();
+    const RayTracer tracer(scene);
+    const auto built = Clock::now();
+    const double cpuBefore = processCpuSeconds();
+    run.image = renderScene(scene, tracer, {.width = width, .height = height});
+    run.traceCpu = processCpuSeconds() - cpuBefore;
+    const auto traced = Clock::now();
+    run.load = seconds(loaded - start);
+    run.build = seconds(built - loaded);
+    run.traceWall = seconds(traced - built);
+    return run;
+}
+
+// The child process whose wall time is our whole-process time: load, build, render, write the EXR.
+int childRender(const std::vector<std::string>& args) {
+    if (args.size() != 6) throw UsageError("--child-render <scene.json> <width> <height> <threads> <out.exr>");
+    const int threads = integerArgument("--child-render threads", args[4], 1, 256);
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    const Scene scene = loadScene(args[1]);
+    const Image image = renderScene(scene, {.width = integerArgument("--child-render width", args[2], 1, kMaxImageSide),
+                                            .height = integerArgument("--child-render height", args[3], 1, kMaxImageSide)});
+    writeExr(image, args[5], ExrPrecision::Half);
+    return 0;
+}
+
+std::size_t triangleCount(const Scene& scene) {
+    std::size_t n = 0;
+    for (const Object& o : scene.objects)
+        if (o.mesh) n += o.mesh->triangleCount();
+    return n;
+}
+
+Json medians(const std::vector<double>& v) {
+    Json j;
+    j["median"] = bench::median(v);
+    j["min"] = *std::min_element(v.begin(), v.end());
+    j["samples"] = v;
+    return j;
+}
+
+// Median times over the repetitions of one (scene, thread count), with the ratios and the image check.
+Json benchmarkThreads(const Options& o, const std::filesystem::path& sceneFile, const Scene& scene, int threads,
+                      const std::filesystem::path& dir, bool& allPass) {
+    const std::filesystem::path pov = dir / "scene.pov";
+    const std::filesystem::path povrayExr = dir / ("povray-wt" + std::to_string(threads) + ".exr");
+    const std::filesystem::path oursExr = dir / ("ours-wt" + std::to_string(threads) + ".exr");
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    std::vector<double> povTrace, povTraceCpu, povParse, povProcess;
+    std::vector<double> load, build, trace, traceCpu, process;
+    Image ours;
+    for (int rep = 0; rep < o.repetitions; ++rep) {
+        // Interleaved, so a change in the machine's load hits both renderers alike.
+        if (!o.oursOnly) {
+            const PovrayRun p = runPovray(scene, pov, povrayExr, threads, dir / "povray.log");
+            povTrace.push_back(p.traceWall);
+            povTraceCpu.push_back(p.traceCpu);
+            povParse.push_back(p.parseWall);
+            povProcess.push_back(p.processWall);
+        }
+        OurRun r = runOurs(sceneFile, o.width, o.height, threads);
+        load.push_back(r.load);
+        build.push_back(r.build);
+        trace.push_back(r.traceWall);
+        traceCpu.push_back(r.traceCpu);
+        if (!o.oursOnly)
+            process.push_back(runTimed(quote(self) + " --child-render " + quote(sceneFile) + " " + std::to_string(o.width) +
+                                           " " + std::to_string(o.height) + " " + std::to_string(threads) + " " +
+                                           quote(oursExr),
+                                       dir / "ours.log"));
+        ours = std::move(r.image);
+    }
+    Json j;
+    j["threads"] = threads;
+    j["ours"] = {{"load_s", medians(load)}, {"bvh_build_s", medians(build)}, {"trace_s", medians(trace)},
+                 {"trace_cpu_s", medians(traceCpu)}};
+    if (o.oursOnly) return j;
+    j["ours"]["whole_process_s"] = medians(process);
+    j["povray"] = {{"trace_s", medians(povTrace)}, {"trace_cpu_s", medians(povTraceCpu)},
+                   {"parse_s", medians(povParse)}, {"whole_process_s", medians(povProcess)}};
+    const double ourTrace = bench::median(trace), ourBuild = bench::median(build);
+    j["ratios"] = {
+        {"trace", bench::median(povTrace) / ourTrace},
+        {"trace_cpu", bench::median(povTraceCpu) / bench::median(traceCpu)},
+        // The least disturbed run of each (the machine may be shared): min over min.
+        {"trace_best", *std::min_element(povTrace.begin(), povTrace.end()) / *std::min_element(trace.begin(), trace.end())},
+        {"trace_cpu_best",
+         *std::min_element(povTraceCpu.begin(), povTraceCpu.end()) / *std::min_element(traceCpu.begin(), traceCpu.end())},
+        {"trace_vs_ours_build_plus_trace", bench::median(povTrace) / (ourBuild + ourTrace)},
+        {"whole_process", bench::median(povProcess) / bench::median(process)},
+    };
+    const Image reference = readImage(povrayExr);
+    const ImageComparison c = compareImages(scene.name, ours, reference, scene.thresholds);
+    allPass = allPass && c.verdict == CompareVerdict::Pass;
+    j["image"] = {{"verdict", toString(c.verdict)},     {"rms_error", c.rmsError},
+                  {"max_error", c.maxError},            {"share_over", c.figure},
+                  {"max_share_over", c.threshold},      {"tolerance", c.tolerance},
+                  {"pixels_over", c.pixelsOver},        {"message", c.message}};
+    return j;
+}
+
+void printRow(const std::string& scene, const Json& r) {
+    auto m = [](const Json& x) { return x["median"].get<double>(); };
+    std::cout << std::left << std::setw(16) << scene << std::right << std::setw(3) << r["threads"].get<int>() << std::fixed
+              << std::setprecision(4);
+    if (!r.contains("povray")) {
+        std::cout << std::setw(10) << "-" << std::setw(10) << m(r["ours"]["trace_s"]) << std::setw(10)
+                  << m(r["ours"]["bvh_build_s"]) << "  (our trace CPU " << m(r["ours"]["trace_cpu_s"]) << " s)\n"
+                  << std::defaultfloat;
+        return;
+    }
+    std::cout << std::setw(10) << m(r["povray"]["trace_s"]) << std::setw(10) << m(r["ours"]["trace_s"]) << std::setw(10)
+              << m(r["ours"]["bvh_build_s"]) << std::setprecision(1) << std::setw(8) << r["ratios"]["trace"].get<double>()
+              << std::setw(8) << r["ratios"]["trace_cpu"].get<double>() << std::setw(8)
+              << r["ratios"]["trace_cpu_best"].get<double>() << std::setw(8)
+              << r["ratios"]["trace_vs_ours_build_plus_trace"].get<double>() << std::setprecision(3) << std::setw(9)
+              << m(r["povray"]["whole_process_s"]) << std::setw(9) << m(r["ours"]["whole_process_s"])
+              << std::setprecision(1) << std::setw(7) << r["ratios"]["whole_process"].get<double>() << "  "
+              << r["image"]["verdict"].get<std::string>() << " (RMS " << std::setprecision(2) << std::scientific
+              << r["image"]["rms_error"].get<double>() << ", max " << r["image"]["max_error"].get<double>() << ")\n"
+              << std::defaultfloat;
+}
+
+int run(const Options& o) {
+    const bool ownWorkDir = o.workDir.empty();
+    const std::filesystem::path work =
+        ownWorkDir ? std::filesystem::temp_directory_path() / ("shadecheck-bench-render-" + std::to_string(getpid()))
+                   : o.workDir;
+    std::filesystem::create_directories(work);
+    Json out;
+    out["tool"] = "shadecheck_bench_render";
+    out["width"] = o.width;
+    out["height"] = o.height;
+    out["repetitions"] = o.repetitions;
+    out["statistic"] = "median over repetitions; POV-Ray and ours interleaved";
+    out["scenes"] = Json::array();
+    std::cout << "scene           wt  pov trace  our trace  our bvh   ratio  cpu-r  cpu-b  w/bvh  pov proc our proc proc-r  image\n"
+                 "(medians in s; ratio: trace wall, cpu-r: trace CPU, cpu-b: best CPU runs, w/bvh: our BVH build counted)\n";
+    bool allPass = true;
+    for (const auto& sceneFile : o.scenes) {
+        Scene scene = loadScene(sceneFile);
+        scene.width = o.width;
+        scene.height = o.height;
+        const std::filesystem::path dir = work / scene.name;
+        std::filesystem::create_directories(dir);
+        if (!o.oursOnly) writePovray(scene, dir / "scene.pov");
+        Json s;
+        s["name"] = scene.name;
+        s["file"] = sceneFile.string();
+        s["triangles"] = triangleCount(scene);
+        s["runs"] = Json::array();
+        for (int threads : o.threads) {
+            Json r = benchmarkThreads(o, sceneFile, scene, threads, dir, allPass);
+            printRow(scene.name.substr(0, 15), r);
+            s["runs"].push_back(std::move(r));
+        }
+        out["scenes"].push_back(std::move(s));
+    }
+    if (!o.json.empty()) {
+        std::ofstream f(o.json);
+        f << out.dump(2) << "\n";
+        if (!f) throw std::runtime_error(o.json.string() + ": cannot write the JSON");
+    } else {
+        std::cout << out.dump(2) << "\n";
+    }
+    if (ownWorkDir) std::filesystem::remove_all(work);
+    return allPass ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    try {
+        if (!args.empty() && args[0] == "--child-render") return childRender(args);
+        return run(parseArguments(args));
+    } catch (const UsageError& e) {
+        std::cerr << "shadecheck_bench_render: " << e.what() << "\n";
+        return 2;
+    } catch (const SceneError& e) {
+        std::cerr << "shadecheck_bench_render: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "shadecheck_bench_render: internal error: " << e.what() << "\n";
+        return 3;
+    }
+}

@@ -1,0 +1,139 @@
+// The packet paths against the single-ray ones: RayTracer's 16-ray intersect/occluded queries give
+// each lane what the one-ray query gives, and the renderer (packets of primary and shadow rays)
+// gives every reference scene the image of the per-pixel general path.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "render/camera.h"
+#include "render/povray_integrator.h"
+#include "render/ray_tracer.h"
+#include "render/reference_scenes.h"
+#include "render/renderer.h"
+#include "render/scene.h"
+
+namespace shadecheck::render {
+namespace {
+
+// Every kind of shape: a sphere and a box (user geometry), a plane (tested beside the BVH), a smooth
+// mesh (Embree triangles refined in double), one object casting no shadow.
+const char* kMixedScene = R"({
+  "image": {"width": 8, "height": 8},
+  "camera": {"location": [0, 2, -6], "look_at": [0, 0.5, 0]},
+  "lights": [{"position": [-3, 6, -4]}],
+  "objects": [
+    {"type": "plane", "normal": [0, 1, 0], "distance": 0, "pigment": 0.8},
+    {"type": "sphere", "center": [-1.5, 1, 0], "radius": 0.8, "pigment": 0.5},
+    {"type": "box", "corner1": [0.5, 0, -0.5], "corner2": [1.5, 1, 0.5], "pigment": 0.5, "no_shadow": true},
+    {"type": "mesh", "generator": {"type": "cube_sphere", "center": [0, 1.2, 1.5], "radius": 0.7, "subdivisions": 12},
+     "smooth": true, "pigment": 0.5}
+  ]
+})";
+
+// Rays from points around the scene toward points inside it: many hit each shape, some miss.
+std::vector<Ray> randomRays(std::size_t count, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> around(-4.0, 4.0), inside(-2.0, 2.0), height(0.0, 2.5);
+    std::vector<Ray> rays;
+    for (std::size_t k = 0; k < count; ++k) {
+        const Vec3d from{around(rng), height(rng) + 0.5, around(rng) - 2.0};
+        const Vec3d to{inside(rng), height(rng), inside(rng)};
+        rays.push_back({from, normalize(to - from)});
+    }
+    return rays;
+}
+
+TEST(RayPacket, EveryLaneGetsTheSingleRayHit) {
+    const Scene scene = parseScene(kMixedScene, "mixed.json", ".");
+    const RayTracer tracer(scene);
+    const std::vector<Ray> rays = randomRays(16 * 200, 7);
+    int hits = 0;
+    for (std::size_t first = 0; first < rays.size(); first += kPacketSize) {
+        RayPacket packet;
+        // Leave one lane out of every other packet: inactive lanes must get no hit.
+        packet.active = (first / kPacketSize) % 2 ? 0xffffu : 0xfffeu;
+        for (int k = 0; k < kPacketSize; ++k) packet.rays[k] = rays[first + k];
+        PacketHits packed;
+        tracer.intersect(packet, 1e-4, packed);
+        for (int k = 0; k < kPacketSize; ++k) {
+            if (!((packet.active >> k) & 1u)) {
+                EXPECT_FALSE(packed[k].has_value());
+                continue;
+            }
+            const auto single = tracer.intersect(rays[first + k], 1e-4);
+            ASSERT_EQ(single.has_value(), packed[k].has_value()) << "ray " << first + k;
+            if (!single) continue;
+            ++hits;
+            // The same shape gives the same double-precision root and normal: Embree's float t only
+            // selects the shape (and the triangle, whose hit is then recomputed in double).
+            EXPECT_EQ(single->object, packed[k]->object) << "ray " << first + k;
+            EXPECT_EQ(single->t, packed[k]->t) << "ray " << first + k;
+            EXPECT_EQ(single->normal.x, packed[k]->normal.x) << "ray " << first + k;
+            EXPECT_EQ(single->normal.y, packed[k]->normal.y) << "ray " << first + k;
+            EXPECT_EQ(single->normal.z, packed[k]->normal.z) << "ray " << first + k;
+        }
+    }
+    EXPECT_GT(hits, 16 * 100);  // the rays do reach the shapes
+}
+
+TEST(RayPacket, EveryLaneGetsTheSingleRayOcclusion) {
+    const Scene scene = parseScene(kMixedScene, "mixed.json", ".");
+    const RayTracer tracer(scene);
+    const std::vector<Ray> rays = randomRays(16 * 200, 11);
+    std::uniform_real_distribution<double> length(0.5, 8.0);
+    std::mt19937 rng(3);
+    int blocked = 0;
+    for (std::size_t first = 0; first < rays.size(); first += kPacketSize) {
+        RayPacket packet;
+        packet.active = 0x7fffu;  // lane 15 inactive
+        for (int k = 0; k < kPacketSize; ++k) {
+            packet.rays[k] = rays[first + k];
+            packet.tMax[k] = k == 3 ? 1e-3 : length(rng);  // lane 3: an empty window
+        }
+        const std::uint32_t packed = tracer.occluded(packet, 1e-3);
+        EXPECT_EQ(packed & ~packet.active, 0u);
+        for (int k = 0; k < kPacketSize; ++k) {
+            if (!((packet.active >> k) & 1u)) continue;
+            const bool single = tracer.occluded(rays[first + k], 1e-3, packet.tMax[k]);
+            EXPECT_EQ(single, bool((packed >> k) & 1u)) << "ray " << first + k;
+            blocked += single;
+        }
+    }
+    EXPECT_GT(blocked, 100);
+    EXPECT_LT(blocked, 16 * 190);
+}
+
+// The renderer's packet path against the one-ray general path (PovrayIntegrator::trace) on every
+// reference scene. Both evaluate the same double formulas in the same order on the same hits, so
+// the images agree to the bit wherever the same triangle is hit; at a shared mesh edge the float
+// packet and one-ray kernels may pick different triangles, whose double hits agree to a few
+// double ulps, which the float image can round one float step apart: one float ulp at the
+// brightest reference values (< 8) is 2^-20 ≈ 9.5e-7, so 1e-6 absolute, far below the references'
+// 1e-3.
+TEST(RayPacket, RendererMatchesTheOneRayGeneralPathOnEveryReferenceScene) {
+    constexpr double kTolerance = 1e-6;
+    for (const std::string& name : testing::referenceSceneNames()) {
+        const Scene scene = loadScene(std::filesystem::path(SHADECHECK_REFERENCES_DIR) / name / "scene.json");
+        const RayTracer tracer(scene);
+        const Image packed = renderScene(scene, tracer);
+        const PovrayIntegrator povray(scene, tracer);
+        const Camera camera = makeCamera(scene.camera, scene.width, scene.height);
+        double worst = 0.0;
+        for (int y = 0; y < scene.height; ++y) {
+            for (int x = 0; x < scene.width; ++x) {
+                const Rgbd c = povray.trace(camera.primaryRay(x, y), 0, 1.0);
+                const float* p = packed.at(x, y);
+                worst = std::max({worst, std::abs(double(float(c.r)) - p[0]), std::abs(double(float(c.g)) - p[1]),
+                                  std::abs(double(float(c.b)) - p[2])});
+            }
+        }
+        EXPECT_LE(worst, kTolerance) << name;
+    }
+}
+
+}  // namespace
+}  // namespace shadecheck::render
