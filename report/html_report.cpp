@@ -7,7 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/atomic_file.h"
+#include "io/atomic_file.h"
+#include "io/deferred_termination.h"
 #include "report/json_report.h"
 
 namespace shadecheck {
@@ -32,7 +33,8 @@ std::string dataScript(const HtmlReportInput& input) {
     for (const auto& img : input.images)
         images.push_back({{"group", img.group}, {"caption", img.caption}, {"file", "images/" + img.file.filename().string()}});
     return "window.SHADECHECK_REPORT = " + toJsonText(input.report) + ";\nwindow.SHADECHECK_LOBES = " + lobes.dump() +
-           ";\nwindow.SHADECHECK_IMAGES = " + images.dump() + ";\n";
+           ";\nwindow.SHADECHECK_IMAGES = " + images.dump() +
+           ";\nwindow.SHADECHECK_TRADE = " + (input.tradeJson.empty() ? std::string("null") : input.tradeJson) + ";\n";
 }
 
 void copyInto(const fs::path& from, const fs::path& to) {
@@ -48,6 +50,8 @@ void writeHtmlReport(const HtmlReportInput& input, const fs::path& outputDir) {
         if (!fs::exists(input.assetsDir / "vendor" / name))
             throw FileWriteError("report assets are incomplete: '" + (input.assetsDir / "vendor" / name).string() +
                                  "' is missing (run scripts/install-deps, then rebuild)");
+    // An interrupting signal cancels the report before the swap, or waits for the swap to end.
+    DeferredTermination deferred;
     fs::path parent = outputDir.parent_path().empty() ? fs::path(".") : outputDir.parent_path();
     fs::create_directories(parent);
     std::string stem = outputDir.filename().string();
@@ -65,6 +69,10 @@ void writeHtmlReport(const HtmlReportInput& input, const fs::path& outputDir) {
     } catch (...) {
         fs::remove_all(staging);
         throw;
+    }
+    if (deferred.interrupted()) {  // the old report stays; the signal ends the process on return
+        fs::remove_all(staging);
+        return;
     }
     // Swap: the old report stays whole until the new one is complete; there is a moment with no
     // report at the path, never one with a half-written report.

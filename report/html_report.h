@@ -24,6 +24,9 @@ struct HtmlReportInput {
     std::vector<ReportImage> images;
     // Folder holding vega.min.js, vega-lite.min.js, vega-embed.min.js, app.js and style.css.
     std::filesystem::path assetsDir;
+    // A speed/accuracy trade document (report/trade_document.h, already checked), drawn as one
+    // time-vs-error scatter per axis with its Pareto front; empty: no such section.
+    std::string tradeJson;
 };
 
 // Writes the folder beside `outputDir` under a temporary name, then swaps it into place, so an

@@ -11,8 +11,9 @@
 #include <sstream>
 
 #include "models/registry.h"
-#include "report/atomic_file.h"
+#include "io/atomic_file.h"
 #include "report/test_report.h"
+#include "report/trade_document.h"
 
 namespace shadecheck {
 namespace {
@@ -77,33 +78,108 @@ TEST_F(HtmlReport, ReplacesAnOldReportWholeAndKeepsItWhenWritingFails) {
     EXPECT_EQ(entries, 1) << "no staging or backup folder left behind";
 }
 
-// Loads the page in a real headless Chromium (installed by scripts/install-deps): every chart
-// renders as SVG and the console shows no error.
-TEST_F(HtmlReport, LoadsInHeadlessChromiumWithEveryChartAndNoConsoleError) {
-    fs::path out = dir_ / "report";
-    writeHtmlReport(input(), out);
-    fs::path profile = dir_ / "chromium-profile";
-    fs::path dom = dir_ / "dom.html", log = dir_ / "console.log";
+// A page as headless Chromium (installed by scripts/install-deps) rendered it: the DOM after the
+// charts were drawn, and the console log.
+struct RenderedPage {
+    std::string dom, console;
+    int charts = -1;  // data-charts: set once every chart has rendered
+    int svgs = 0;
+};
+
+RenderedPage loadInChromium(const fs::path& index, const fs::path& work) {
+    fs::path profile = work / "chromium-profile";
+    fs::path dom = work / "dom.html", log = work / "console.log";
     std::string command = "chromium --headless=new --no-sandbox --disable-gpu --disable-quic --no-first-run "
                           "--disable-background-networking --disable-component-update --disable-sync "
                           "--user-data-dir='" + profile.string() + "' --enable-logging=stderr --v=0 "
-                          "--virtual-time-budget=20000 --dump-dom 'file://" + (out / "index.html").string() +
+                          "--virtual-time-budget=20000 --dump-dom 'file://" + index.string() +
                           "' > '" + dom.string() + "' 2> '" + log.string() + "'";
     int status = std::system(command.c_str());
-    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "chromium failed:\n" << readAll(log);
-    std::string page = readAll(dom);
+    RenderedPage page;
+    page.console = readAll(log);
+    if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+        ADD_FAILURE() << "chromium failed:\n" << page.console;
+        return page;
+    }
+    page.dom = readAll(dom);
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(page, m, std::regex("data-charts=\"(\\d+)\""))) << "charts never finished rendering";
-    int charts = std::stoi(m[1]);
-    EXPECT_GE(charts, 2) << "the lobe plot and the sample report's albedo curve";
-    int svgs = 0;
-    for (auto pos = page.find("<svg"); pos != std::string::npos; pos = page.find("<svg", pos + 1)) ++svgs;
-    EXPECT_GE(svgs, charts);
-    EXPECT_NE(page.find("summary-grid"), std::string::npos);
-    std::string console = readAll(log);
+    if (std::regex_search(page.dom, m, std::regex("data-charts=\"(\\d+)\""))) page.charts = std::stoi(m[1]);
+    for (auto pos = page.dom.find("<svg"); pos != std::string::npos; pos = page.dom.find("<svg", pos + 1)) ++page.svgs;
+    return page;
+}
+
+void expectCleanConsole(const RenderedPage& page) {
     for (const char* bad : {"Uncaught", "CONSOLE(", "Failed to load"}) {
         // CONSOLE lines are every console message; the page logs nothing when all is well.
-        EXPECT_EQ(console.find(bad), std::string::npos) << "console:\n" << console;
+        EXPECT_EQ(page.console.find(bad), std::string::npos) << "console:\n" << page.console;
+    }
+}
+
+// Loads the page in a real headless Chromium: every chart renders as SVG and the console shows no
+// error.
+TEST_F(HtmlReport, LoadsInHeadlessChromiumWithEveryChartAndNoConsoleError) {
+    fs::path out = dir_ / "report";
+    writeHtmlReport(input(), out);
+    RenderedPage page = loadInChromium(out / "index.html", dir_);
+    ASSERT_GE(page.charts, 0) << "charts never finished rendering";
+    EXPECT_GE(page.charts, 2) << "the lobe plot and the sample report's albedo curve";
+    EXPECT_GE(page.svgs, page.charts);
+    EXPECT_NE(page.dom.find("summary-grid"), std::string::npos);
+    EXPECT_EQ(page.dom.find("Speed and accuracy"), std::string::npos) << "no trade document, no trade section";
+    expectCleanConsole(page);
+}
+
+// A trade document of two axes (one with a zero error, which a log axis cannot show), as
+// bench/shadecheck_trade writes it: one scatter per axis with its Pareto front.
+constexpr const char* kTradeDocument = R"({"schema": "shadecheck-trade", "schemaVersion": 1, "tool": "shadecheck_trade",
+  "size": "quick", "createdAt": "2024-01-01T00:00:00Z", "wallSeconds": 1.5, "denormals": "IEEE", "threads": 2,
+  "build": {"compiler": "GCC", "flags": "", "commit": "x"}, "machine": {"cpu": "test cpu", "hardwareThreads": 2},
+  "axes": [
+   {"name": "fresnel-gold", "description": "exact vs Schlick", "reference": "long double", "errorMetric": "max rel",
+    "timeUnit": "ns per evaluation", "front": ["exact conductor", "schlick"],
+    "variants": [{"name": "exact conductor", "error": 7e-7, "errorUlps": 8.4, "timeNs": 30.0, "timeSpread": 0.1,
+                  "onFront": true, "dominatedBy": null, "worstCase": "", "check": ""},
+                 {"name": "schlick", "error": 0.005, "timeNs": 15.0, "timeSpread": 0.1, "onFront": true,
+                  "dominatedBy": null, "worstCase": "", "check": ""}]},
+   {"name": "precision", "description": "float vs double vs long double", "reference": "long double",
+    "errorMetric": "max rel", "timeUnit": "ns per evaluation", "front": ["double", "long double"],
+    "variants": [{"name": "float", "error": 7e-7, "timeNs": 40.0, "timeSpread": 0.1, "onFront": false,
+                  "dominatedBy": "double", "worstCase": "", "check": ""},
+                 {"name": "double", "error": 1e-15, "timeNs": 35.0, "timeSpread": 0.1, "onFront": true,
+                  "dominatedBy": null, "worstCase": "", "check": ""},
+                 {"name": "long double", "error": 0, "timeNs": 280.0, "timeSpread": 0.1, "onFront": true,
+                  "dominatedBy": null, "worstCase": "", "check": ""}]}]})";
+
+TEST_F(HtmlReport, DrawsTheSpeedAccuracyPlotOfATradeDocumentInChromium) {
+    fs::path out = dir_ / "report";
+    HtmlReportInput in = input();
+    in.tradeJson = checkTradeDocument(kTradeDocument, "test trade document");
+    writeHtmlReport(in, out);
+    EXPECT_NE(readAll(out / "data.js").find("window.SHADECHECK_TRADE = {"), std::string::npos);
+    RenderedPage page = loadInChromium(out / "index.html", dir_);
+    ASSERT_GE(page.charts, 0) << "charts never finished rendering";
+    EXPECT_GE(page.charts, 2 + 2) << "the model charts and one trade chart per axis";
+    EXPECT_GE(page.svgs, page.charts);
+    EXPECT_NE(page.dom.find("Speed and accuracy"), std::string::npos);
+    // Vega renders each chart's title as SVG text: both axes' scatters are there.
+    for (const char* axis : {">fresnel-gold<", ">precision<"}) EXPECT_NE(page.dom.find(axis), std::string::npos) << axis;
+    expectCleanConsole(page);
+}
+
+TEST(TradeDocument, RejectsAnotherSchemaAndAVariantWithoutATimeNamingThePath) {
+    try {
+        checkTradeDocument(R"({"schema": "shadecheck-report", "schemaVersion": 1})", "t.json");
+        ADD_FAILURE() << "accepted another schema";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("t.json: /schema"), std::string::npos) << e.what();
+    }
+    std::string noTime = R"({"schema": "shadecheck-trade", "schemaVersion": 1, "axes": [{"name": "pow",
+        "variants": [{"name": "std::pow", "error": 1e-6, "onFront": true}]}]})";
+    try {
+        checkTradeDocument(noTime, "t.json");
+        ADD_FAILURE() << "accepted a variant without a time";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("t.json: /axes/0/variants/0/timeNs"), std::string::npos) << e.what();
     }
 }
 

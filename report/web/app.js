@@ -5,6 +5,7 @@
 const report = window.SHADECHECK_REPORT;
 const lobes = window.SHADECHECK_LOBES || [];
 const images = window.SHADECHECK_IMAGES || [];
+const trade = window.SHADECHECK_TRADE || null;  // the speed/accuracy trade document, if given
 const severity = { PASS: 0, XFAIL: 1, XPASS: 2, FAIL: 3, ERROR: 4 };
 
 function element(tag, attributes, ...children) {
@@ -167,9 +168,58 @@ function imageSections() {
   }
 }
 
+// One scatter per trade axis: time (x) against error (y), both logarithmic, the Pareto front as a
+// step line through its variants in time order. An error of 0 cannot sit on a log axis: it is drawn
+// at a tenth of the axis's smallest non-zero error, and the tooltip says so.
+function tradeChart(axis) {
+  const numeric = axis.variants.filter(v => typeof v.error === "number" && typeof v.timeNs === "number" && v.timeNs > 0);
+  const positive = numeric.map(v => v.error).filter(e => e > 0);
+  const floor = positive.length ? Math.min(...positive) / 10 : 1e-16;
+  const values = numeric.map(v => ({
+    variant: v.name, time: v.timeNs, plotted: v.error > 0 ? v.error : floor,
+    error: v.error > 0 ? number(v.error) : "0 (drawn at " + number(floor) + ")",
+    status: v.onFront ? "Pareto front" : "dominated by " + v.dominatedBy,
+    front: v.onFront ? "on the front" : "dominated"
+  }));
+  const front = values.filter(v => v.front === "on the front").sort((a, b) => a.time - b.time);
+  const x = { field: "time", type: "quantitative", scale: { type: "log" }, title: axis.timeUnit };
+  const y = { field: "plotted", type: "quantitative", scale: { type: "log" }, title: "error" };
+  return chart({
+    $schema: "https://vega.github.io/schema/vega-lite/v5.json", title: { text: axis.name, subtitle: axis.description.slice(0, 90) },
+    width: 340, height: 200,
+    layer: [
+      { data: { values: front }, mark: { type: "line", interpolate: "step-after", color: "#888", strokeDash: [4, 3] }, encoding: { x, y } },
+      { data: { values }, mark: { type: "point", filled: true, size: 70 },
+        encoding: { x, y, color: { field: "front", type: "nominal", title: null, scale: { domain: ["on the front", "dominated"], range: ["#1b7837", "#c51b7d"] } },
+                    shape: { field: "front", type: "nominal", title: null },
+                    tooltip: [{ field: "variant" }, { field: "error" }, { field: "time", title: axis.timeUnit, format: ".4g" }, { field: "status" }] } }
+    ]
+  });
+}
+
+function tradeSection() {
+  if (!trade || !trade.axes || !trade.axes.length) return;
+  const container = document.getElementById("trade");
+  container.append(element("h2", {}, "Speed and accuracy"),
+    element("p", {}, `${trade.axes.length} axes, ${trade.size} run of ${trade.createdAt || "?"} on ${(trade.machine || {}).cpu || "?"}, ` +
+      `${trade.threads} threads, denormals ${trade.denormals}. Each point is a variant; the dashed line is the Pareto front ` +
+      `(variants no other beats in both error and time); a dominated variant is never worth it.`));
+  const box = element("div", { class: "charts" });
+  for (const axis of trade.axes) box.append(tradeChart(axis));
+  container.append(box);
+  const table = element("table", {});
+  table.append(element("tr", {}, ...["axis", "variant", "error", "time", "Pareto"].map(h => element("th", {}, h))));
+  for (const axis of trade.axes)
+    for (const v of axis.variants)
+      table.append(element("tr", {}, element("td", {}, axis.name), element("td", {}, v.name), element("td", {}, number(v.error)),
+        element("td", {}, `${number(v.timeNs)} ${axis.timeUnit}`), element("td", {}, v.onFront ? "front" : "dominated by " + v.dominatedBy)));
+  container.append(element("details", {}, element("summary", {}, "the trade table"), table));
+}
+
 header();
 summaryTable();
 imageSections();
+tradeSection();
 modelSections();
 window.SHADECHECK_CHARTS_RENDERED = Promise.all(charts.map(([div, spec]) => vegaEmbed(div, spec, { actions: false, renderer: "svg" })))
   .then(() => { document.body.dataset.charts = String(charts.length); });

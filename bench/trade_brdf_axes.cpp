@@ -1,0 +1,128 @@
+// The trade axes of a single BRDF evaluation: exact vs Schlick Fresnel, library vs polynomial
+// pow, float vs double vs long double, scalar vs SIMD batch. Each variant is one template
+// instantiation of the model's one formula, timed in float unless the axis is the precision.
+#include <cstdio>
+
+#include "bench/trade.h"
+#include "bench/trade_eval.h"
+#include "models/blinn_phong.h"
+#include "models/cook_torrance.h"
+#include "models/registry.h"
+
+namespace shadecheck::trade {
+namespace {
+
+template <template <typename> class M>
+ParameterSet typicalValues() {
+    return withRangeEndPresets(M<double>::presets(), M<double>::schema()).front().values;
+}
+
+template <template <typename> class M>
+ReferenceFunction longDoubleReference(const ParameterSet& values) {
+    return [model = M<long double>::fromParameters(values)](const Vec3<long double>& wi, const Vec3<long double>& wo) {
+        return model.eval(wi, wo).g;
+    };
+}
+
+template <template <typename> class M, typename T = float>
+TradeVariant scalarVariant(const std::string& name, const EvalBench& bench, const ParameterSet& values) {
+    return measureEval<T>(name, bench, scalarKernel(M<T>::fromParameters(values)));
+}
+
+constexpr const char* kGridMetric =
+    "max relative error (green channel) over every pair of a direction grid reaching theta = 89.99 deg, "
+    "inputs exact in float";
+
+TradeAxis fresnelGold(TradeSize size) {
+    const ParameterSet conductor = typicalValues<CookTorranceGgxSmithCorrelatedConductor>();
+    const ParameterSet schlick = typicalValues<CookTorranceGgxSmithCorrelatedSchlick>();  // f0 = gold's F0
+    EvalBench bench(size, longDoubleReference<CookTorranceGgxSmithCorrelatedConductor>(conductor));
+    TradeAxis axis{"fresnel-gold", "GGX smith-correlated alpha 0.3, gold: exact conductor Fresnel vs Schlick at gold's F0 (float)",
+                   "the exact conductor Fresnel model in long double", kGridMetric, "ns per evaluation", {}};
+    axis.variants.push_back(scalarVariant<CookTorranceGgxSmithCorrelatedConductor>("exact conductor", bench, conductor));
+    axis.variants.push_back(scalarVariant<CookTorranceGgxSmithCorrelatedSchlick>("schlick", bench, schlick));
+    return axis;
+}
+
+TradeAxis fresnelGlass(TradeSize size) {
+    const ParameterSet dielectric = typicalValues<CookTorranceGgxSmithCorrelatedDielectric>();
+    const double eta = dielectric.scalar("eta");
+    const double f0 = (eta - 1.0) * (eta - 1.0) / ((eta + 1.0) * (eta + 1.0));  // Schlick 1994, eq. 15's F0
+    ParameterSet schlick = typicalValues<CookTorranceGgxSmithCorrelatedSchlick>();
+    schlick.set("f0", Rgb<double>(f0));
+    EvalBench bench(size, longDoubleReference<CookTorranceGgxSmithCorrelatedDielectric>(dielectric));
+    char description[160];
+    std::snprintf(description, sizeof description,
+                  "GGX smith-correlated alpha 0.3, glass eta %g: exact dielectric Fresnel vs Schlick at F0 = %.4g (float)", eta, f0);
+    TradeAxis axis{"fresnel-glass", description, "the exact dielectric Fresnel model in long double", kGridMetric,
+                   "ns per evaluation", {}};
+    axis.variants.push_back(scalarVariant<CookTorranceGgxSmithCorrelatedDielectric>("exact dielectric", bench, dielectric));
+    axis.variants.push_back(scalarVariant<CookTorranceGgxSmithCorrelatedSchlick>("schlick", bench, schlick));
+    return axis;
+}
+
+TradeAxis powAxis(TradeSize size) {
+    const ParameterSet values = typicalValues<BlinnPhongNormalized>();  // ks 0.5, ke 32
+    EvalBench bench(size, longDoubleReference<BlinnPhongNormalized>(values));
+    TradeAxis axis{"pow", "blinn-phong-normalized ks 0.5, ke 32: std::pow vs polynomial log2/exp2 pow of stated degrees (float)",
+                   "blinn-phong-normalized with std::pow in long double", kGridMetric, "ns per evaluation", {}};
+    axis.variants.push_back(scalarVariant<BlinnPhongNormalized>("std::pow", bench, values));
+    axis.variants.push_back(scalarVariant<BlinnPhongNormalizedPolyPow24>("polypow24", bench, values));
+    axis.variants.push_back(scalarVariant<BlinnPhongNormalizedPolyPow35>("polypow35", bench, values));
+    axis.variants.push_back(scalarVariant<BlinnPhongNormalizedPolyPow47>("polypow47", bench, values));
+    return axis;
+}
+
+TradeAxis precisionAxis(TradeSize size) {
+    const ParameterSet values = typicalValues<CookTorranceGgxSmithCorrelatedConductor>();
+    EvalBench bench(size, longDoubleReference<CookTorranceGgxSmithCorrelatedConductor>(values));
+    TradeAxis axis{"precision", "GGX smith-correlated alpha 0.3, exact gold conductor Fresnel: float vs double vs long double",
+                   "the same model in long double (its own error is 0 by definition)", kGridMetric, "ns per evaluation", {}};
+    axis.variants.push_back(scalarVariant<CookTorranceGgxSmithCorrelatedConductor, float>("float", bench, values));
+    axis.variants.push_back(scalarVariant<CookTorranceGgxSmithCorrelatedConductor, double>("double", bench, values));
+    axis.variants.push_back(scalarVariant<CookTorranceGgxSmithCorrelatedConductor, long double>("long double", bench, values));
+    return axis;
+}
+
+EvalKernel<float> batchKernel(BatchKernel kernel, BlinnPhongParameters parameters) {
+    return [kernel, parameters](const SoaView<float>& in, float* out, std::size_t n) { kernel(parameters, in, out, n); };
+}
+
+TradeAxis simdAxis(TradeSize size) {
+    const ParameterSet values = typicalValues<BlinnPhongNormalized>();
+    const BlinnPhongParameters parameters{static_cast<float>(values.color("ks").g), static_cast<float>(values.scalar("ke"))};
+    EvalBench bench(size, longDoubleReference<BlinnPhongNormalized>(values));
+    TradeAxis axis{"simd", "blinn-phong-normalized ks 0.5, ke 32: scalar float vs xsimd batches of 8 and 16 floats "
+                           "(the ISAs this CPU has), std::pow (xsimd::pow in batches) and polynomial pow",
+                   "blinn-phong-normalized with std::pow in long double", kGridMetric, "ns per evaluation", {}};
+    axis.variants.push_back(scalarVariant<BlinnPhongNormalized>("scalar, std::pow", bench, values));
+    axis.variants.push_back(scalarVariant<BlinnPhongNormalizedPolyPow35>("scalar, polypow35", bench, values));
+    std::vector<BatchKernels> sets;
+    if (cpuHas(SimdIsa::Avx2)) sets.push_back(batchKernels<SimdIsa::Avx2>());
+    if (cpuHas(SimdIsa::Avx512)) sets.push_back(batchKernels<SimdIsa::Avx512>());
+    for (const BatchKernels& k : sets) {
+        std::string prefix = std::string(k.arch) + " x" + std::to_string(k.lanes) + ", ";
+        axis.variants.push_back(measureEval<float>(prefix + "xsimd::pow", bench, batchKernel(k.libraryPow, parameters)));
+        axis.variants.push_back(measureEval<float>(prefix + "polypow24", bench, batchKernel(k.polynomialPow24, parameters)));
+        axis.variants.push_back(measureEval<float>(prefix + "polypow35", bench, batchKernel(k.polynomialPow35, parameters)));
+        axis.variants.push_back(measureEval<float>(prefix + "polypow47", bench, batchKernel(k.polynomialPow47, parameters)));
+    }
+    return axis;
+}
+
+}  // namespace
+
+bool cpuHas(SimdIsa isa) {
+    switch (isa) {
+        case SimdIsa::Sse2: return true;  // the x86-64 baseline
+        case SimdIsa::Avx2: return __builtin_cpu_supports("x86-64-v3");
+        case SimdIsa::Avx512: return __builtin_cpu_supports("x86-64-v4");
+    }
+    return false;
+}
+
+std::vector<TradeAxis> brdfAxes(TradeSize size) {
+    return {fresnelGold(size), fresnelGlass(size), powAxis(size), precisionAxis(size), simdAxis(size)};
+}
+
+}  // namespace shadecheck::trade

@@ -1,0 +1,44 @@
+// Timing for the trade runner: the median of repeated timed runs of a piece of work, with the
+// interquartile spread, so one preempted run does not move the figure.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <vector>
+
+namespace shadecheck::trade {
+
+struct Timing {
+    double medianNs = 0.0;  // per unit of work
+    double spread = 0.0;    // (Q3 − Q1) / median
+};
+
+// Runs `work` (which performs `units` units of work) once untimed to warm caches, then `repeats`
+// times, each timed run repeating `work` until it has taken at least `minimumNs` (so short work
+// is not timed at the clock's resolution). Returns the median time per unit.
+template <typename Work>
+Timing timeMedian(Work&& work, double units, int repeats, double minimumNs = 2e6) {
+    using Clock = std::chrono::steady_clock;
+    work();
+    std::vector<double> perUnit;
+    for (int r = 0; r < repeats; ++r) {
+        std::size_t calls = 0;
+        const auto start = Clock::now();
+        double elapsed = 0.0;
+        do {
+            work();
+            ++calls;
+            elapsed = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+        } while (elapsed < minimumNs);
+        perUnit.push_back(elapsed / (static_cast<double>(calls) * units));
+    }
+    std::sort(perUnit.begin(), perUnit.end());
+    auto quantile = [&](double q) { return perUnit[static_cast<std::size_t>(q * static_cast<double>(perUnit.size() - 1) + 0.5)]; };
+    Timing t;
+    t.medianNs = quantile(0.5);
+    t.spread = t.medianNs > 0.0 ? (quantile(0.75) - quantile(0.25)) / t.medianNs : 0.0;
+    return t;
+}
+
+}  // namespace shadecheck::trade

@@ -1,0 +1,159 @@
+#include "cli/bench_command.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "report/build_info.h"
+#include "report/report.h"
+#include "report/trade_document.h"
+
+extern char** environ;
+
+namespace shadecheck::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path executableDir() {
+    std::error_code error;
+    fs::path exe = fs::read_symlink("/proc/self/exe", error);
+    return error ? fs::path() : exe.parent_path();
+}
+
+// The folder holding the executable `name`: --bench-dir, else beside shadecheck (an install),
+// else the build tree's bench/. Empty when none has it.
+fs::path findExecutable(const std::string& name, const fs::path& benchDir) {
+    if (!benchDir.empty()) return fs::exists(benchDir / name) ? benchDir / name : fs::path();
+    for (const fs::path& dir : {executableDir(), fs::path(SHADECHECK_BENCH_DIR)})
+        if (!dir.empty() && fs::exists(dir / name)) return dir / name;
+    return {};
+}
+
+// Runs argv with this process's standard output and error (progress shows as it comes); the
+// exit code, or 128 + the signal.
+int spawnAndWait(const std::vector<std::string>& argv, std::ostream& err) {
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    pid_t pid = 0;
+    if (int e = posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ); e != 0) {
+        err << "shadecheck bench: cannot start " << argv[0] << ": " << std::strerror(e) << "\n";
+        return 127;
+    }
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR) return 127;
+    if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+    return WEXITSTATUS(status);
+}
+
+nlohmann::json readJson(const fs::path& file) {
+    std::ifstream in(file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return nlohmann::json::parse(text.str());
+}
+
+}  // namespace
+
+std::vector<std::string> defaultSuites() {
+    std::vector<std::string> suites = {"shadecheck_bench"};
+    if (__builtin_cpu_supports("x86-64-v3")) suites.push_back("shadecheck_bench_batch_avx2");
+    if (__builtin_cpu_supports("x86-64-v4")) suites.push_back("shadecheck_bench_batch_avx512");
+    suites.push_back("shadecheck_bench_measured");
+    return suites;
+}
+
+int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) {
+    const bool runSuites = !options.trade || options.suites || !options.only.empty();
+    const std::vector<std::string> suites = options.only.empty() ? defaultSuites() : options.only;
+    // Find everything first: a missing executable is bad usage, reported before any work.
+    std::vector<std::pair<std::string, fs::path>> plan;
+    if (runSuites)
+        for (const auto& s : suites) plan.push_back({s, findExecutable(s, options.benchDir)});
+    if (options.trade) plan.push_back({"shadecheck_trade", findExecutable("shadecheck_trade", options.benchDir)});
+    for (const auto& [name, path] : plan)
+        if (path.empty()) {
+            err << "shadecheck bench: cannot find the executable '" << name << "' "
+                << (options.benchDir.empty() ? "beside shadecheck or in " + std::string(SHADECHECK_BENCH_DIR)
+                                             : "in --bench-dir " + options.benchDir.string())
+                << " (build it, e.g. cmake --build build/release --target " << name << ", or pass --bench-dir)\n";
+            return 2;
+        }
+
+    const fs::path work = fs::temp_directory_path() / ("shadecheck-bench-" + std::to_string(::getpid()));
+    fs::create_directories(work);
+    nlohmann::json results = nlohmann::json::array();
+    nlohmann::json trade = nullptr;
+    int failures = 0;
+    for (const auto& [name, path] : plan) {
+        const fs::path output = work / (name + ".json");
+        std::vector<std::string> argv = {path.string()};
+        if (name == "shadecheck_trade") {
+            if (options.quick) argv.push_back("--quick");
+            if (!options.filter.empty()) argv.insert(argv.end(), {"--filter", options.filter});
+            if (!options.references.empty()) argv.insert(argv.end(), {"--references", options.references.string()});
+            argv.insert(argv.end(), {"--json", output.string()});
+        } else {
+            argv.push_back("--benchmark_out=" + output.string());
+            argv.push_back("--benchmark_out_format=json");
+            if (!options.filter.empty()) argv.push_back("--benchmark_filter=" + options.filter);
+            if (options.quick) argv.push_back("--benchmark_min_time=0.01");
+        }
+        out << "== " << name << "\n" << std::flush;
+        const int code = spawnAndWait(argv, err);
+        nlohmann::json record = {{"name", name}, {"executable", path.string()}, {"exitCode", code}};
+        if (code != 0) {
+            err << "shadecheck bench: " << name << " exited with " << code << "\n";
+            ++failures;
+        } else if (name == "shadecheck_trade") {
+            try {
+                trade = nlohmann::json::parse(readTradeDocument(output));
+            } catch (const std::exception& e) {
+                err << "shadecheck bench: " << e.what() << "\n";
+                ++failures;
+            }
+        } else {
+            try {
+                record["results"] = readJson(output);
+            } catch (const std::exception& e) {
+                err << "shadecheck bench: " << output.string() << ": " << e.what() << "\n";
+                ++failures;
+            }
+        }
+        if (name != "shadecheck_trade") results.push_back(record);
+    }
+    fs::remove_all(work);
+    if (!options.json.empty()) {
+        const BuildInfo build = buildInfo();
+        const MachineInfo machine = machineInfo();
+        nlohmann::json combined = {
+            {"schema", "shadecheck-bench"},
+            {"schemaVersion", 1},
+            {"createdAt", utcTimestamp()},
+            {"build", {{"version", build.version}, {"compiler", build.compiler}, {"flags", build.flags}, {"commit", build.commit}}},
+            {"machine", {{"cpu", machine.cpu}, {"hardwareThreads", machine.hardwareThreads}, {"os", machine.os}}},
+            {"suites", results},
+            {"trade", trade}};
+        try {
+            writeFileAtomically(options.json, combined.dump(2) + "\n");
+        } catch (const FileWriteError& e) {
+            err << "shadecheck bench: " << e.what() << "\n";
+            return 3;
+        }
+        out << "results: " << options.json.string() << "\n";
+    }
+    return failures == 0 ? 0 : 3;
+}
+
+}  // namespace shadecheck::cli
