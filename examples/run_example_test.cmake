@@ -1,6 +1,6 @@
 # Installs shadecheck into a scratch prefix, builds examples/conformance against it as a user
 # would, runs its CTest, and checks that exactly the correct BRDFs pass and the broken ones fail
-# with the gate's message.
+# with the gate's message (the wrong-but-valid GGX pair: only their differential tests).
 cmake_minimum_required(VERSION 3.25)
 set(prefix ${WORK_DIR}/prefix)
 set(example_build ${WORK_DIR}/build)
@@ -45,4 +45,35 @@ endif()
 if(NOT out MATCHES "reproduce: shadecheck validate --plugin")
   message(FATAL_ERROR "the plugin failure carries no reproduce command")
 endif()
-message(STATUS "example project: correct BRDFs pass, broken BRDFs are rejected")
+# Wrong but valid: the GGX that forgot to square the roughness (C++) and the one with Schlick's
+# exponent 4 (plugin) pass every property test, at every preset, and fail only the comparison
+# with their declared reference; the correct GGX passes both.
+foreach(name IN ITEMS "example_cpp_differential.Shadecheck/Conformance.VerdictsMatchTheClaims/my_ggx__typical"
+                      "example_cpp_differential.Shadecheck/Conformance.VerdictsMatchTheClaims/my_ggx_unsquared__typical"
+                      "example_cpp_differential.Shadecheck/Differential.MatchesTheReference/my_ggx__reference"
+                      "example_plugin_differential.studio-ggx"
+                      "example_plugin_differential.studio-ggx-schlick4"
+                      "example_plugin_differential.studio-ggx.differential")
+  if(NOT out MATCHES "${name} [^\n]* Passed")
+    message(FATAL_ERROR "expected '${name}' to pass")
+  endif()
+endforeach()
+if(out MATCHES "VerdictsMatchTheClaims/my_ggx[^\n]*\\*\\*\\*Failed")
+  message(FATAL_ERROR "a property test of the GGX models failed: they are valid BRDFs")
+endif()
+foreach(name IN ITEMS "example_cpp_differential.Shadecheck/Differential.MatchesTheReference/my_ggx_unsquared__reference"
+                      "example_plugin_differential.studio-ggx-schlick4.differential")
+  if(NOT out MATCHES "${name} [^\n]*\\*\\*\\*Failed")
+    message(FATAL_ERROR "expected '${name}' to fail")
+  endif()
+endforeach()
+foreach(model IN ITEMS my-ggx-unsquared studio-ggx-schlick4)
+  if(NOT out MATCHES "FAIL  differential  ${model}/sweep")
+    message(FATAL_ERROR "${model} was not rejected by the differential check")
+  endif()
+endforeach()
+if(NOT out MATCHES "reproduce: shadecheck validate --plugin [^\n]* --reference cook-torrance-ggx-smith-correlated-schlick")
+  message(FATAL_ERROR "the plugin's differential failure carries no reproduce command")
+endif()
+message(STATUS "example project: correct BRDFs pass, broken BRDFs are rejected, the wrong-but-valid GGX only by "
+               "the differential check")

@@ -19,6 +19,13 @@ if(SHADECHECK_BUILD_TESTS)
     set_target_properties(test_plugin_${kind} PROPERTIES PREFIX "" OUTPUT_NAME "test_plugin_${kind}")
     list(APPEND test_plugins test_plugin_${kind})
   endforeach()
+  # GGX plugins for the differential check: the right one, and two wrong but valid ones.
+  foreach(kind IN ITEMS right unsquared schlick4)
+    add_library(ggx_plugin_${kind} MODULE tests/ggx_plugin.c)
+    target_compile_definitions(ggx_plugin_${kind} PRIVATE GGX_PLUGIN_KIND_${kind})
+    target_link_libraries(ggx_plugin_${kind} PRIVATE shadecheck::plugin_abi m)
+    set_target_properties(ggx_plugin_${kind} PROPERTIES PREFIX "" OUTPUT_NAME "ggx_plugin_${kind}")
+  endforeach()
   add_executable(plugin_probe tests/plugin_probe.cpp)
   target_link_libraries(plugin_probe PRIVATE shadecheck::plugin shadecheck::options)
   shadecheck_add_gtest(plugin_test AREA plugin SOURCES plugin_library_test.cpp isolated_process_test.cpp

@@ -13,17 +13,25 @@ string(STRIP "${SHADECHECK_REPORTED_FLAGS}" SHADECHECK_REPORTED_FLAGS)
 configure_file(build_info_config.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report/build_info_config.h @ONLY)
 
 add_library(shadecheck_report STATIC
-  atomic_file.cpp
   build_info.cpp
   html_report.cpp
   json_report.cpp
   junit_report.cpp
   lobes.cpp
   markdown_report.cpp
-  report.cpp)
+  report.cpp
+  trade_document.cpp)
 add_library(shadecheck::report ALIAS shadecheck_report)
 target_include_directories(shadecheck_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(shadecheck_report PUBLIC shadecheck::validators PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(shadecheck_report PUBLIC shadecheck::validators shadecheck::io shadecheck::reference_values
+  PRIVATE nlohmann_json::nlohmann_json)
+
+# The reference-values file (pinned values of a production shader) on its own, because it is
+# installed: the conformance library reads it for shadecheck_add_conformance(... REFERENCE_VALUES).
+add_library(shadecheck_reference_values STATIC reference_values_file.cpp)
+add_library(shadecheck::reference_values ALIAS shadecheck_reference_values)
+target_link_libraries(shadecheck_reference_values PUBLIC shadecheck::validators
+  PRIVATE shadecheck::io nlohmann_json::nlohmann_json)
 
 # The HTML report's page and the charting libraries it copies (installed from npm by
 # scripts/install-deps into report/web/node_modules), staged in the build tree.
@@ -53,7 +61,7 @@ target_compile_definitions(shadecheck_report PRIVATE SHADECHECK_BUILD_ASSETS_DIR
 
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(report_test AREA report
-    SOURCES atomic_file_test.cpp html_report_test.cpp json_report_test.cpp junit_report_test.cpp
+    SOURCES html_report_test.cpp json_report_test.cpp junit_report_test.cpp
       markdown_report_test.cpp
     LIBRARIES shadecheck::report)
   target_compile_definitions(report_test PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

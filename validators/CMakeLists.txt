@@ -3,11 +3,14 @@ find_package(TBB CONFIG REQUIRED)
 
 add_library(shadecheck_validators STATIC
   albedo.cpp
+  differential.cpp
   directions.cpp
   energy.cpp
   finiteness.cpp
   furnace.cpp
   isotropy.cpp
+  parameter_map.cpp
+  pinned_values.cpp
   reciprocity.cpp
   result.cpp
   sampling.cpp
@@ -24,6 +27,11 @@ if(SHADECHECK_BUILD_TESTS)
       statistics_test.cpp
       validators_test.cpp
       broken_models_test.cpp
+      differential_test.cpp
+    LIBRARIES shadecheck::validators)
+  # The differential check's tolerance over every built-in model × preset (about a second): full tier.
+  shadecheck_add_gtest(validators_differential_full_test TIER full AREA validators
+    SOURCES differential_full_test.cpp
     LIBRARIES shadecheck::validators)
   # The false-alarm rate over 100 seeds (about 10 s): full tier.
   shadecheck_add_gtest(validators_false_alarm_test TIER full AREA validators

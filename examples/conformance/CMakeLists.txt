@@ -3,7 +3,8 @@
 #   cmake -S examples/conformance -B build/example -DCMAKE_PREFIX_PATH=<shadecheck prefix>
 #   cmake --build build/example && ctest --test-dir build/example
 # The correct BRDFs pass; the subtly broken ones are rejected with the worst case and the command
-# that reproduces it.
+# that reproduces it. The GGX pair (3, 4) is valid but partly the wrong function: the property
+# validators pass both, and the comparison with the declared reference model rejects the wrong one.
 cmake_minimum_required(VERSION 3.25)
 project(shadecheck_example LANGUAGES C CXX)
 
@@ -18,3 +19,15 @@ add_library(my_plugin MODULE my_plugin.c)
 target_link_libraries(my_plugin PRIVATE shadecheck::plugin_abi m)
 shadecheck_add_conformance(TARGET example_plugin_conformance PLUGIN my_plugin
   MODELS example-lambert example-lambert-missing-pi)
+
+# 3. C++ models declared against a built-in reference: every property validator, plus a
+#    differential case per model (my-ggx passes it, my-ggx-unsquared does not).
+shadecheck_add_conformance(TARGET example_cpp_differential SOURCES my_ggx.cpp
+  REFERENCE cook-torrance-ggx-smith-correlated-schlick MAP "alpha=roughness^2")
+
+# 4. The same declaration for a plugin (studio-ggx passes, studio-ggx-schlick4 does not).
+add_library(my_ggx_plugin MODULE my_ggx_plugin.c)
+target_link_libraries(my_ggx_plugin PRIVATE shadecheck::plugin_abi m)
+shadecheck_add_conformance(TARGET example_plugin_differential PLUGIN my_ggx_plugin
+  MODELS studio-ggx studio-ggx-schlick4
+  REFERENCE cook-torrance-ggx-smith-correlated-schlick MAP "alpha=roughness^2" DIFF_EVAL_ONLY)

@@ -1,0 +1,363 @@
+#include "cli/differential_command.h"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "measured/merl_file.h"
+#include "plugin/isolated_process.h"
+#include "plugin/plugin_library.h"
+#include "io/atomic_file.h"
+#include "report/json_report.h"
+#include "report/reference_values_file.h"
+#include "validators/differential.h"
+#include "validators/pinned_values.h"
+#include "validators/suite.h"
+
+namespace shadecheck::cli {
+namespace {
+
+using nlohmann::json;
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty()) out.push_back(line);
+    return out;
+}
+
+std::string lastLines(const std::string& text, std::size_t count) {
+    auto all = lines(text);
+    std::string out;
+    for (std::size_t i = all.size() > count ? all.size() - count : 0; i < all.size(); ++i)
+        out += (out.empty() ? "" : "\n") + all[i];
+    return out;
+}
+
+std::string shellQuoted(const std::string& text) {
+    std::string out = "'";
+    for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+DifferentialConfig configFor(const DifferentialOptions& o, Tier tier, std::uint64_t seed) {
+    DifferentialConfig config;
+    config.tier = tier;
+    config.seed = seed;
+    if (o.tolerance) config.tolerance = *o.tolerance;
+    config.comparePdf = config.compareSampling = !o.evalOnly;
+    return config;
+}
+
+std::string referenceName(const DifferentialOptions& o) {
+    if (!o.reference.empty()) return o.reference;
+    if (!o.referenceTable.empty()) return o.referenceTable.filename().string();
+    return o.referenceValues.filename().string();
+}
+
+std::vector<const Preset*> presetsOf(const ModelEntry& model, const std::string& preset, bool onePreset) {
+    std::vector<const Preset*> out;
+    if (!preset.empty()) {
+        const Preset* p = model.findPreset(preset);
+        if (!p) {
+            std::string known;
+            for (const auto& q : model.presets) known += (known.empty() ? "" : ", ") + q.name;
+            throw DifferentialInputError("--preset: model '" + model.info.name + "' has no preset '" + preset +
+                                         "' (known: " + known + ")");
+        }
+        out.push_back(p);
+    } else if (onePreset) {
+        // A table is one material: the candidate's first preset (its typical one) is compared.
+        if (!model.presets.empty()) out.push_back(&model.presets.front());
+    } else {
+        for (const auto& p : model.presets) out.push_back(&p);
+    }
+    return out;
+}
+
+DifferentialReference loadReference(const DifferentialOptions& o) {
+    if (!o.reference.empty()) {
+        const ModelEntry* model = findModel(o.reference);
+        if (!model) {
+            std::string known;
+            for (const auto& e : builtinModels()) known += (known.empty() ? "" : ", ") + e.info.name;
+            throw DifferentialInputError("--reference: no built-in model is named '" + o.reference + "' (known: " +
+                                         known + ")");
+        }
+        return builtinReference(*model);
+    }
+    std::shared_ptr<const MerlBrdf> table;
+    try {
+        table = std::make_shared<const MerlBrdf>(readMerlFile(o.referenceTable));
+    } catch (const MerlFileError& e) {
+        throw DifferentialInputError(std::string("--reference-table: ") + e.what());
+    }
+    const std::string source = o.referenceTable.stem().string();
+    ModelHandle linear = makeMerlModel(table, Interpolation::Multilinear, source, true);
+    DifferentialReference reference;
+    reference.model.info = linear.info();
+    reference.model.create = [linear](const ParameterSet&) { return linear; };
+    reference.description = "MERL table " + o.referenceTable.string() + " (multilinear lookup)";
+    reference.comparePdf = reference.compareSampling = false;
+    // The last θd bin centre is half a bin from the horizon; closer, the table only clamps.
+    reference.minimumCosine = std::sin(0.5 * (kPi<double> / 2.0) / table->dims().thetaD);
+    // The table's interpolation error is not known, but it cannot much exceed the variation of
+    // f between the nodes that bracket a point: the largest change of the lookup when θh, θd or φd
+    // moves by one bin (the bracketing bin centres are at most one bin away).
+    const MerlDims dims = table->dims();
+    reference.uncertainty = [linear, dims](const Vec3<double>& wi, const Vec3<double>& wo) {
+        const Rgb<double> centre = linear.eval(wi, wo);
+        const HalfDiffAngles a = halfDiffAngles(wi, wo);
+        const double bin[3] = {0.5 * kPi<double> / dims.thetaH, 0.5 * kPi<double> / dims.thetaD,
+                               kPi<double> / dims.phiD};
+        Rgb<double> spread(0.0);
+        for (int axis = 0; axis < 3; ++axis)
+            for (double sign : {-1.0, 1.0}) {
+                double thetaH = a.thetaH + (axis == 0 ? sign * bin[0] : 0.0);
+                double thetaD = a.thetaD + (axis == 1 ? sign * bin[1] : 0.0);
+                double phiD = a.phiD + (axis == 2 ? sign * bin[2] : 0.0);
+                if (thetaH < 0.0 || thetaD < 0.0) continue;
+                DirectionPair moved = directionsFromHalfDiff(thetaH, a.phiH, thetaD, phiD);
+                if (!(moved.wi.z > 0.0) || !(moved.wo.z > 0.0)) continue;
+                Rgb<double> v = linear.eval(moved.wi, moved.wo);
+                for (int c = 0; c < 3; ++c) spread[c] = std::max(spread[c], std::abs(v[c] - centre[c]));
+            }
+        return spread;
+    };
+    return reference;
+}
+
+std::string reproduceCommand(const DifferentialOptions& o, const std::string& plugin, const std::string& model,
+                             const std::string& preset, std::uint64_t seed, Tier tier) {
+    std::ostringstream s;
+    s << "shadecheck validate";
+    if (!plugin.empty()) s << " --plugin " << plugin;
+    s << " --model " << model;
+    if (!preset.empty()) s << " --preset " << preset;
+    if (!o.reference.empty()) s << " --reference " << o.reference;
+    if (!o.referenceTable.empty()) s << " --reference-table " << o.referenceTable.string();
+    if (!o.referenceValues.empty()) s << " --reference-values " << o.referenceValues.string();
+    if (!o.map.empty()) s << " --map " << shellQuoted(o.map);
+    if (o.tolerance) s << " --diff-tolerance " << *o.tolerance;
+    if (o.evalOnly) s << " --diff-eval-only";
+    s << " --validator differential --seed " << seed << " --tier " << toString(tier);
+    return s.str();
+}
+
+ValidationResult compareOne(const ModelEntry& candidate, const DifferentialOptions& o, const std::string& preset,
+                            Tier tier, std::optional<std::uint64_t> seed, const std::string& plugin) {
+    const std::uint64_t s = seed.value_or(caseSeed("differential", candidate.info.name, referenceName(o)));
+    const DifferentialConfig config = configFor(o, tier, s);
+    ValidationResult r;
+    try {
+        if (!o.referenceValues.empty()) {
+            std::vector<PinnedValue> values;
+            try {
+                values = readReferenceValues(o.referenceValues);
+            } catch (const ReferenceValuesError& e) {
+                throw DifferentialInputError(std::string("--reference-values: ") + e.what());
+            }
+            r = compareWithPinnedValues(candidate, values, config);
+        } else {
+            const DifferentialReference reference = loadReference(o);
+            const bool table = reference.model.schema.empty() && !o.referenceTable.empty();
+            if (table && !o.map.empty())
+                throw DifferentialInputError("--map: a table has no parameters to map (--reference-table " +
+                                             o.referenceTable.string() + ")");
+            r = compareWithReference(candidate, presetsOf(candidate, preset, table), reference,
+                                     o.map.empty() ? ParameterMap{} : ParameterMap::parse(o.map), config);
+        }
+    } catch (const ParameterError& e) {  // a bad map, or a pinned record with bad parameters
+        throw DifferentialInputError(e.what());
+    }
+    r.reproduce = reproduceCommand(o, plugin, candidate.info.name, preset, s, tier);
+    return r;
+}
+
+// The verdict for a model whose child process died.
+ValidationResult crashResult(const std::string& model, const std::string& reproduce, Tier tier,
+                             const ChildOutcome& out) {
+    ValidationResult r;
+    r.validator = "differential";
+    r.model = model;
+    r.preset = "sweep";
+    r.verdict = Verdict::Fail;
+    r.figureName = "plugin process";
+    r.figure = out.kind == ChildOutcome::Kind::Signaled ? out.signal : -1;
+    r.thresholdText = "runs to completion";
+    r.worst.what = describeCall(out.lastCall);
+    r.tier = toString(tier);
+    r.message = "the plugin's process " + out.describe();
+    std::string tail = lastLines(out.errorOutput, 3);
+    if (!tail.empty()) r.notes.push_back("plugin stderr: " + tail);
+    r.reproduce = reproduce;
+    return r;
+}
+
+json requestJson(const DifferentialOptions& o, const PluginRunOptions& p, const std::string& model, bool write) {
+    json j = {{"reference", o.reference},
+              {"referenceTable", o.referenceTable.string()},
+              {"referenceValues", o.referenceValues.string()},
+              {"writeReferenceValues", o.writeReferenceValues.string()},
+              {"pinCount", o.pinCount},
+              {"map", o.map},
+              {"evalOnly", o.evalOnly},
+              {"model", model},
+              {"preset", p.preset},
+              {"tier", toString(p.tier)},
+              {"write", write}};
+    if (o.tolerance) j["tolerance"] = *o.tolerance;
+    if (p.seed) j["seed"] = *p.seed;
+    return j;
+}
+
+std::vector<std::string> pluginModels(const PluginRunOptions& p) {
+    ChildOutcome out = runIsolated({p.self.string(), "__plugin-worker", "--describe", p.plugin.string()}, p.timeout);
+    if (out.kind != ChildOutcome::Kind::Exited || out.exitCode != 0) {
+        std::string why = out.kind == ChildOutcome::Kind::Exited ? lastLines(out.errorOutput, 5) : out.describe();
+        throw PluginError(p.plugin.string() + ": loading the plugin failed: " + why);
+    }
+    std::vector<std::string> models;
+    for (const auto& line : lines(out.output)) {
+        std::string name = json::parse(line).at("model").get<std::string>();
+        if (p.model.empty() || name == p.model) models.push_back(name);
+    }
+    if (models.empty()) throw DifferentialInputError("--model: the plugin " + p.plugin.string() + " has no model '" + p.model + "'");
+    return models;
+}
+
+ChildOutcome runWorker(const PluginRunOptions& p, const json& request) {
+    ChildOutcome out =
+        runIsolated({p.self.string(), "__plugin-worker", "--differential", p.plugin.string(), request.dump()}, p.timeout);
+    if (out.kind == ChildOutcome::Kind::Exited && out.exitCode == 2)
+        throw DifferentialInputError(lastLines(out.errorOutput, 5));
+    return out;
+}
+
+}  // namespace
+
+void checkDifferentialOptions(const DifferentialOptions& o) {
+    int kinds = !o.reference.empty() + !o.referenceTable.empty() + !o.referenceValues.empty();
+    if (kinds > 1)
+        throw DifferentialInputError("give one of --reference, --reference-table and --reference-values, not " +
+                                     std::to_string(kinds));
+    if (o.tolerance && !(*o.tolerance > 0.0))
+        throw DifferentialInputError("--diff-tolerance: " + std::to_string(*o.tolerance) + " is not a positive number");
+    // An unknown reference is bad input before anything runs.
+    if (!o.reference.empty()) loadReference(o);
+    if (!o.map.empty() && o.reference.empty() && o.referenceTable.empty())
+        throw DifferentialInputError("--map needs --reference (the model whose parameters it sets)");
+    if (!o.map.empty()) {
+        try {
+            ParameterMap::parse(o.map);
+        } catch (const ParameterMapError& e) {
+            throw DifferentialInputError(e.what());
+        }
+    }
+}
+
+std::vector<ValidationResult> runBuiltinDifferential(const DifferentialOptions& options, const std::string& model,
+                                                     const std::string& preset, Tier tier,
+                                                     std::optional<std::uint64_t> seed) {
+    if (model.empty()) throw DifferentialInputError("--reference needs --model (the candidate) or --plugin");
+    const ModelEntry* candidate = findModel(model);
+    if (!candidate) throw DifferentialInputError("--model: no built-in model is named '" + model + "'");
+    return {compareOne(*candidate, options, preset, tier, seed, "")};
+}
+
+std::vector<ValidationResult> runPluginDifferential(const DifferentialOptions& options, const PluginRunOptions& p) {
+    std::vector<ValidationResult> results;
+    for (const auto& model : pluginModels(p)) {
+        ChildOutcome out = runWorker(p, requestJson(options, p, model, false));
+        bool finished = out.kind == ChildOutcome::Kind::Exited && out.exitCode == 0;
+        std::vector<std::string> got = lines(out.output);
+        if (finished && !got.empty()) {
+            for (const auto& line : got) results.push_back(parseResultJsonLine(line, "plugin worker for " + model));
+        } else {
+            std::uint64_t s = p.seed.value_or(caseSeed("differential", model, referenceName(options)));
+            results.push_back(crashResult(model, reproduceCommand(options, p.plugin.string(), model, p.preset, s, p.tier),
+                                          p.tier, out));
+        }
+    }
+    return results;
+}
+
+void writeBuiltinReferenceValues(const DifferentialOptions& options, const std::string& model,
+                                 const std::string& preset, Tier tier, std::optional<std::uint64_t> seed) {
+    if (model.empty()) throw DifferentialInputError("--write-reference-values needs --model or --plugin");
+    const ModelEntry* entry = findModel(model);
+    if (!entry) throw DifferentialInputError("--model: no built-in model is named '" + model + "'");
+    writeReferenceValues(options.writeReferenceValues,
+                         pinValues(*entry, presetsOf(*entry, preset, false), tier,
+                                   seed.value_or(caseSeed("differential", model, "pinned-values")), options.pinCount));
+}
+
+void writePluginReferenceValues(const DifferentialOptions& options, const PluginRunOptions& p) {
+    pluginModels(p);  // the selection names a model of the plugin
+    ChildOutcome out = runWorker(p, requestJson(options, p, p.model, true));
+    if (out.kind != ChildOutcome::Kind::Exited || out.exitCode != 0)
+        throw PluginError(p.plugin.string() + ": writing reference values failed: the plugin's process " +
+                          out.describe());
+}
+
+int runDifferentialWorker(int argc, char** argv) {
+    if (argc != 5) {
+        std::cerr << "shadecheck __plugin-worker --differential: internal use only\n";
+        return 3;
+    }
+    try {
+        const json request = json::parse(argv[4]);
+        DifferentialOptions o;
+        o.reference = request.at("reference").get<std::string>();
+        o.referenceTable = request.at("referenceTable").get<std::string>();
+        o.referenceValues = request.at("referenceValues").get<std::string>();
+        o.writeReferenceValues = request.at("writeReferenceValues").get<std::string>();
+        o.pinCount = request.at("pinCount").get<std::size_t>();
+        o.map = request.at("map").get<std::string>();
+        o.evalOnly = request.at("evalOnly").get<bool>();
+        if (request.contains("tolerance")) o.tolerance = request.at("tolerance").get<double>();
+        std::optional<std::uint64_t> seed;
+        if (request.contains("seed")) seed = request.at("seed").get<std::uint64_t>();
+        Tier tier = Tier::Quick;
+        parseTier(request.at("tier").get<std::string>(), tier);
+        const std::string model = request.at("model").get<std::string>();
+        const std::string preset = request.at("preset").get<std::string>();
+
+        PluginCallRecord* record = sharedCallRecordFromEnvironment();
+        auto library = PluginLibrary::open(argv[3]);
+        const std::vector<ModelEntry> models = library->models(record);
+        if (request.at("write").get<bool>()) {
+            std::vector<PinnedValue> values;
+            for (const auto& m : models) {
+                if (!model.empty() && m.info.name != model) continue;
+                auto pins = pinValues(m, presetsOf(m, preset, false), tier,
+                                      seed.value_or(caseSeed("differential", m.info.name, "pinned-values")), o.pinCount);
+                values.insert(values.end(), pins.begin(), pins.end());
+            }
+            writeReferenceValues(o.writeReferenceValues, values);
+            return 0;
+        }
+        for (const auto& m : models) {
+            if (m.info.name != model) continue;
+            std::cout << resultToJsonLine(compareOne(m, o, preset, tier, seed, argv[3])) << "\n" << std::flush;
+        }
+        return 0;
+    } catch (const DifferentialInputError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    } catch (const PluginError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    } catch (const FileWriteError& e) {
+        std::cerr << e.what() << "\n";
+        return 3;
+    } catch (const std::exception& e) {
+        std::cerr << "internal error: " << e.what() << "\n";
+        return 3;
+    }
+}
+
+}  // namespace shadecheck::cli
