@@ -1,20 +1,36 @@
 # The shadecheck command: subcommands that wire the parts, with no logic of their own.
 find_package(CLI11 CONFIG REQUIRED)
 
-add_executable(shadecheck main.cpp list_command.cpp merge_command.cpp outputs.cpp plugin_runner.cpp report_command.cpp
-  run_cases.cpp shard.cpp validate_command.cpp)
+add_executable(shadecheck main.cpp bench_command.cpp differential_command.cpp install_layout.cpp list_command.cpp merge_command.cpp outputs.cpp plugin_runner.cpp
+  report_command.cpp run_cases.cpp scene_commands.cpp scene_compare.cpp shard.cpp validate_command.cpp)
 target_link_libraries(shadecheck PRIVATE shadecheck::models shadecheck::validators shadecheck::report
-  shadecheck::plugin CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json shadecheck::options)
+  shadecheck::plugin shadecheck::measured CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json shadecheck::options)
 # The main job compares the reference scenes through shadecheck_scene, a separate process
 # (OpenImageIO costs every process that links it 0.7 s of start-up).
 add_dependencies(shadecheck shadecheck_scene)
 target_compile_definitions(shadecheck PRIVATE
   SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references"
-  SHADECHECK_SCENE_TOOL="$<TARGET_FILE:shadecheck_scene>")
+  SHADECHECK_SCENE_TOOL="$<TARGET_FILE:shadecheck_scene>"
+  SHADECHECK_BENCH_DIR="${PROJECT_BINARY_DIR}/bench")
 
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(cli_test AREA cli SOURCES cli_test.cpp LIBRARIES shadecheck::plugin shadecheck::report)
   add_dependencies(cli_test shadecheck test_plugin_good)
+  shadecheck_add_gtest(differential_cli_test AREA cli SOURCES differential_cli_test.cpp
+    LIBRARIES shadecheck::plugin)
+  # The property runs of the wrong plugins, the MERL table and a whole-grid pin (seconds): full tier.
+  shadecheck_add_gtest(differential_cli_full_test TIER full AREA cli SOURCES differential_cli_full_test.cpp
+    LIBRARIES shadecheck::plugin shadecheck::measured)
+  foreach(test IN ITEMS differential_cli_test differential_cli_full_test)
+    add_dependencies(${test} shadecheck ggx_plugin_right ggx_plugin_unsquared ggx_plugin_schlick4)
+    target_compile_definitions(${test} PRIVATE SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"
+      TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugin")
+  endforeach()
   target_compile_definitions(cli_test PRIVATE SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"
     TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugin")
+  shadecheck_add_gtest(cli_commands_test AREA cli SOURCES selection_test.cpp scene_commands_test.cpp
+    LIBRARIES shadecheck::plugin shadecheck::report)
+  add_dependencies(cli_commands_test shadecheck shadecheck_scene)
+  target_compile_definitions(cli_commands_test PRIVATE SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"
+    SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
 endif()

@@ -3,15 +3,19 @@
 // Exit codes: 0 all verdicts as expected, 1 a verdict failed, 2 bad input or usage, 3 internal
 // error. With no subcommand it runs the main job (`report`) on built-in defaults.
 #include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
 
 #include <filesystem>
+#include <optional>
 #include <iostream>
 #include <string>
 
+#include "cli/bench_command.h"
 #include "cli/list_command.h"
 #include "cli/merge_command.h"
 #include "cli/plugin_runner.h"
 #include "cli/report_command.h"
+#include "cli/scene_commands.h"
 #include "cli/validate_command.h"
 
 namespace {
@@ -32,6 +36,8 @@ int main(int argc, char** argv) {
                  "the HTML report to shadecheck-report/ (the same as `shadecheck report`)."};
     app.require_subcommand(0, 1);
 
+    int jobs = 0;  // 0: one per core
+
     shadecheck::cli::ListOptions listOptions;
     CLI::App* list = app.add_subcommand(
         "list", "List every built-in model with its claims and presets, evaluating each preset.\n"
@@ -47,6 +53,7 @@ int main(int argc, char** argv) {
     validate->add_option("--model", v.selection.model, "Only this model (default: all)");
     validate->add_option("--preset", v.selection.preset, "Only this preset (default: all)");
     validate->add_option("--validator", v.selection.validator, "Only this validator (default: all)");
+    validate->add_option("--tag", v.selection.tag, "Only models with this tag (e.g. microfacet, diffuse, lecture)");
     validate->add_option("--seed", v.seed, "Seed (default: derived from validator, model, preset)");
     validate->add_option("--tier", v.tier, "quick (default) or full");
     validate->add_option("--shard", v.shard, "Run shard i of n (i/n, 1-based); GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS work too");
@@ -57,6 +64,72 @@ int main(int argc, char** argv) {
     validate->add_option("--markdown", v.outputs.markdown, "Write a Markdown summary here");
     validate->add_option("--html", v.outputs.html, "Write the HTML report folder here");
     validate->add_flag("--verbose", v.verbose, "Print notes, measures and curves");
+    validate->add_option("--reference", v.differential.reference,
+                         "Also compare --model/--plugin with this built-in model (the differential check)\n"
+                         "Example: shadecheck validate --plugin ./libmine.so --reference cook-torrance-ggx-smith-correlated-schlick "
+                         "--map 'alpha=roughness^2'");
+    validate->add_option("--map", v.differential.map,
+                         "Reference parameters from the candidate's: 'alpha=roughness^2, eta=1.5' (+ - * / ^ sqrt( ));\n"
+                         "unmapped ones take the candidate's parameter of the same name, else the reference's default");
+    validate->add_option("--reference-table", v.differential.referenceTable, "Compare with a MERL .binary table instead");
+    validate->add_option("--reference-values", v.differential.referenceValues,
+                         "Compare with pinned reference values (JSON, docs/report-schema.md) instead");
+    validate->add_option("--write-reference-values", v.differential.writeReferenceValues,
+                         "Write the reference values of --model/--plugin to this JSON file and exit");
+    validate->add_option("--pin-count", v.differential.pinCount,
+                         "--write-reference-values: direction pairs per parameter setting, half of them grazing, "
+                         "evenly spread over the grid (default 64; more than the grid's ~1100 writes all)")
+        ->check(CLI::PositiveNumber);
+    validate->add_option("--diff-tolerance", v.differential.tolerance,
+                         "Relative tolerance of the differential check per unit of condition (default 64 float ulps, 3.8e-6)");
+    validate->add_flag("--diff-eval-only", v.differential.evalOnly, "Differential check: compare eval only, not pdf and sampling");
+
+    validate->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(CLI::PositiveNumber);
+
+    shadecheck::cli::RenderOptions renderOptions;
+    CLI::App* render = app.add_subcommand(
+        "render", "Render a scene (docs/scene-format.md) with shadecheck's Embree renderer.\n"
+                  "Example: shadecheck render references/04_phong/scene.json phong.png --size 256 256");
+    render->add_option("scene", renderOptions.scene, "The scene.json")->required();
+    render->add_option("output", renderOptions.output, "The image to write: .exr (linear) or .png (sRGB)")->required();
+    render->add_option("--size", renderOptions.size, "Width and height (default: the scene's)")->expected(2);
+    render->add_option("--integrator", renderOptions.integrator, "povray (default), direct or furnace");
+    render->add_option("--samples", renderOptions.samples, "Samples per pixel of the furnace integrator (default 256)")
+        ->check(CLI::PositiveNumber);
+    render->add_flag("--distant-approximation", renderOptions.distantApproximation,
+                     "The lecture's distant light and viewer: one constant half vector H");
+    render->add_option("--scene-tool", renderOptions.sceneTool, "The shadecheck_scene executable (default: the built one)");
+
+    shadecheck::cli::CompareOptions compareOptions;
+    CLI::App* compare = app.add_subcommand(
+        "compare", "Render reference scenes with the povray integrator and compare them with POV-Ray's renders.\n"
+                   "Examples: shadecheck compare                                   # every reference scene\n"
+                   "          shadecheck compare references/04_phong --html phong-report\n"
+                   "          shadecheck compare my/scene.json --reference-image my/povray.exr");
+    compare->add_option("scenes", compareOptions.scenes, "Scene folders or scene.json files (default: every reference scene)");
+    compare->add_option("--reference-image", compareOptions.referenceImage, "With one scene: POV-Ray's render to compare with");
+    compare->add_option("--references", compareOptions.references, "Folder of reference scenes (default: the built-in ones)");
+    compare->add_option("--scene-tool", compareOptions.sceneTool, "The shadecheck_scene executable (default: the built one)");
+    compare->add_option("--json", compareOptions.outputs.json, "Write the JSON report here");
+    compare->add_option("--junit", compareOptions.outputs.junit, "Write JUnit XML here");
+    compare->add_option("--markdown", compareOptions.outputs.markdown, "Write a Markdown summary here");
+    compare->add_option("--html", compareOptions.outputs.html, "Write the HTML report folder here");
+    compare->add_option("--jobs", jobs, "Scenes compared at once (default: one per core)")->check(CLI::PositiveNumber);
+
+    shadecheck::cli::BenchOptions benchOptions;
+    CLI::App* bench = app.add_subcommand(
+        "bench", "Run the Google Benchmark suites (JSON output), or with --trade the speed/accuracy trade runner:\n"
+                 "error and time of every variant per axis, and the Pareto front.\n"
+                 "Examples: shadecheck bench --filter 'blinn-phong.*/eval' --json bench.json\n"
+                 "          shadecheck bench --trade --json trade.json && shadecheck report --trade trade.json");
+    bench->add_option("--filter", benchOptions.filter, "Only benchmarks matching this regex (suites) / axes containing it (trade)");
+    bench->add_flag("--trade", benchOptions.trade, "Run the speed/accuracy trade runner (instead of the suites)");
+    bench->add_flag("--suites", benchOptions.suites, "With --trade: run the suites as well");
+    bench->add_flag("--quick", benchOptions.quick, "Short runs: trade --quick, suites with --benchmark_min_time=0.01");
+    bench->add_option("--suite", benchOptions.only, "Only this suite executable (repeatable; default: every one the CPU runs)");
+    bench->add_option("--bench-dir", benchOptions.benchDir, "Folder of the benchmark executables (default: the built ones)");
+    bench->add_option("--references", benchOptions.references, "Reference scenes for the trade's render axes");
+    bench->add_option("--json", benchOptions.json, "Write the combined results here");
 
     shadecheck::cli::ReportOptions r;
     CLI::App* report = app.add_subcommand(
@@ -70,6 +143,8 @@ int main(int argc, char** argv) {
     report->add_flag("!--no-scenes", r.scenes, "Skip the reference scene comparisons");
     report->add_option("--references", r.references, "Folder of reference scenes (default: the source tree's references/)");
     report->add_option("--scene-tool", r.sceneTool, "The shadecheck_scene executable (default: the built one)");
+    report->add_option("--trade", r.trade, "Plot this speed/accuracy trade JSON (from shadecheck bench --trade --json FILE)");
+    report->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(CLI::PositiveNumber);
     std::vector<std::filesystem::path> mergeFiles;
     report->add_option("--merge", mergeFiles,
                        "Merge these shard JSON reports into one report instead (checks they cover the suite once)\n"
@@ -80,9 +155,14 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
     }
+    std::optional<tbb::global_control> threads;
+    if (jobs > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs));
     try {
         if (list->parsed()) return shadecheck::cli::runList(listOptions, std::cout);
+        if (bench->parsed()) return shadecheck::cli::runBench(benchOptions, std::cout, std::cerr);
         if (validate->parsed()) return shadecheck::cli::runValidate(v, selfPath(argv[0]), std::cout, std::cerr);
+        if (render->parsed()) return shadecheck::cli::runRender(renderOptions, std::cerr);
+        if (compare->parsed()) return shadecheck::cli::runCompare(compareOptions, std::cout, std::cerr);
         if (!mergeFiles.empty()) return shadecheck::cli::runMerge(mergeFiles, r.out, std::cout, std::cerr);
         return shadecheck::cli::runReport(r, std::cout, std::cerr);
     } catch (const std::exception& e) {

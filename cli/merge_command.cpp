@@ -7,7 +7,7 @@
 
 #include "cli/outputs.h"
 #include "cli/shard.h"
-#include "report/atomic_file.h"
+#include "io/atomic_file.h"
 #include "report/json_report.h"
 
 namespace shadecheck::cli {

@@ -3,7 +3,7 @@
 #include <set>
 
 #include "models/registry.h"
-#include "report/atomic_file.h"
+#include "io/atomic_file.h"
 #include "report/json_report.h"
 #include "report/junit_report.h"
 #include "report/markdown_report.h"
@@ -36,11 +36,12 @@ std::vector<ModelLobes> lobesFor(const std::vector<ValidationResult>& results) {
     return lobes;
 }
 
-void writeOutputs(const Report& report, const OutputOptions& o, const std::vector<ReportImage>& images) {
+void writeOutputs(const Report& report, const OutputOptions& o, const std::vector<ReportImage>& images,
+                  const std::string& tradeJson) {
     if (!o.json.empty()) writeFileAtomically(o.json, toJsonText(report));
     if (!o.junit.empty()) writeFileAtomically(o.junit, toJUnitXml(report));
     if (!o.markdown.empty()) writeFileAtomically(o.markdown, toMarkdown(report));
-    if (!o.html.empty()) writeHtmlReport({report, lobesFor(report.results), images, defaultReportAssetsDir()}, o.html);
+    if (!o.html.empty()) writeHtmlReport({report, lobesFor(report.results), images, defaultReportAssetsDir(), tradeJson}, o.html);
 }
 
 int exitCodeFor(const std::vector<ValidationResult>& results) {

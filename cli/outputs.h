@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "cli/shard.h"
@@ -23,7 +24,10 @@ Report makeReport(std::vector<ValidationResult> results, Tier tier, std::uint64_
 std::vector<ModelLobes> lobesFor(const std::vector<ValidationResult>& results);
 
 // Throws FileWriteError naming the file.
-void writeOutputs(const Report& report, const OutputOptions& options, const std::vector<ReportImage>& images = {});
+// `tradeJson`: a checked trade document (report/trade_document.h) for the HTML report's
+// speed/accuracy plot, or empty.
+void writeOutputs(const Report& report, const OutputOptions& options, const std::vector<ReportImage>& images = {},
+                  const std::string& tradeJson = {});
 
 // 0 when every verdict is acceptable, 1 when one failed, 3 when one is an error of the run.
 int exitCodeFor(const std::vector<ValidationResult>& results);

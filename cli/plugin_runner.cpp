@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/differential_command.h"
 #include "plugin/isolated_process.h"
 #include "plugin/plugin_library.h"
 #include "report/json_report.h"
@@ -118,6 +119,7 @@ std::vector<ValidationResult> validatePlugin(const PluginRunOptions& o) {
 //       __plugin-worker LIB MODEL PRESET VALIDATOR[,VALIDATOR...] TIER [SEED]
 int runPluginWorker(int argc, char** argv) {
     try {
+        if (argc >= 3 && std::string(argv[2]) == "--differential") return runDifferentialWorker(argc, argv);
         if (argc == 4 && std::string(argv[2]) == "--describe") {
             auto library = PluginLibrary::open(argv[3]);
             for (const auto& m : library->models()) {

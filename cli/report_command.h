@@ -19,6 +19,7 @@ struct ReportOptions {
     bool scenes = true;
     std::filesystem::path references;  // empty: the source tree's references/
     std::filesystem::path sceneTool;   // empty: the built shadecheck_scene
+    std::filesystem::path trade;       // a trade JSON (shadecheck bench --trade --json) to plot; empty: none
 };
 
 int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err);

@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <ostream>
+#include <set>
 
 #include <tbb/parallel_for.h>
 
@@ -33,6 +35,19 @@ std::optional<std::vector<SuiteCase>> selectBuiltinCases(const Selection& select
         for (const auto& e : builtinModels()) known.push_back(e.info.name);
         error = "--model: no built-in model is named '" + selection.model + "' (known: " + names(known) + ")";
         return std::nullopt;
+    }
+    if (!selection.tag.empty()) {
+        std::erase_if(models, [&](const ModelEntry* m) {
+            return std::find(m->info.tags.begin(), m->info.tags.end(), selection.tag) == m->info.tags.end();
+        });
+        if (models.empty()) {
+            std::set<std::string> known;
+            for (const auto& e : builtinModels()) known.insert(e.info.tags.begin(), e.info.tags.end());
+            error = "--tag: no " + (selection.model.empty() ? std::string("built-in model") : "model '" + selection.model + "'") +
+                    " carries the tag '" + selection.tag + "' (known tags: " +
+                    names(std::vector<std::string>(known.begin(), known.end())) + ")";
+            return std::nullopt;
+        }
     }
     std::vector<const ValidatorSpec*> validators;
     if (selection.validator.empty()) {

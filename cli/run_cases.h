@@ -18,6 +18,7 @@ struct Selection {
     std::string model;      // empty: all
     std::string preset;     // empty: all
     std::string validator;  // empty: all
+    std::string tag;        // empty: all; else only models carrying this tag ("microfacet", "lecture", ...)
 };
 
 // The built-in cases the selection names, in registry order; nullopt with a message naming the

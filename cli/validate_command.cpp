@@ -4,9 +4,10 @@
 #include <ostream>
 #include <vector>
 
+#include "cli/differential_command.h"
 #include "cli/plugin_runner.h"
 #include "plugin/plugin_library.h"
-#include "report/atomic_file.h"
+#include "io/atomic_file.h"
 
 namespace shadecheck::cli {
 namespace {
@@ -37,10 +38,31 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
         err << "shadecheck validate: " << error << "\n";
         return 2;
     }
+    // A day bounds the conversion to milliseconds; NaN fails both comparisons.
+    constexpr double kMaxPluginTimeoutSeconds = 86400.0;
+    if (!(options.pluginTimeoutSeconds > 0.0 && options.pluginTimeoutSeconds <= kMaxPluginTimeoutSeconds)) {
+        err << "shadecheck validate: --plugin-timeout: " << options.pluginTimeoutSeconds
+            << " is not a number of seconds in (0, " << kMaxPluginTimeoutSeconds << "]\n";
+        return 2;
+    }
+    // The differential check (--reference, --reference-table, --reference-values) adds one
+    // result per candidate model; `--validator differential` runs it alone.
+    const DifferentialOptions& differential = options.differential;
+    const bool differentialOnly = options.selection.validator == "differential";
+    try {
+        checkDifferentialOptions(differential);
+    } catch (const DifferentialInputError& e) {
+        err << "shadecheck validate: " << e.what() << "\n";
+        return 2;
+    }
+    if (differentialOnly && !differential.comparing()) {
+        err << "shadecheck validate: --validator differential needs --reference, --reference-table or --reference-values\n";
+        return 2;
+    }
     const auto start = std::chrono::steady_clock::now();
     std::vector<ValidationResult> results;
+    PluginRunOptions p;
     if (!options.plugin.empty()) {
-        PluginRunOptions p;
         p.plugin = std::filesystem::absolute(options.plugin);
         p.model = options.selection.model;
         p.preset = options.selection.preset;
@@ -49,6 +71,31 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
         p.seed = options.seed;
         p.timeout = std::chrono::milliseconds(static_cast<long long>(options.pluginTimeoutSeconds * 1000));
         p.self = self;
+    }
+    if (!differential.writeReferenceValues.empty()) {
+        try {
+            if (options.plugin.empty())
+                writeBuiltinReferenceValues(differential, options.selection.model, options.selection.preset, tier, options.seed);
+            else
+                writePluginReferenceValues(differential, p);
+        } catch (const DifferentialInputError& e) {
+            err << "shadecheck validate: " << e.what() << "\n";
+            return 2;
+        } catch (const PluginError& e) {
+            err << "shadecheck validate: " << e.what() << "\n";
+            return 2;
+        } catch (const FileWriteError& e) {
+            err << "shadecheck validate: " << e.what() << "\n";
+            return 3;
+        }
+        out << "wrote reference values to " << differential.writeReferenceValues.string() << "\n";
+        return 0;
+    }
+    if (!options.plugin.empty() && !differentialOnly) {
+        if (!options.selection.tag.empty()) {
+            err << "shadecheck validate: --tag selects built-in models; a plugin's models carry no tags (use --model)\n";
+            return 2;
+        }
         try {
             results = validatePlugin(p);
         } catch (const PluginError& e) {
@@ -59,13 +106,29 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
             err << "shadecheck validate: the selection names no model, preset or validator of " << p.plugin.string() << "\n";
             return 2;
         }
-    } else {
+    } else if (options.plugin.empty() && !differentialOnly) {
         auto cases = selectBuiltinCases(options.selection, error);
         if (!cases) {
             err << "shadecheck validate: " << error << "\n";
             return 2;
         }
         results = runCases(shardCases(*cases, *shard), tier, options.seed, err, progressWanted());
+    }
+    // The differential results belong to the first shard.
+    if (differential.comparing() && shard->owns(0)) {
+        try {
+            std::vector<ValidationResult> more =
+                options.plugin.empty()
+                    ? runBuiltinDifferential(differential, options.selection.model, options.selection.preset, tier, options.seed)
+                    : runPluginDifferential(differential, p);
+            results.insert(results.end(), more.begin(), more.end());
+        } catch (const DifferentialInputError& e) {
+            err << "shadecheck validate: " << e.what() << "\n";
+            return 2;
+        } catch (const PluginError& e) {
+            err << "shadecheck validate: " << e.what() << "\n";
+            return 2;
+        }
     }
     int failed = 0, errors = 0, unexpected = 0;
     for (const auto& r : results) {

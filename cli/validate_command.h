@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/differential_command.h"
 #include "cli/outputs.h"
 #include "cli/run_cases.h"
 
@@ -23,6 +24,7 @@ struct ValidateOptions {
     double pluginTimeoutSeconds = 120;  // per child process
     bool verbose = false;               // print notes, measures and curves too
     OutputOptions outputs;
+    DifferentialOptions differential;   // --reference, --map, ...: the differential check
 };
 
 // Exit codes (DESIGN.md, "The gate"): 0 every verdict as expected, 1 a verdict failed,

@@ -1,0 +1,28 @@
+#include "cli/install_layout.h"
+
+namespace shadecheck::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path executableDir() {
+    std::error_code error;
+    fs::path exe = fs::read_symlink("/proc/self/exe", error);
+    return error ? fs::path() : exe.parent_path();
+}
+
+}  // namespace
+
+fs::path defaultReferencesDir() {
+    fs::path installed = executableDir().parent_path() / "share" / "shadecheck" / "references";
+    if (fs::is_directory(installed)) return installed;
+    return SHADECHECK_REFERENCES_DIR;
+}
+
+fs::path defaultSceneTool() {
+    fs::path beside = executableDir() / "shadecheck_scene";
+    if (fs::exists(beside)) return beside;
+    return SHADECHECK_SCENE_TOOL;
+}
+
+}  // namespace shadecheck::cli

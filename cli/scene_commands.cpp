@@ -1,0 +1,105 @@
+#include "cli/scene_commands.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <iostream>
+#include <ostream>
+
+#include "cli/install_layout.h"
+#include "cli/scene_compare.h"
+#include "plugin/isolated_process.h"
+#include "io/atomic_file.h"
+
+namespace shadecheck::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path sceneTool(const fs::path& option) { return option.empty() ? defaultSceneTool() : option; }
+
+}  // namespace
+
+int runRender(const RenderOptions& options, std::ostream& err) {
+    if (!fs::is_regular_file(options.scene)) {
+        err << "shadecheck render: scene '" << options.scene.string() << "': no such file\n";
+        return 2;
+    }
+    std::vector<std::string> args{sceneTool(options.sceneTool).string(), "render", options.scene.string(),
+                                  options.output.string(), "--integrator", options.integrator, "--samples",
+                                  std::to_string(options.samples)};
+    if (!options.size.empty()) {
+        args.insert(args.end(), {"--size", std::to_string(options.size[0]), std::to_string(options.size[1])});
+    }
+    if (options.distantApproximation) args.push_back("--distant-approximation");
+    // The tool does the work with this process's standard streams; its exit code is ours.
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::cout.flush();
+    ::execv(argv[0], argv.data());
+    err << "shadecheck render: cannot run the scene tool '" << args[0] << "': " << std::strerror(errno) << "\n";
+    return 3;
+}
+
+int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& err) {
+    std::vector<SceneInput> scenes;
+    if (options.scenes.empty()) {
+        const fs::path root = options.references.empty() ? defaultReferencesDir() : options.references;
+        scenes = referenceScenes(root);
+        if (scenes.empty()) {
+            err << "shadecheck compare: '" << root.string() << "' holds no reference scene (folders with scene.json and povray.exr)\n";
+            return 2;
+        }
+    } else if (!options.referenceImage.empty()) {
+        if (options.scenes.size() != 1) {
+            err << "shadecheck compare: --reference-image needs exactly one scene, not " << options.scenes.size() << "\n";
+            return 2;
+        }
+        const fs::path& path = options.scenes.front();
+        const fs::path scene = fs::is_directory(path) ? path / "scene.json" : path;
+        for (const fs::path& file : {scene, options.referenceImage}) {
+            if (!fs::is_regular_file(file)) {
+                err << "shadecheck compare: '" << file.string() << "': no such file\n";
+                return 2;
+            }
+        }
+        scenes.push_back({fs::absolute(scene).parent_path().filename().string(), scene, options.referenceImage});
+    } else {
+        for (const fs::path& path : options.scenes) {
+            std::string error;
+            std::optional<SceneInput> scene = sceneFromPath(path, error);
+            if (!scene) {
+                err << "shadecheck compare: " << error << "\n";
+                return 2;
+            }
+            scenes.push_back(*scene);
+        }
+    }
+
+    const auto start = std::chrono::steady_clock::now();
+    const fs::path work = fs::temp_directory_path() / ("shadecheck-compare-" + std::to_string(::getpid()));
+    std::vector<ValidationResult> results;
+    std::vector<ReportImage> images;
+    for (auto& run : compareScenes(scenes, sceneTool(options.sceneTool), work)) {
+        out << summaryLine(run.result) << "\n    reproduce: " << run.result.reproduce << "\n";
+        if (!run.result.message.empty() && run.result.verdict != Verdict::Pass) out << "    " << run.result.message << "\n";
+        results.push_back(std::move(run.result));
+        images.insert(images.end(), run.images.begin(), run.images.end());
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    int status = exitCodeFor(results);
+    try {
+        writeOutputs(makeReport(results, Tier::Quick, 0, Shard{}, wall), options.outputs, images);
+    } catch (const FileWriteError& e) {
+        err << "shadecheck compare: " << e.what() << "\n";
+        status = 3;
+    }
+    std::error_code ignored;
+    fs::remove_all(work, ignored);
+    return status;
+}
+
+}  // namespace shadecheck::cli
