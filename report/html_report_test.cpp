@@ -183,5 +183,26 @@ TEST(TradeDocument, RejectsAnotherSchemaAndAVariantWithoutATimeNamingThePath) {
     }
 }
 
+TEST(TradeDocument, ReadsTheTradeInsideABenchDocument) {
+    // What `shadecheck bench --trade --json` writes: the trade under /trade of a bench document.
+    const std::string bench = std::string(R"({"schema": "shadecheck-bench", "schemaVersion": 1, "suites": [], "trade": )") +
+                              kTradeDocument + "}";
+    EXPECT_EQ(checkTradeDocument(bench, "b.json"), checkTradeDocument(kTradeDocument, "t.json"));
+    try {
+        checkTradeDocument(R"({"schema": "shadecheck-bench", "schemaVersion": 1, "suites": []})", "b.json");
+        ADD_FAILURE() << "accepted a bench document without a trade";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("b.json: /trade: this bench document holds no trade run"), std::string::npos)
+            << e.what();
+    }
+    try {
+        checkTradeDocument(R"({"schema": "shadecheck-bench", "trade": {"schema": "shadecheck-trade", "schemaVersion": 7}})",
+                           "b.json");
+        ADD_FAILURE() << "accepted a trade of another version";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("b.json: /trade/schemaVersion"), std::string::npos) << e.what();
+    }
+}
+
 }  // namespace
 }  // namespace shadecheck

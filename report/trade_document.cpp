@@ -15,11 +15,20 @@ std::string checkTradeDocument(const std::string& text, const std::string& sourc
     } catch (const nlohmann::json::parse_error& e) {
         throw std::invalid_argument(sourceName + ": not JSON: " + e.what());
     }
+    // `shadecheck bench --trade --json` writes a bench document with the trade under /trade.
+    std::string prefix;
+    if (j.is_object() && j.contains("schema") && j["schema"] == kBenchSchemaName) {
+        if (!j.contains("trade") || !j["trade"].is_object())
+            throw std::invalid_argument(sourceName + ": /trade: this bench document holds no trade run (run `shadecheck bench --trade`)");
+        nlohmann::json trade = j["trade"];
+        j = std::move(trade);
+        prefix = "/trade";
+    }
     auto fail = [&](const std::string& path, const std::string& problem) {
-        throw std::invalid_argument(sourceName + ": " + path + ": " + problem);
+        throw std::invalid_argument(sourceName + ": " + prefix + path + ": " + problem);
     };
     if (!j.is_object() || !j.contains("schema") || j["schema"] != kTradeSchemaName)
-        fail("/schema", std::string("expected \"") + kTradeSchemaName + "\", found " +
+        fail("/schema", std::string("expected \"") + kTradeSchemaName + "\" or \"" + kBenchSchemaName + "\", found " +
                             (j.is_object() && j.contains("schema") ? j["schema"].dump() : std::string("nothing")));
     if (!j.contains("schemaVersion") || j["schemaVersion"] != kTradeSchemaVersionRead)
         fail("/schemaVersion", "expected " + std::to_string(kTradeSchemaVersionRead) + ", found " +

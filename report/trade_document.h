@@ -9,8 +9,9 @@ namespace shadecheck {
 
 inline constexpr const char* kTradeSchemaName = "shadecheck-trade";
 inline constexpr int kTradeSchemaVersionRead = 1;
+inline constexpr const char* kBenchSchemaName = "shadecheck-bench";
 
-// Checks that `text` is a trade document of the version read here (every axis named, every
+// Checks that `text` is a trade document (or a bench document holding one under "trade") of the version read here (every axis named, every
 // variant with a name, an error and a time) and returns it as compact JSON. Throws
 // std::invalid_argument naming `sourceName` and the JSON path of the problem.
 std::string checkTradeDocument(const std::string& text, const std::string& sourceName);
