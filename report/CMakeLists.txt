@@ -6,6 +6,26 @@ execute_process(COMMAND git rev-parse --short=12 HEAD
   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
 if(NOT git_result EQUAL 0 OR NOT SHADECHECK_COMMIT)
   set(SHADECHECK_COMMIT unknown)
+else()
+  # Re-configure when HEAD moves, so a report never names the commit of an earlier build (the
+  # shard merge refuses shards of different commits).
+  execute_process(COMMAND git rev-parse --path-format=absolute --git-path HEAD
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_head_file OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND git symbolic-ref -q HEAD
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_branch_ref OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  set(git_watched ${git_head_file})
+  if(git_branch_ref)
+    execute_process(COMMAND git rev-parse --path-format=absolute --git-path ${git_branch_ref}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_ref_file OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(EXISTS "${git_ref_file}")
+      list(APPEND git_watched ${git_ref_file})
+    endif()
+  endif()
+  foreach(file IN LISTS git_watched)
+    if(EXISTS "${file}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
+    endif()
+  endforeach()
 endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 set(SHADECHECK_REPORTED_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} -fno-fast-math -ffp-contract=off")
