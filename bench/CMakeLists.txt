@@ -30,6 +30,11 @@ foreach(isa IN ITEMS avx2 avx512)
   endif()
 endforeach()
 
+# The validators' own cost: chi-square at 10^6 samples, the albedo and stability sweeps, the quick tier.
+add_executable(shadecheck_bench_validators validator_bench.cpp)
+target_link_libraries(shadecheck_bench_validators PRIVATE shadecheck::validators benchmark::benchmark TBB::tbb
+  shadecheck::options)
+
 # Measured-BRDF representations: time per evaluation of tables and SH against the analytic source.
 add_executable(shadecheck_bench_measured measured_bench.cpp)
 target_link_libraries(shadecheck_bench_measured PRIVATE shadecheck::measured benchmark::benchmark shadecheck::options)

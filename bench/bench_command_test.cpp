@@ -56,6 +56,21 @@ TEST(BenchCommand, AMissingExecutableIsBadUsageNamingIt) {
     EXPECT_EQ(runShadecheck("bench --no-such-option").exitCode, 2);
 }
 
+TEST(BenchCommand, AllPlansTheTimedToolsAndTheValidatorSuiteBeforeRunningAnything) {
+    // Every executable of --all is looked up before any runs: in an empty folder the first missing
+    // one is named, and with only the suites present, the timed tools are what is missing.
+    const std::string dir = "/tmp/shadecheck-bench-plan-" + std::to_string(::getpid());
+    std::filesystem::create_directories(dir);
+    for (const char* present : {"shadecheck_bench", "shadecheck_bench_batch_avx2", "shadecheck_bench_batch_avx512",
+                                "shadecheck_bench_measured", "shadecheck_bench_validators", "shadecheck_trade"})
+        std::filesystem::copy_file("/bin/true", dir + "/" + present);
+    CommandRun r = runShadecheck("bench --all --bench-dir " + dir);
+    std::filesystem::remove_all(dir);
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("'shadecheck_bench_render'"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("== shadecheck_bench"), std::string::npos) << "nothing runs before the plan is complete";
+}
+
 TEST(BenchCommand, HelpShowsAnExample) {
     CommandRun r = runShadecheck("bench --help");
     EXPECT_EQ(r.exitCode, 0);

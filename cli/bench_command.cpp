@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -64,6 +65,13 @@ nlohmann::json readJson(const fs::path& file) {
     return nlohmann::json::parse(text.str());
 }
 
+// Plain timed tools (they time whole processes, so not Google Benchmark): --json, --repetitions.
+constexpr const char* kTimedTools[] = {"shadecheck_bench_render", "shadecheck_bench_scaling"};
+
+bool isTimedTool(const std::string& name) {
+    return std::find(std::begin(kTimedTools), std::end(kTimedTools), name) != std::end(kTimedTools);
+}
+
 }  // namespace
 
 std::vector<std::string> defaultSuites() {
@@ -71,17 +79,22 @@ std::vector<std::string> defaultSuites() {
     if (__builtin_cpu_supports("x86-64-v3")) suites.push_back("shadecheck_bench_batch_avx2");
     if (__builtin_cpu_supports("x86-64-v4")) suites.push_back("shadecheck_bench_batch_avx512");
     suites.push_back("shadecheck_bench_measured");
+    suites.push_back("shadecheck_bench_validators");
     return suites;
 }
 
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) {
-    const bool runSuites = !options.trade || options.suites || !options.only.empty();
+    const bool runTrade = options.trade || options.all;
+    const bool runTools = options.render || options.all;
+    const bool runSuites = options.all || options.suites || !options.only.empty() || (!runTrade && !runTools);
     const std::vector<std::string> suites = options.only.empty() ? defaultSuites() : options.only;
     // Find everything first: a missing executable is bad usage, reported before any work.
     std::vector<std::pair<std::string, fs::path>> plan;
     if (runSuites)
         for (const auto& s : suites) plan.push_back({s, findExecutable(s, options.benchDir)});
-    if (options.trade) plan.push_back({"shadecheck_trade", findExecutable("shadecheck_trade", options.benchDir)});
+    if (runTrade) plan.push_back({"shadecheck_trade", findExecutable("shadecheck_trade", options.benchDir)});
+    if (runTools)
+        for (const char* tool : kTimedTools) plan.push_back({tool, findExecutable(tool, options.benchDir)});
     for (const auto& [name, path] : plan)
         if (path.empty()) {
             err << "shadecheck bench: cannot find the executable '" << name << "' "
@@ -103,6 +116,9 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             if (options.quick) argv.push_back("--quick");
             if (!options.filter.empty()) argv.insert(argv.end(), {"--filter", options.filter});
             if (!options.references.empty()) argv.insert(argv.end(), {"--references", options.references.string()});
+            argv.insert(argv.end(), {"--json", output.string()});
+        } else if (isTimedTool(name)) {
+            if (options.quick) argv.insert(argv.end(), {"--repetitions", "1"});
             argv.insert(argv.end(), {"--json", output.string()});
         } else {
             argv.push_back("--benchmark_out=" + output.string());

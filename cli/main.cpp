@@ -121,10 +121,14 @@ int main(int argc, char** argv) {
         "bench", "Run the Google Benchmark suites (JSON output), or with --trade the speed/accuracy trade runner:\n"
                  "error and time of every variant per axis, and the Pareto front.\n"
                  "Examples: shadecheck bench --filter 'blinn-phong.*/eval' --json bench.json\n"
-                 "          shadecheck bench --trade --json trade.json && shadecheck report --trade trade.json");
+                 "          shadecheck bench --trade --json trade.json && shadecheck report --trade trade.json\n"
+                 "          shadecheck bench --all --json everything.json   # suites, trade, renderer vs POV-Ray, scaling");
     bench->add_option("--filter", benchOptions.filter, "Only benchmarks matching this regex (suites) / axes containing it (trade)");
     bench->add_flag("--trade", benchOptions.trade, "Run the speed/accuracy trade runner (instead of the suites)");
     bench->add_flag("--suites", benchOptions.suites, "With --trade: run the suites as well");
+    bench->add_flag("--render", benchOptions.render,
+                    "Also time the renderer against POV-Ray (shadecheck_bench_render) and the scaling fits (shadecheck_bench_scaling)");
+    bench->add_flag("--all", benchOptions.all, "Everything: the suites, the trade runner, the renderer and the scaling fits");
     bench->add_flag("--quick", benchOptions.quick, "Short runs: trade --quick, suites with --benchmark_min_time=0.01");
     bench->add_option("--suite", benchOptions.only, "Only this suite executable (repeatable; default: every one the CPU runs)");
     bench->add_option("--bench-dir", benchOptions.benchDir, "Folder of the benchmark executables (default: the built ones)");
