@@ -39,6 +39,7 @@
 
 #include "bench/median.h"
 #include "bench/povray_statistics.h"
+#include "bench/tool_arguments.h"
 #include "render/image_compare.h"
 #include "render/image_io.h"
 #include "render/povray_export.h"
@@ -53,10 +54,8 @@ using namespace shadecheck::render;
 using Json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
-class UsageError : public std::invalid_argument {
-public:
-    using std::invalid_argument::invalid_argument;
-};
+using bench::integerArgument;
+using bench::UsageError;
 
 class InternalError : public std::runtime_error {
 public:
@@ -72,20 +71,6 @@ struct Options {
     std::filesystem::path workDir;
     bool oursOnly = false;
 };
-
-int integerArgument(const std::string& option, const std::string& text, int lo, int hi) {
-    std::size_t used = 0;
-    int value = 0;
-    try {
-        value = std::stoi(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || value < lo || value > hi)
-        throw UsageError(option + ": '" + text + "' is not an integer in [" + std::to_string(lo) + ", " +
-                         std::to_string(hi) + "]");
-    return value;
-}
 
 Options parseArguments(const std::vector<std::string>& args) {
     Options o;

@@ -29,6 +29,7 @@
 
 #include "bench/median.h"
 #include "bench/power_law_fit.h"
+#include "bench/tool_arguments.h"
 #include "models/blinn_phong.h"
 #include "models/rng.h"
 #include "models/warps.h"
@@ -44,10 +45,8 @@ using namespace shadecheck;
 using namespace shadecheck::render;
 using Json = nlohmann::ordered_json;
 
-class UsageError : public std::invalid_argument {
-public:
-    using std::invalid_argument::invalid_argument;
-};
+using bench::integerArgument;
+using bench::UsageError;
 
 struct Options {
     int repetitions = 5;
@@ -209,20 +208,6 @@ Axis samplesAxis(const Options& o) {
         a.costs.push_back(medianTime(o.repetitions, [&] { renderFurnace(scene, {.samplesPerPixel = spp}); }));
     }
     return a;
-}
-
-int integerArgument(const std::string& option, const std::string& text, int lo, int hi) {
-    std::size_t used = 0;
-    int value = 0;
-    try {
-        value = std::stoi(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || value < lo || value > hi)
-        throw UsageError(option + ": '" + text + "' is not an integer in [" + std::to_string(lo) + ", " +
-                         std::to_string(hi) + "]");
-    return value;
 }
 
 Options parseArguments(const std::vector<std::string>& args) {

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/install_layout.h"
 #include "io/atomic_file.h"
 #include "report/build_info.h"
 #include "report/report.h"
@@ -24,12 +25,6 @@ namespace shadecheck::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path executableDir() {
-    std::error_code error;
-    fs::path exe = fs::read_symlink("/proc/self/exe", error);
-    return error ? fs::path() : exe.parent_path();
-}
 
 // The folder holding the executable `name`: --bench-dir, else beside shadecheck (an install),
 // else the build tree's bench/. Empty when none has it.

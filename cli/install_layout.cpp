@@ -1,7 +1,6 @@
 #include "cli/install_layout.h"
 
 namespace shadecheck::cli {
-namespace {
 
 namespace fs = std::filesystem;
 
@@ -10,8 +9,6 @@ fs::path executableDir() {
     fs::path exe = fs::read_symlink("/proc/self/exe", error);
     return error ? fs::path() : exe.parent_path();
 }
-
-}  // namespace
 
 fs::path defaultReferencesDir() {
     fs::path installed = executableDir().parent_path() / "share" / "shadecheck" / "references";

@@ -6,6 +6,9 @@
 
 namespace shadecheck::cli {
 
+// The folder of the running executable (empty if /proc/self/exe cannot be read).
+std::filesystem::path executableDir();
+
 // <prefix>/share/shadecheck/references when installed, else the source tree's references/.
 std::filesystem::path defaultReferencesDir();
 
