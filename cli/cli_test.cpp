@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli/cli_test_support.h"
 #include "plugin/isolated_process.h"
 #include "report/json_report.h"
 
@@ -19,10 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-ChildOutcome shadecheck(std::vector<std::string> args) {
-    args.insert(args.begin(), SHADECHECK_EXE);
-    return runIsolated(args, 600s);
-}
+using test::runShadecheck;
 
 std::string plugin(const char* kind) { return std::string(TEST_PLUGIN_DIR) + "/test_plugin_" + kind + ".so"; }
 
@@ -38,7 +36,7 @@ protected:
 };
 
 TEST_F(Cli, AllVerdictsAsExpectedExitsZero) {
-    ChildOutcome out = shadecheck({"validate", "--model", "lambert", "--preset", "white"});
+    ChildOutcome out = runShadecheck({"validate", "--model", "lambert", "--preset", "white"});
     EXPECT_EQ(out.exitCode, 0) << out.output << out.errorOutput;
     EXPECT_NE(out.output.find("PASS  furnace  lambert/white"), std::string::npos) << out.output;
     EXPECT_NE(out.output.find("reproduce: shadecheck validate --model lambert --preset white --validator furnace"),
@@ -46,24 +44,24 @@ TEST_F(Cli, AllVerdictsAsExpectedExitsZero) {
 }
 
 TEST_F(Cli, BadInputExitsTwoAndNamesTheValue) {
-    ChildOutcome model = shadecheck({"validate", "--model", "no-such-model"});
+    ChildOutcome model = runShadecheck({"validate", "--model", "no-such-model"});
     EXPECT_EQ(model.exitCode, 2);
     EXPECT_NE(model.errorOutput.find("no built-in model is named 'no-such-model'"), std::string::npos) << model.errorOutput;
-    ChildOutcome tier = shadecheck({"validate", "--model", "lambert", "--tier", "medium"});
+    ChildOutcome tier = runShadecheck({"validate", "--model", "lambert", "--tier", "medium"});
     EXPECT_EQ(tier.exitCode, 2);
     EXPECT_NE(tier.errorOutput.find("unknown tier 'medium'"), std::string::npos);
-    ChildOutcome shard = shadecheck({"validate", "--model", "lambert", "--shard", "5/4"});
+    ChildOutcome shard = runShadecheck({"validate", "--model", "lambert", "--shard", "5/4"});
     EXPECT_EQ(shard.exitCode, 2);
     EXPECT_NE(shard.errorOutput.find("'5/4' is not i/n"), std::string::npos);
-    EXPECT_EQ(shadecheck({"validate", "--no-such-flag"}).exitCode, 2);
-    ChildOutcome missing = shadecheck({"validate", "--plugin", plugin("no_symbol")});
+    EXPECT_EQ(runShadecheck({"validate", "--no-such-flag"}).exitCode, 2);
+    ChildOutcome missing = runShadecheck({"validate", "--plugin", plugin("no_symbol")});
     EXPECT_EQ(missing.exitCode, 2);
     EXPECT_NE(missing.errorOutput.find("missing symbol 'shadecheck_plugin'"), std::string::npos) << missing.errorOutput;
 }
 
 TEST_F(Cli, AFailedVerdictExitsOneAndTheReportsSayWhy) {
     fs::path json = dir_ / "r.json", junit = dir_ / "r.xml", md = dir_ / "r.md";
-    ChildOutcome out = shadecheck({"validate", "--plugin", plugin("nan"), "--preset", "typical", "--json", json.string(),
+    ChildOutcome out = runShadecheck({"validate", "--plugin", plugin("nan"), "--preset", "typical", "--json", json.string(),
                                    "--junit", junit.string(), "--markdown", md.string()});
     EXPECT_EQ(out.exitCode, 1) << out.output << out.errorOutput;
     Report report = readJsonReport(json);
@@ -76,7 +74,7 @@ TEST_F(Cli, AFailedVerdictExitsOneAndTheReportsSayWhy) {
 
 TEST_F(Cli, ACrashingOrHangingPluginFailsItsCasesAndTheRunGoesOn) {
     fs::path json = dir_ / "crash.json";
-    ChildOutcome crash = shadecheck({"validate", "--plugin", plugin("segfault"), "--preset", "typical", "--json", json.string()});
+    ChildOutcome crash = runShadecheck({"validate", "--plugin", plugin("segfault"), "--preset", "typical", "--json", json.string()});
     EXPECT_EQ(crash.exitCode, 1) << crash.errorOutput;
     Report report = readJsonReport(json);
     EXPECT_EQ(report.results.size(), 7u) << "every validator has a verdict, the crashed ones included";
@@ -88,15 +86,15 @@ TEST_F(Cli, ACrashingOrHangingPluginFailsItsCasesAndTheRunGoesOn) {
         EXPECT_NE(r.worst.what.find("eval(wi=("), std::string::npos) << r.worst.what;
     }
     EXPECT_GE(crashed, 1);
-    ChildOutcome hang = shadecheck({"validate", "--plugin", plugin("hang"), "--preset", "typical", "--validator",
+    ChildOutcome hang = runShadecheck({"validate", "--plugin", plugin("hang"), "--preset", "typical", "--validator",
                                     "reciprocity", "--plugin-timeout", "2"});
     EXPECT_EQ(hang.exitCode, 1);
     EXPECT_NE(hang.output.find("did not finish within the time limit"), std::string::npos) << hang.output;
-    ChildOutcome overflow = shadecheck({"validate", "--plugin", plugin("stack_overflow"), "--preset", "typical",
+    ChildOutcome overflow = runShadecheck({"validate", "--plugin", plugin("stack_overflow"), "--preset", "typical",
                                         "--validator", "energy"});
     EXPECT_EQ(overflow.exitCode, 1);
     EXPECT_NE(overflow.output.find("SIGSEGV"), std::string::npos) << overflow.output;
-    ChildOutcome good = shadecheck({"validate", "--plugin", plugin("good")});
+    ChildOutcome good = runShadecheck({"validate", "--plugin", plugin("good")});
     EXPECT_EQ(good.exitCode, 0) << good.output;
 }
 
@@ -111,14 +109,14 @@ TEST_F(Cli, FourShardsGiveExactlyTheVerdictsOfOneRun) {
     std::vector<std::string> selection = {"validate", "--model", "phong-normalized"};
     auto whole = selection;
     whole.insert(whole.end(), {"--json", (dir_ / "whole.json").string()});
-    ASSERT_EQ(shadecheck(whole).exitCode, 0);
+    ASSERT_EQ(runShadecheck(whole).exitCode, 0);
     std::vector<std::thread> shards;
     std::vector<int> codes(4, -1);
     for (int i = 0; i < 4; ++i)
         shards.emplace_back([&, i] {
             auto args = selection;
             args.insert(args.end(), {"--shard", std::to_string(i + 1) + "/4", "--json", (dir_ / ("shard" + std::to_string(i) + ".json")).string()});
-            codes[static_cast<std::size_t>(i)] = shadecheck(args).exitCode;
+            codes[static_cast<std::size_t>(i)] = runShadecheck(args).exitCode;
         });
     for (auto& t : shards) t.join();
     std::map<std::string, std::pair<Verdict, double>> merged;
@@ -138,24 +136,24 @@ TEST_F(Cli, FourShardsGiveExactlyTheVerdictsOfOneRun) {
     ::setenv("GTEST_SHARD_INDEX", "2", 1);
     auto viaEnv = selection;
     viaEnv.insert(viaEnv.end(), {"--json", (dir_ / "env.json").string()});
-    EXPECT_EQ(shadecheck(viaEnv).exitCode, 0);
+    EXPECT_EQ(runShadecheck(viaEnv).exitCode, 0);
     ::unsetenv("GTEST_TOTAL_SHARDS");
     ::unsetenv("GTEST_SHARD_INDEX");
     EXPECT_EQ(verdicts(readJsonReport(dir_ / "env.json")), verdicts(readJsonReport(dir_ / "shard2.json")));
 
     // `report --merge` gives one report with the same verdicts, and checks the shards.
     auto shardFile = [&](int i) { return (dir_ / ("shard" + std::to_string(i) + ".json")).string(); };
-    ChildOutcome mergeRun = shadecheck({"report", "--merge", shardFile(2), shardFile(0), shardFile(3), shardFile(1), "--out",
+    ChildOutcome mergeRun = runShadecheck({"report", "--merge", shardFile(2), shardFile(0), shardFile(3), shardFile(1), "--out",
                                       (dir_ / "merged").string()});
     ASSERT_EQ(mergeRun.exitCode, 0) << mergeRun.errorOutput;
     EXPECT_EQ(verdicts(readJsonReport(dir_ / "merged" / "report.json")), expected);
     EXPECT_TRUE(fs::exists(dir_ / "merged" / "junit.xml"));
     EXPECT_TRUE(fs::exists(dir_ / "merged" / "index.html"));
 
-    ChildOutcome missing = shadecheck({"report", "--merge", shardFile(0), shardFile(1), shardFile(2), "--out", (dir_ / "m2").string()});
+    ChildOutcome missing = runShadecheck({"report", "--merge", shardFile(0), shardFile(1), shardFile(2), "--out", (dir_ / "m2").string()});
     EXPECT_EQ(missing.exitCode, 2);
     EXPECT_NE(missing.errorOutput.find("shard 4/4 is missing"), std::string::npos) << missing.errorOutput;
-    ChildOutcome twice = shadecheck({"report", "--merge", shardFile(0), shardFile(0), "--out", (dir_ / "m3").string()});
+    ChildOutcome twice = runShadecheck({"report", "--merge", shardFile(0), shardFile(0), "--out", (dir_ / "m3").string()});
     EXPECT_EQ(twice.exitCode, 2);
     EXPECT_NE(twice.errorOutput.find("was already given by"), std::string::npos) << twice.errorOutput;
     // A shard from another commit: the suites may differ, so the merge refuses.
@@ -167,7 +165,7 @@ TEST_F(Cli, FourShardsGiveExactlyTheVerdictsOfOneRun) {
     ASSERT_NE(at, std::string::npos);
     other.insert(at + 11, "x");
     std::ofstream(dir_ / "other.json") << other;
-    ChildOutcome mixed = shadecheck({"report", "--merge", shardFile(0), shardFile(1), shardFile(2),
+    ChildOutcome mixed = runShadecheck({"report", "--merge", shardFile(0), shardFile(1), shardFile(2),
                                      (dir_ / "other.json").string(), "--out", (dir_ / "m4").string()});
     EXPECT_EQ(mixed.exitCode, 2);
     EXPECT_NE(mixed.errorOutput.find("commit"), std::string::npos) << mixed.errorOutput;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/cli_test_support.h"
 #include "plugin/isolated_process.h"
 
 namespace shadecheck {
@@ -17,10 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-ChildOutcome shadecheck(std::vector<std::string> args) {
-    args.insert(args.begin(), SHADECHECK_EXE);
-    return runIsolated(args, 600s);
-}
+using test::runShadecheck;
 
 std::string ggx(const char* kind) { return std::string(TEST_PLUGIN_DIR) + "/ggx_plugin_" + kind + ".so"; }
 
@@ -47,7 +45,7 @@ protected:
 TEST_F(DifferentialCli, PluginWithTheRightConventionPasses) {
     auto args = againstGgx("right", "alpha=roughness^2");
     args.insert(args.end(), {"--json", (dir_ / "r.json").string()});
-    ChildOutcome out = shadecheck(args);
+    ChildOutcome out = runShadecheck(args);
     EXPECT_EQ(out.exitCode, 0) << out.output << out.errorOutput;
     EXPECT_NE(out.output.find("PASS  differential  ggx-plugin/sweep"), std::string::npos) << out.output;
     EXPECT_NE(out.output.find("--reference cook-torrance-ggx-smith-correlated-schlick --map 'alpha=roughness^2'"),
@@ -59,43 +57,43 @@ TEST_F(DifferentialCli, PluginWithTheRightConventionPasses) {
 }
 
 TEST_F(DifferentialCli, WrongButValidPluginsFail) {
-    ChildOutcome unsquared = shadecheck(againstGgx("unsquared", "alpha=roughness^2"));
+    ChildOutcome unsquared = runShadecheck(againstGgx("unsquared", "alpha=roughness^2"));
     EXPECT_EQ(unsquared.exitCode, 1) << unsquared.output << unsquared.errorOutput;
     EXPECT_NE(unsquared.output.find("FAIL  differential  ggx-plugin/sweep"), std::string::npos) << unsquared.output;
-    ChildOutcome schlick4 = shadecheck(againstGgx("schlick4", "alpha=roughness^2"));
+    ChildOutcome schlick4 = runShadecheck(againstGgx("schlick4", "alpha=roughness^2"));
     EXPECT_EQ(schlick4.exitCode, 1) << schlick4.output << schlick4.errorOutput;
     // That the property validators pass these plugins is differential_cli_full_test.cpp's (a
     // second each); validators/differential_test.cpp shows it for the C++ variants.
 }
 
 TEST_F(DifferentialCli, BadMapsAreBadInput) {
-    ChildOutcome syntax = shadecheck(againstGgx("right", "alpha=roughness^^2"));
+    ChildOutcome syntax = runShadecheck(againstGgx("right", "alpha=roughness^^2"));
     EXPECT_EQ(syntax.exitCode, 2);
     EXPECT_NE(syntax.errorOutput.find("--map 'alpha=roughness^^2': column 17"), std::string::npos) << syntax.errorOutput;
-    ChildOutcome name = shadecheck(againstGgx("right", "alpha=rough^2"));
+    ChildOutcome name = runShadecheck(againstGgx("right", "alpha=rough^2"));
     EXPECT_EQ(name.exitCode, 2);
     EXPECT_NE(name.errorOutput.find("'rough' is not a parameter of the candidate model (it has: roughness, f0)"),
               std::string::npos) << name.errorOutput;
-    ChildOutcome range = shadecheck(againstGgx("right", "alpha=roughness*2"));
+    ChildOutcome range = runShadecheck(againstGgx("right", "alpha=roughness*2"));
     EXPECT_EQ(range.exitCode, 2);
     EXPECT_NE(range.errorOutput.find("reference parameter 'alpha' = 2 is outside its range"), std::string::npos)
         << range.errorOutput;
-    ChildOutcome unknown = shadecheck({"validate", "--model", "lambert", "--reference", "ggx"});
+    ChildOutcome unknown = runShadecheck({"validate", "--model", "lambert", "--reference", "ggx"});
     EXPECT_EQ(unknown.exitCode, 2);
     EXPECT_NE(unknown.errorOutput.find("--reference: no built-in model is named 'ggx'"), std::string::npos);
 }
 
 TEST_F(DifferentialCli, BuiltinCandidateAgainstABuiltinReference) {
-    ChildOutcome same = shadecheck({"validate", "--model", kGgx, "--reference", kGgx, "--validator", "differential"});
+    ChildOutcome same = runShadecheck({"validate", "--model", kGgx, "--reference", kGgx, "--validator", "differential"});
     EXPECT_EQ(same.exitCode, 0) << same.output << same.errorOutput;
-    ChildOutcome beckmann = shadecheck({"validate", "--model", "cook-torrance-beckmann-smith-correlated-schlick",
+    ChildOutcome beckmann = runShadecheck({"validate", "--model", "cook-torrance-beckmann-smith-correlated-schlick",
                                         "--preset", "typical", "--reference", kGgx, "--validator", "differential"});
     EXPECT_EQ(beckmann.exitCode, 1) << beckmann.output << beckmann.errorOutput;
 }
 
 TEST_F(DifferentialCli, PinnedReferenceValuesCatchAChangedShader) {
     const fs::path pinned = dir_ / "pinned.json";
-    ChildOutcome write = shadecheck({"validate", "--plugin", ggx("right"), "--write-reference-values", pinned.string(),
+    ChildOutcome write = runShadecheck({"validate", "--plugin", ggx("right"), "--write-reference-values", pinned.string(),
                                      "--pin-count", "16"});
     ASSERT_EQ(write.exitCode, 0) << write.output << write.errorOutput;
     ASSERT_TRUE(fs::exists(pinned));
@@ -111,10 +109,10 @@ TEST_F(DifferentialCli, PinnedReferenceValuesCatchAChangedShader) {
     EXPECT_LT(records, 16u * 10u);
     std::vector<std::string> check = {"validate", "--plugin", ggx("right"), "--reference-values", pinned.string(),
                                       "--validator", "differential"};
-    ChildOutcome same = shadecheck(check);
+    ChildOutcome same = runShadecheck(check);
     EXPECT_EQ(same.exitCode, 0) << same.output << same.errorOutput;
     check[2] = ggx("schlick4");  // the same model name, a changed formula
-    ChildOutcome changed = shadecheck(check);
+    ChildOutcome changed = runShadecheck(check);
     EXPECT_EQ(changed.exitCode, 1) << changed.output << changed.errorOutput;
     EXPECT_NE(changed.output.find("FAIL  differential  ggx-plugin/pinned-values"), std::string::npos) << changed.output;
 }
@@ -124,14 +122,14 @@ TEST_F(DifferentialCli, MalformedReferenceValuesNameTheFileAndThePath) {
     std::ofstream(bad) << R"({"format": "shadecheck-reference-values", "version": 1, "records": [
         {"model": "lambert", "wi": [0, 0, 1], "wo": [0, 0, 1], "value": [0.25, 0.25, 0.25]},
         {"model": "lambert", "wi": [0, "up", 1], "wo": [0, 0, 1], "value": [0.25, 0.25, 0.25]}]})";
-    ChildOutcome out = shadecheck({"validate", "--model", "lambert", "--reference-values", bad.string(), "--validator",
+    ChildOutcome out = runShadecheck({"validate", "--model", "lambert", "--reference-values", bad.string(), "--validator",
                                    "differential"});
     EXPECT_EQ(out.exitCode, 2);
     EXPECT_NE(out.errorOutput.find(bad.string() + ": $.records[1].wi[1]: expected a number, got \"up\""),
               std::string::npos) << out.errorOutput;
     std::ofstream(bad, std::ios::trunc) << R"({"format": "shadecheck-reference-values", "version": 1, "records": [
         {"model": "lambert", "parameters": {"kd": 2}, "wi": [0, 0, 1], "wo": [0, 0, 1], "value": [1, 1, 1]}]})";
-    ChildOutcome range = shadecheck({"validate", "--model", "lambert", "--reference-values", bad.string(), "--validator",
+    ChildOutcome range = runShadecheck({"validate", "--model", "lambert", "--reference-values", bad.string(), "--validator",
                                      "differential"});
     EXPECT_EQ(range.exitCode, 2);
     EXPECT_NE(range.errorOutput.find("$.records[0]: parameter 'kd' channel r = 2 is outside its range"),
