@@ -145,7 +145,12 @@ TEST_P(InterruptedRegeneration, LeavesThePreviousFilesByteForByteAndNoTemporaryF
     EXPECT_FALSE(seen.empty()) << "no '" << c.during << "*' appeared within 60 s";
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == c.signal)
         << "the script was to end by signal " << c.signal << " (sent when '" << seen << "' appeared), status " << status;
-    // The script waits for its step to end before it returns, so nothing writes here any more.
+    // The script stops its step and waits for it before it ends, so no process is left in its
+    // group: one still running (an export or a POV-Ray render) could write a temporary file after
+    // the snapshot below.
+    const bool stepOutlivedScript = ::kill(-run, 0) == 0;
+    if (stepOutlivedScript) ::kill(-run, SIGKILL);
+    EXPECT_FALSE(stepOutlivedScript) << "a step the script started outlived it (signal sent when '" << seen << "' appeared)";
     const auto after = snapshot(scene_);
     for (const auto& [name, bytes] : after)
         EXPECT_TRUE(before.count(name)) << "left behind: " << name << " (signal sent when '" << seen << "' appeared)";
