@@ -1,6 +1,6 @@
 # Cross-cutting robustness tests: the bad-input corpus, and interrupted writes.
 if(SHADECHECK_BUILD_TESTS)
-  # One CTest entry per case of tests/bad-inputs/cases.json.
+  # tests/bad-inputs/cases.json: one CTest entry per reader or command, each running all its cases.
   shadecheck_add_gtest(bad_inputs_test AREA robust SOURCES bad_inputs_test.cpp
     LIBRARIES shadecheck::render shadecheck::measured shadecheck::plugin shadecheck::report nlohmann_json::nlohmann_json)
   add_dependencies(bad_inputs_test shadecheck shadecheck_scene test_plugin_good test_plugin_no_symbol

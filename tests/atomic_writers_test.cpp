@@ -16,18 +16,13 @@
 #include "measured/merl_file.h"
 #include "render/povray_export.h"
 #include "render/scene.h"
+#include "tests/folder_snapshot.h"
 
 namespace shadecheck {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readBytes(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
-}
+using shadecheck::test::readBytes;
 
 std::vector<std::string> names(const fs::path& dir) {
     std::vector<std::string> out;

@@ -26,11 +26,14 @@
 #include "render/mesh.h"
 #include "render/scene.h"
 #include "report/json_report.h"
+#include "tests/folder_snapshot.h"
 
 namespace shadecheck {
 namespace {
 
 namespace fs = std::filesystem;
+using shadecheck::test::readBytes;
+using shadecheck::test::snapshot;
 using namespace std::chrono_literals;
 
 struct BadInput {
@@ -71,22 +74,6 @@ std::vector<BadInput> loadCases() {
 
 bool isChildRunner(const std::string& run) {
     return run == "shadecheck" || run == "shadecheck_scene" || run == "bench-compare";
-}
-
-std::string readBytes(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
-}
-
-// Every file under `dir` with its bytes: compared before and after a case, it shows that no
-// file was created, removed or changed there.
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& entry : fs::recursive_directory_iterator(dir))
-        files[fs::relative(entry.path(), dir).string()] = entry.is_regular_file() ? readBytes(entry.path()) : "(folder)";
-    return files;
 }
 
 std::string substitute(std::string arg, const std::map<std::string, std::string>& values) {

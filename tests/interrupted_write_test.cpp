@@ -18,25 +18,15 @@
 #include <string>
 #include <vector>
 
+#include "tests/folder_snapshot.h"
+
 extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readBytes(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
-}
-
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& entry : fs::recursive_directory_iterator(dir))
-        files[fs::relative(entry.path(), dir).string()] = entry.is_regular_file() ? readBytes(entry.path()) : "(folder)";
-    return files;
-}
+using shadecheck::test::readBytes;
+using shadecheck::test::snapshot;
 
 pid_t spawn(const std::vector<std::string>& args) {
     std::vector<char*> argv;

@@ -20,30 +20,20 @@
 #include <string>
 #include <vector>
 
+#include "tests/folder_snapshot.h"
+
 extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
+using shadecheck::test::readBytes;
+using shadecheck::test::snapshot;
 
 // The smallest reference (128×96, one sphere): POV-Ray renders it in well under a second.
 const fs::path kSceneSource = fs::path(SHADECHECK_REFERENCES_DIR) / "01_diffuse_sphere";
 const std::string kPreviousPov = "// the previous scene.pov: must survive an interrupted run\n";
 const std::string kPreviousExr = "the previous povray.exr: must survive an interrupted run\n";
-
-std::string readBytes(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
-}
-
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& entry : fs::recursive_directory_iterator(dir))
-        files[fs::relative(entry.path(), dir).string()] = entry.is_regular_file() ? readBytes(entry.path()) : "(folder)";
-    return files;
-}
 
 // Starts the script in its own process group (so a signal to the group reaches it and its
 // children, as a terminal's Ctrl-C does), output to /dev/null.
