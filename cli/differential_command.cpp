@@ -21,22 +21,6 @@ namespace {
 
 using nlohmann::json;
 
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);)
-        if (!line.empty()) out.push_back(line);
-    return out;
-}
-
-std::string lastLines(const std::string& text, std::size_t count) {
-    auto all = lines(text);
-    std::string out;
-    for (std::size_t i = all.size() > count ? all.size() - count : 0; i < all.size(); ++i)
-        out += (out.empty() ? "" : "\n") + all[i];
-    return out;
-}
-
 std::string shellQuoted(const std::string& text) {
     std::string out = "'";
     for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -191,7 +175,7 @@ ValidationResult crashResult(const std::string& model, const std::string& reprod
     r.worst.what = describeCall(out.lastCall);
     r.tier = toString(tier);
     r.message = "the plugin's process " + out.describe();
-    std::string tail = lastLines(out.errorOutput, 3);
+    std::string tail = out.errorTail(3);
     if (!tail.empty()) r.notes.push_back("plugin stderr: " + tail);
     r.reproduce = reproduce;
     return r;
@@ -215,16 +199,9 @@ json requestJson(const DifferentialOptions& o, const PluginRunOptions& p, const 
 }
 
 std::vector<std::string> pluginModels(const PluginRunOptions& p) {
-    ChildOutcome out = runIsolated({p.self.string(), "__plugin-worker", "--describe", p.plugin.string()}, p.timeout);
-    if (out.kind != ChildOutcome::Kind::Exited || out.exitCode != 0) {
-        std::string why = out.kind == ChildOutcome::Kind::Exited ? lastLines(out.errorOutput, 5) : out.describe();
-        throw PluginError(p.plugin.string() + ": loading the plugin failed: " + why);
-    }
     std::vector<std::string> models;
-    for (const auto& line : lines(out.output)) {
-        std::string name = json::parse(line).at("model").get<std::string>();
-        if (p.model.empty() || name == p.model) models.push_back(name);
-    }
+    for (const auto& declared : describePlugin(p))
+        if (p.model.empty() || declared.name == p.model) models.push_back(declared.name);
     if (models.empty()) throw DifferentialInputError("--model: the plugin " + p.plugin.string() + " has no model '" + p.model + "'");
     return models;
 }
@@ -233,7 +210,7 @@ ChildOutcome runWorker(const PluginRunOptions& p, const json& request) {
     ChildOutcome out =
         runIsolated({p.self.string(), "__plugin-worker", "--differential", p.plugin.string(), request.dump()}, p.timeout);
     if (out.kind == ChildOutcome::Kind::Exited && out.exitCode == 2)
-        throw DifferentialInputError(lastLines(out.errorOutput, 5));
+        throw DifferentialInputError(out.errorTail(5));
     return out;
 }
 
@@ -273,7 +250,7 @@ std::vector<ValidationResult> runPluginDifferential(const DifferentialOptions& o
     for (const auto& model : pluginModels(p)) {
         ChildOutcome out = runWorker(p, requestJson(options, p, model, false));
         bool finished = out.kind == ChildOutcome::Kind::Exited && out.exitCode == 0;
-        std::vector<std::string> got = lines(out.output);
+        std::vector<std::string> got = out.outputLines();
         if (finished && !got.empty()) {
             for (const auto& line : got) results.push_back(parseResultJsonLine(line, "plugin worker for " + model));
         } else {

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <iostream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -14,40 +13,6 @@
 
 namespace shadecheck::cli {
 namespace {
-
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);)
-        if (!line.empty()) out.push_back(line);
-    return out;
-}
-
-std::string lastLines(const std::string& text, std::size_t count) {
-    auto all = lines(text);
-    std::string out;
-    for (std::size_t i = all.size() > count ? all.size() - count : 0; i < all.size(); ++i) out += all[i] + "\n";
-    return out;
-}
-
-struct PluginCases {
-    std::string model;
-    std::vector<std::string> presets;
-};
-
-std::vector<PluginCases> describe(const PluginRunOptions& o) {
-    ChildOutcome out = runIsolated({o.self.string(), "__plugin-worker", "--describe", o.plugin.string()}, o.timeout);
-    if (out.kind != ChildOutcome::Kind::Exited || out.exitCode != 0) {
-        std::string why = out.kind == ChildOutcome::Kind::Exited ? lastLines(out.errorOutput, 5) : out.describe();
-        throw PluginError(o.plugin.string() + ": loading the plugin failed: " + why);
-    }
-    std::vector<PluginCases> cases;
-    for (const auto& line : lines(out.output)) {
-        auto j = nlohmann::json::parse(line);
-        cases.push_back({j.at("model").get<std::string>(), j.at("presets").get<std::vector<std::string>>()});
-    }
-    return cases;
-}
 
 // The verdict for a validator whose child process died: a failure of the model, with the cause.
 ValidationResult crashResult(const PluginRunOptions& o, const std::string& model, const std::string& preset,
@@ -72,7 +37,7 @@ ValidationResult crashResult(const PluginRunOptions& o, const std::string& model
     }
     r.tier = toString(o.tier);
     r.message = "the plugin's process " + out.describe();
-    std::string stderrTail = lastLines(out.errorOutput, 3);
+    std::string stderrTail = out.errorTail(3);
     if (!stderrTail.empty()) r.notes.push_back("plugin stderr: " + stderrTail);
     r.reproduce = "shadecheck validate --plugin " + o.plugin.string() + " --model " + model + " --preset " + preset +
                   " --validator " + validator + " --tier " + toString(o.tier);
@@ -81,33 +46,47 @@ ValidationResult crashResult(const PluginRunOptions& o, const std::string& model
 
 }  // namespace
 
+std::vector<PluginModel> describePlugin(const PluginRunOptions& o) {
+    ChildOutcome out = runIsolated({o.self.string(), "__plugin-worker", "--describe", o.plugin.string()}, o.timeout);
+    if (out.kind != ChildOutcome::Kind::Exited || out.exitCode != 0) {
+        std::string why = out.kind == ChildOutcome::Kind::Exited ? out.errorTail(5) : out.describe();
+        throw PluginError(o.plugin.string() + ": loading the plugin failed: " + why);
+    }
+    std::vector<PluginModel> models;
+    for (const auto& line : out.outputLines()) {
+        auto j = nlohmann::json::parse(line);
+        models.push_back({j.at("model").get<std::string>(), j.at("presets").get<std::vector<std::string>>()});
+    }
+    return models;
+}
+
 std::vector<ValidationResult> validatePlugin(const PluginRunOptions& o) {
     std::vector<ValidationResult> results;
     std::vector<std::string> validators;
     for (const auto& v : allValidators())
         if (o.validator.empty() || v.name == o.validator) validators.push_back(v.name);
-    for (const auto& pc : describe(o)) {
-        if (!o.model.empty() && pc.model != o.model) continue;
-        for (const auto& preset : pc.presets) {
+    for (const auto& declared : describePlugin(o)) {
+        if (!o.model.empty() && declared.name != o.model) continue;
+        for (const auto& preset : declared.presets) {
             if (!o.preset.empty() && preset != o.preset) continue;
             std::vector<std::string> remaining = validators;
             while (!remaining.empty()) {
                 std::string list;
                 for (const auto& v : remaining) list += (list.empty() ? "" : ",") + v;
-                std::vector<std::string> argv = {o.self.string(), "__plugin-worker", o.plugin.string(), pc.model, preset,
+                std::vector<std::string> argv = {o.self.string(), "__plugin-worker", o.plugin.string(), declared.name, preset,
                                                  list, toString(o.tier)};
                 if (o.seed) argv.push_back(std::to_string(*o.seed));
                 ChildOutcome out = runIsolated(argv, o.timeout);
                 std::size_t done = 0;
-                for (const auto& line : lines(out.output)) {
-                    results.push_back(parseResultJsonLine(line, "plugin worker for " + pc.model + "/" + preset));
+                for (const auto& line : out.outputLines()) {
+                    results.push_back(parseResultJsonLine(line, "plugin worker for " + declared.name + "/" + preset));
                     ++done;
                 }
                 remaining.erase(remaining.begin(), remaining.begin() + static_cast<std::ptrdiff_t>(done));
                 bool finished = out.kind == ChildOutcome::Kind::Exited && out.exitCode == 0;
                 if (finished || remaining.empty()) break;
                 // The validator it was running when it died fails; the rest run in a new child.
-                results.push_back(crashResult(o, pc.model, preset, remaining.front(), out));
+                results.push_back(crashResult(o, declared.name, preset, remaining.front(), out));
                 remaining.erase(remaining.begin());
             }
         }

@@ -26,7 +26,17 @@ struct PluginRunOptions {
     std::filesystem::path self;                 // the shadecheck executable, run as the worker
 };
 
-// Throws PluginError when the library cannot be loaded at all (missing, no symbol, wrong ABI).
+// A model a plugin declares, with its presets.
+struct PluginModel {
+    std::string name;
+    std::vector<std::string> presets;
+};
+
+// The plugin's models, asked of it in a child process. Throws PluginError when the library
+// cannot be loaded at all (missing, no symbol, wrong ABI), with the child's last words.
+std::vector<PluginModel> describePlugin(const PluginRunOptions& options);
+
+// Throws PluginError as describePlugin does.
 std::vector<ValidationResult> validatePlugin(const PluginRunOptions& options);
 
 // The hidden `shadecheck __plugin-worker` entry point run in the child.

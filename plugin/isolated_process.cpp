@@ -78,6 +78,28 @@ std::string ChildOutcome::describe() const {
     return "?";
 }
 
+namespace {
+
+std::vector<std::string> nonEmptyLines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty()) lines.push_back(line);
+    return lines;
+}
+
+}  // namespace
+
+std::vector<std::string> ChildOutcome::outputLines() const { return nonEmptyLines(output); }
+
+std::string ChildOutcome::errorTail(std::size_t count) const {
+    const auto lines = nonEmptyLines(errorOutput);
+    std::string tail;
+    for (std::size_t i = lines.size() > count ? lines.size() - count : 0; i < lines.size(); ++i)
+        tail += (tail.empty() ? "" : "\n") + lines[i];
+    return tail;
+}
+
 PluginCallRecord* sharedCallRecordFromEnvironment() {
     const char* fdText = std::getenv("SHADECHECK_CALL_RECORD_FD");
     if (!fdText) return nullptr;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct ChildOutcome {
 
     // "exited with 0", "killed by SIGSEGV (segmentation fault) in eval(wi=..., wo=...)", ...
     std::string describe() const;
+    // The non-empty lines of the standard output.
+    std::vector<std::string> outputLines() const;
+    // The last `count` non-empty lines of the standard error, joined by newlines.
+    std::string errorTail(std::size_t count) const;
 };
 
 // Spawns argv[0] with argv, sharing a PluginCallRecord with it through a memory file on file
