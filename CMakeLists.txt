@@ -40,11 +40,12 @@ include(ShadecheckInstall)
 include(shadecheckConformance)
 
 # The out-of-tree example project, built against the installed package: its correct BRDFs pass
-# and its subtly broken ones are rejected (examples/conformance). Not in a sanitizer build: its
-# static libraries would need a sanitized consumer, which a user's project is not.
-if(SHADECHECK_BUILD_TESTS AND NOT SHADECHECK_SANITIZE)
+# and its subtly broken ones are rejected (examples/conformance). In a sanitizer build the
+# installed static libraries are instrumented, so the example is built with the same sanitizers.
+if(SHADECHECK_BUILD_TESTS)
   add_test(NAME examples.conformance_project
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-            -DWORK_DIR=${PROJECT_BINARY_DIR}/example-test -P ${PROJECT_SOURCE_DIR}/examples/run_example_test.cmake)
+            -DWORK_DIR=${PROJECT_BINARY_DIR}/example-test "-DSANITIZE=${SHADECHECK_SANITIZE}"
+            -P ${PROJECT_SOURCE_DIR}/examples/run_example_test.cmake)
   set_tests_properties(examples.conformance_project PROPERTIES LABELS quick TIMEOUT 900)
 endif()

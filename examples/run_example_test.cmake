@@ -13,9 +13,18 @@ function(run)
   endif()
 endfunction()
 
+# SANITIZE (e.g. "address,undefined"): the installed libraries are instrumented, so the example
+# is compiled and linked with the same sanitizers, as a sanitized user project would be.
+set(sanitizer_flags)
+if(SANITIZE)
+  set(flags "-fsanitize=${SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all")
+  set(sanitizer_flags "-DCMAKE_C_FLAGS=${flags}" "-DCMAKE_CXX_FLAGS=${flags}"
+      "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=${SANITIZE}" "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=${SANITIZE}")
+endif()
+
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/conformance -B ${example_build} -G Ninja
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} ${sanitizer_flags})
 run(${CMAKE_COMMAND} --build ${example_build})
 execute_process(COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${example_build} --output-on-failure -j2
   RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
