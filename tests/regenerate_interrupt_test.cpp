@@ -74,6 +74,28 @@ std::string waitForEntry(int inotifyFd, const std::string& prefix, int timeoutMs
     return "";
 }
 
+// The processes of process group `group` that can still write ("pid (command) state" each). A
+// zombie cannot, and is not counted: in a LeakSanitizer build, a tool killed during its exit-time
+// leak check orphans the checker's tracer, which stays a zombie until init reaps it.
+std::vector<std::string> runningInGroup(pid_t group) {
+    std::vector<std::string> running;
+    std::error_code error;
+    for (fs::directory_iterator it("/proc", error), end; !error && it != end; it.increment(error)) {
+        std::ifstream in(it->path() / "stat");
+        std::string stat;
+        if (!std::getline(in, stat)) continue;  // not a process, or it has just ended
+        // "pid (command) state ppid pgrp ...": the command may hold spaces and parentheses.
+        const auto close = stat.rfind(')');
+        if (close == std::string::npos) continue;
+        std::istringstream fields(stat.substr(close + 1));
+        char state = 0;
+        long parent = 0, processGroup = 0;
+        if (fields >> state >> parent >> processGroup && processGroup == group && state != 'Z' && state != 'X')
+            running.push_back(stat.substr(0, close + 3));
+    }
+    return running;
+}
+
 class RegenerateReferences : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -135,12 +157,15 @@ TEST_P(InterruptedRegeneration, LeavesThePreviousFilesByteForByteAndNoTemporaryF
     EXPECT_FALSE(seen.empty()) << "no '" << c.during << "*' appeared within 60 s";
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == c.signal)
         << "the script was to end by signal " << c.signal << " (sent when '" << seen << "' appeared), status " << status;
-    // The script stops its step and waits for it before it ends, so no process is left in its
-    // group: one still running (an export or a POV-Ray render) could write a temporary file after
-    // the snapshot below.
-    const bool stepOutlivedScript = ::kill(-run, 0) == 0;
-    if (stepOutlivedScript) ::kill(-run, SIGKILL);
-    EXPECT_FALSE(stepOutlivedScript) << "a step the script started outlived it (signal sent when '" << seen << "' appeared)";
+    // The script stops its step and waits for it before it ends, so no process is left running in
+    // its group: one (an export or a POV-Ray render) could write a temporary file after the
+    // snapshot below.
+    const auto outlived = runningInGroup(run);
+    if (!outlived.empty()) ::kill(-run, SIGKILL);
+    std::string names;
+    for (const auto& process : outlived) names += " " + process;
+    EXPECT_TRUE(outlived.empty()) << "a step the script started outlived it:" << names << " (signal sent when '" << seen
+                                  << "' appeared)";
     const auto after = snapshot(scene_);
     for (const auto& [name, bytes] : after)
         EXPECT_TRUE(before.count(name)) << "left behind: " << name << " (signal sent when '" << seen << "' appeared)";
