@@ -26,6 +26,14 @@ std::filesystem::path selfPath(const char* argv0) {
     return error ? std::filesystem::path(argv0) : exe;
 }
 
+// --json, --junit, --markdown and --html: where a subcommand writes its reports.
+void addReportOutputs(CLI::App& command, shadecheck::cli::OutputOptions& outputs) {
+    command.add_option("--json", outputs.json, "Write the JSON report here");
+    command.add_option("--junit", outputs.junit, "Write JUnit XML here");
+    command.add_option("--markdown", outputs.markdown, "Write a Markdown summary here");
+    command.add_option("--html", outputs.html, "Write the HTML report folder here");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,10 +67,7 @@ int main(int argc, char** argv) {
     validate->add_option("--shard", v.shard, "Run shard i of n (i/n, 1-based); GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS work too");
     validate->add_option("--plugin", v.plugin, "Validate the models of this plugin library (shadecheck/plugin.h)");
     validate->add_option("--plugin-timeout", v.pluginTimeoutSeconds, "Seconds a plugin child process may take (default 120)");
-    validate->add_option("--json", v.outputs.json, "Write the JSON report here");
-    validate->add_option("--junit", v.outputs.junit, "Write JUnit XML here");
-    validate->add_option("--markdown", v.outputs.markdown, "Write a Markdown summary here");
-    validate->add_option("--html", v.outputs.html, "Write the HTML report folder here");
+    addReportOutputs(*validate, v.outputs);
     validate->add_flag("--verbose", v.verbose, "Print notes, measures and curves");
     validate->add_option("--reference", v.differential.reference,
                          "Also compare --model/--plugin with this built-in model (the differential check)\n"
@@ -110,10 +115,7 @@ int main(int argc, char** argv) {
     compare->add_option("--reference-image", compareOptions.referenceImage, "With one scene: POV-Ray's render to compare with");
     compare->add_option("--references", compareOptions.references, "Folder of reference scenes (default: the built-in ones)");
     compare->add_option("--scene-tool", compareOptions.sceneTool, "The shadecheck_scene executable (default: the built one)");
-    compare->add_option("--json", compareOptions.outputs.json, "Write the JSON report here");
-    compare->add_option("--junit", compareOptions.outputs.junit, "Write JUnit XML here");
-    compare->add_option("--markdown", compareOptions.outputs.markdown, "Write a Markdown summary here");
-    compare->add_option("--html", compareOptions.outputs.html, "Write the HTML report folder here");
+    addReportOutputs(*compare, compareOptions.outputs);
     compare->add_option("--jobs", jobs, "Scenes compared at once (default: one per core)")->check(CLI::PositiveNumber);
 
     shadecheck::cli::BenchOptions benchOptions;
