@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace shadecheck {
 namespace {
@@ -56,6 +59,40 @@ TEST_F(AtomicFile, FailureNamesThePathAndKeepsTheOldFile) {
     int files = 0;
     for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir_)) ++files;
     EXPECT_EQ(files, 2) << "report.json and busy/, no temporary left behind";
+}
+
+// A reader that keeps opening the file while it is replaced never finds it missing or short:
+// rename(2) swaps the name in one step. A writer that removed the old file first, or wrote in
+// place, opens a window of microseconds per write, and this many writes against a reader that
+// keeps reading find it.
+TEST_F(AtomicFile, AReaderNeverFindsTheFileMissingOrShortWhileItIsReplaced) {
+    constexpr int kWrites = 400;
+    constexpr std::size_t kSize = 4096;
+    const auto target = dir_ / "report.json";
+    writeFileAtomically(target, std::string(kSize, 'a'));
+    std::atomic<bool> done{false};
+    int reads = 0, missing = 0, short_ = 0;
+    std::thread reader([&] {
+        char buffer[2 * kSize];
+        while (!done.load()) {
+            const int fd = ::open(target.c_str(), O_RDONLY);
+            if (fd < 0) {
+                ++missing;
+                continue;
+            }
+            std::size_t total = 0;
+            for (ssize_t n; (n = ::read(fd, buffer + total, sizeof buffer - total)) > 0;) total += std::size_t(n);
+            ::close(fd);
+            if (total != kSize) ++short_;
+            ++reads;
+        }
+    });
+    for (int i = 0; i < kWrites; ++i) writeFileAtomically(target, std::string(kSize, i % 2 ? 'a' : 'b'));
+    done = true;
+    reader.join();
+    EXPECT_GT(reads, 0) << "the reader never ran, so the test showed nothing";
+    EXPECT_EQ(missing, 0) << "the file was missing " << missing << " times in " << reads + missing << " opens";
+    EXPECT_EQ(short_, 0) << "the file was short " << short_ << " times in " << reads << " reads";
 }
 
 }  // namespace
