@@ -17,10 +17,10 @@ if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(cli_test AREA cli SOURCES cli_test.cpp LIBRARIES shadecheck::plugin shadecheck::report)
   add_dependencies(cli_test shadecheck test_plugin_good)
   shadecheck_add_gtest(differential_cli_test AREA cli SOURCES differential_cli_test.cpp
-    LIBRARIES shadecheck::plugin)
+    LIBRARIES shadecheck::plugin shadecheck::reference_values)
   # The property runs of the wrong plugins, the MERL table and a whole-grid pin (seconds): full tier.
   shadecheck_add_gtest(differential_cli_full_test TIER full AREA cli SOURCES differential_cli_full_test.cpp
-    LIBRARIES shadecheck::plugin shadecheck::measured)
+    LIBRARIES shadecheck::plugin shadecheck::measured shadecheck::reference_values)
   foreach(test IN ITEMS differential_cli_test differential_cli_full_test)
     add_dependencies(${test} shadecheck ggx_plugin_right ggx_plugin_unsquared ggx_plugin_schlick4)
     target_compile_definitions(${test} PRIVATE SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"

@@ -3,12 +3,10 @@
 // a pinned file of the whole direction grid.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "cli/cli_test_support.h"
 #include "measured/merl_file.h"
 #include "models/registry.h"
+#include "report/reference_values_file.h"
 
 namespace shadecheck {
 namespace {
@@ -53,12 +51,7 @@ TEST_F(DifferentialCliFull, PinningTheWholeGrid) {
     ChildOutcome write = runShadecheck({"validate", "--model", "oren-nayar", "--preset", "typical",
                                         "--write-reference-values", pinned.string(), "--pin-count", "100000"});
     ASSERT_EQ(write.exitCode, 0) << write.output << write.errorOutput;
-    std::ifstream file(pinned);
-    std::stringstream text;
-    text << file.rdbuf();
-    std::size_t records = 0;
-    for (std::size_t at = text.str().find("\"model\""); at != std::string::npos; at = text.str().find("\"model\"", at + 1))
-        ++records;
+    const std::size_t records = readReferenceValues(pinned).size();
     EXPECT_GT(records, 1000u);  // the quick grid: 14 × 14 cosines × 5 azimuths, random and near-mirror pairs
     ChildOutcome same = runShadecheck({"validate", "--model", "oren-nayar", "--reference-values", pinned.string(),
                                        "--validator", "differential"});

@@ -11,6 +11,7 @@
 
 #include "cli/cli_test_support.h"
 #include "plugin/isolated_process.h"
+#include "report/reference_values_file.h"
 
 namespace shadecheck {
 namespace {
@@ -98,12 +99,7 @@ TEST_F(DifferentialCli, PinnedReferenceValuesCatchAChangedShader) {
     ASSERT_EQ(write.exitCode, 0) << write.output << write.errorOutput;
     ASSERT_TRUE(fs::exists(pinned));
     // --pin-count 16: 16 records per preset of the plugin.
-    std::ifstream file(pinned);
-    std::stringstream text;
-    text << file.rdbuf();
-    std::size_t records = 0;
-    for (std::size_t at = text.str().find("\"model\""); at != std::string::npos; at = text.str().find("\"model\"", at + 1))
-        ++records;
+    const std::size_t records = readReferenceValues(pinned).size();
     EXPECT_EQ(records % 16, 0u) << records;
     EXPECT_GT(records, 0u);
     EXPECT_LT(records, 16u * 10u);
