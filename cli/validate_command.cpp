@@ -1,6 +1,7 @@
 #include "cli/validate_command.h"
 
 #include <chrono>
+#include <optional>
 #include <ostream>
 #include <vector>
 
@@ -20,6 +21,26 @@ void printDetails(const ValidationResult& r, std::ostream& out) {
         out << "    curve " << c.name << " (" << c.xLabel << " -> " << c.yLabel << "):";
         for (std::size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) out << " " << c.x[i] << ":" << c.y[i];
         out << "\n";
+    }
+}
+
+// Runs one step of validate: a refused input (bad differential options, a plugin that cannot be
+// loaded) gives exit code 2 and an output that cannot be written 3, each with its message;
+// nullopt when the step succeeded.
+template <typename Step>
+std::optional<int> runStep(std::ostream& err, Step&& step) {
+    try {
+        step();
+        return std::nullopt;
+    } catch (const DifferentialInputError& e) {
+        err << "shadecheck validate: " << e.what() << "\n";
+        return 2;
+    } catch (const PluginError& e) {
+        err << "shadecheck validate: " << e.what() << "\n";
+        return 2;
+    } catch (const FileWriteError& e) {
+        err << "shadecheck validate: " << e.what() << "\n";
+        return 3;
     }
 }
 
@@ -73,21 +94,13 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
         p.self = self;
     }
     if (!differential.writeReferenceValues.empty()) {
-        try {
+        const auto refused = runStep(err, [&] {
             if (options.plugin.empty())
                 writeBuiltinReferenceValues(differential, options.selection.model, options.selection.preset, tier, options.seed);
             else
                 writePluginReferenceValues(differential, p);
-        } catch (const DifferentialInputError& e) {
-            err << "shadecheck validate: " << e.what() << "\n";
-            return 2;
-        } catch (const PluginError& e) {
-            err << "shadecheck validate: " << e.what() << "\n";
-            return 2;
-        } catch (const FileWriteError& e) {
-            err << "shadecheck validate: " << e.what() << "\n";
-            return 3;
-        }
+        });
+        if (refused) return *refused;
         out << "wrote reference values to " << differential.writeReferenceValues.string() << "\n";
         return 0;
     }
@@ -96,12 +109,7 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
             err << "shadecheck validate: --tag selects built-in models; a plugin's models carry no tags (use --model)\n";
             return 2;
         }
-        try {
-            results = validatePlugin(p);
-        } catch (const PluginError& e) {
-            err << "shadecheck validate: " << e.what() << "\n";
-            return 2;
-        }
+        if (const auto refused = runStep(err, [&] { results = validatePlugin(p); })) return *refused;
         if (results.empty()) {
             err << "shadecheck validate: the selection names no model, preset or validator of " << p.plugin.string() << "\n";
             return 2;
@@ -116,19 +124,14 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
     }
     // The differential results belong to the first shard.
     if (differential.comparing() && shard->owns(0)) {
-        try {
+        const auto refused = runStep(err, [&] {
             std::vector<ValidationResult> more =
                 options.plugin.empty()
                     ? runBuiltinDifferential(differential, options.selection.model, options.selection.preset, tier, options.seed)
                     : runPluginDifferential(differential, p);
             results.insert(results.end(), more.begin(), more.end());
-        } catch (const DifferentialInputError& e) {
-            err << "shadecheck validate: " << e.what() << "\n";
-            return 2;
-        } catch (const PluginError& e) {
-            err << "shadecheck validate: " << e.what() << "\n";
-            return 2;
-        }
+        });
+        if (refused) return *refused;
     }
     int failed = 0, errors = 0, unexpected = 0;
     for (const auto& r : results) {
@@ -142,12 +145,9 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
     out << results.size() << " results: " << failed << " failed, " << errors << " errors, " << unexpected
         << " unexpected passes\n";
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    try {
-        writeOutputs(makeReport(results, tier, options.seed.value_or(0), *shard, wall), options.outputs);
-    } catch (const FileWriteError& e) {
-        err << "shadecheck validate: " << e.what() << "\n";
-        return 3;
-    }
+    const auto unwritten =
+        runStep(err, [&] { writeOutputs(makeReport(results, tier, options.seed.value_or(0), *shard, wall), options.outputs); });
+    if (unwritten) return *unwritten;
     return exitCodeFor(results);
 }
 
