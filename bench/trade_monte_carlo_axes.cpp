@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "bench/trade.h"
+#include "bench/trade_timing.h"
 #include "models/cook_torrance.h"
 #include "models/kulla_conty.h"
 #include "models/rng.h"
@@ -23,23 +24,33 @@ double seconds(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    return values[values.size() / 2];
-}
-
-double spread(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    auto at = [&](double q) { return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5)]; };
-    return at(0.5) > 0 ? (at(0.75) - at(0.25)) / at(0.5) : 0.0;
-}
-
 std::string sampleName(std::uint64_t n) {
     char text[32];
     if (n >= 1000000 && n % 1000000 == 0) std::snprintf(text, sizeof text, "N = %lluM", static_cast<unsigned long long>(n / 1000000));
     else if (n >= 1024 && n % 1024 == 0) std::snprintf(text, sizeof text, "N = %lluKi", static_cast<unsigned long long>(n / 1024));
     else std::snprintf(text, sizeof text, "N = %llu", static_cast<unsigned long long>(n));
     return text;
+}
+
+// One sample count's variant: the RMS and the largest of the per-seed errors, and the median and
+// spread of the per-seed times.
+TradeVariant overSeeds(std::string name, const std::vector<double>& errors, const std::vector<double>& times,
+                       std::string check) {
+    double sumSquares = 0.0, worst = 0.0;
+    for (double e : errors) {
+        sumSquares += e * e;
+        worst = std::max(worst, e);
+    }
+    TradeVariant v;
+    v.name = std::move(name);
+    v.error = std::sqrt(sumSquares / static_cast<double>(errors.size()));
+    v.rmsError = v.error;
+    v.maxError = worst;
+    const Timing t = timingOf(times);
+    v.timeNs = t.medianNs;
+    v.timeSpread = t.spread;
+    v.check = std::move(check);
+    return v;
 }
 
 TradeAxis albedoAxis(TradeSize size) {
@@ -66,26 +77,16 @@ TradeAxis albedoAxis(TradeSize size) {
                                                   : std::vector<std::uint64_t>{256, 1024, 4096, 16384, 65536, 262144, 1048576};
     const int seeds = size == TradeSize::Quick ? 4 : 8;
     for (std::uint64_t n : counts) {
-        double sumSquares = 0.0, worst = 0.0;
-        std::vector<double> times;
+        std::vector<double> errors, times;
         for (int s = 0; s < seeds; ++s) {
             const auto start = std::chrono::steady_clock::now();
             AlbedoPoint p = estimateAlbedo(model, thetaDegrees, 0.0, hashCombine(0xa1bed0, std::uint64_t(s)), n);
             times.push_back(seconds(start) * 1e9);
             double relative = std::abs(p.mean[1] - reference) / reference;
             if (!p.finite || !std::isfinite(relative)) throw std::runtime_error("trade: albedo estimate is not finite");
-            sumSquares += relative * relative;
-            worst = std::max(worst, relative);
+            errors.push_back(relative);
         }
-        TradeVariant v;
-        v.name = sampleName(n);
-        v.error = std::sqrt(sumSquares / seeds);
-        v.rmsError = v.error;
-        v.maxError = worst;
-        v.timeNs = median(times);
-        v.timeSpread = spread(times);
-        v.check = std::to_string(seeds) + " seeds; every estimate finite";
-        axis.variants.push_back(v);
+        axis.variants.push_back(overSeeds(sampleName(n), errors, times, std::to_string(seeds) + " seeds; every estimate finite"));
     }
     return axis;
 }
@@ -104,8 +105,7 @@ TradeAxis furnaceAxis(TradeSize size) {
                                                                 : std::vector<double>{0.01, 0.03, 0.1, 0.3, 1.0, 3.0};
     const int seeds = size == TradeSize::Quick ? 3 : 6;
     for (double scale : scales) {
-        double sumSquares = 0.0, worst = 0.0;
-        std::vector<double> times;
+        std::vector<double> errors, times;
         std::uint64_t perAngle = 0;
         for (int s = 0; s < seeds; ++s) {
             ValidatorConfig config{.tier = Tier::Quick, .seed = hashCombine(0xf0a1ace, std::uint64_t(s)),
@@ -114,19 +114,10 @@ TradeAxis furnaceAxis(TradeSize size) {
             ValidationResult r = validateFurnace(model, config);
             times.push_back(seconds(start) * 1e9);
             if (!std::isfinite(r.figure)) throw std::runtime_error("trade: furnace figure is not finite");
-            sumSquares += r.figure * r.figure;
-            worst = std::max(worst, r.figure);
+            errors.push_back(r.figure);
             perAngle = r.samples / angles;
         }
-        TradeVariant v;
-        v.name = sampleName(perAngle);
-        v.error = std::sqrt(sumSquares / seeds);
-        v.rmsError = v.error;
-        v.maxError = worst;
-        v.timeNs = median(times);
-        v.timeSpread = spread(times);
-        v.check = std::to_string(seeds) + " seeds; every figure finite";
-        axis.variants.push_back(v);
+        axis.variants.push_back(overSeeds(sampleName(perAngle), errors, times, std::to_string(seeds) + " seeds; every figure finite"));
     }
     return axis;
 }

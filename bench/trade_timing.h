@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace shadecheck::trade {
@@ -13,6 +14,16 @@ struct Timing {
     double medianNs = 0.0;  // per unit of work
     double spread = 0.0;    // (Q3 − Q1) / median
 };
+
+// The median and interquartile spread of repeated timings (quantiles by the nearest rank).
+inline Timing timingOf(std::vector<double> times) {
+    std::sort(times.begin(), times.end());
+    auto quantile = [&](double q) { return times[static_cast<std::size_t>(q * static_cast<double>(times.size() - 1) + 0.5)]; };
+    Timing t;
+    t.medianNs = quantile(0.5);
+    t.spread = t.medianNs > 0.0 ? (quantile(0.75) - quantile(0.25)) / t.medianNs : 0.0;
+    return t;
+}
 
 // Runs `work` (which performs `units` units of work) once untimed to warm caches, then `repeats`
 // times, each timed run repeating `work` until it has taken at least `minimumNs` (so short work
@@ -33,12 +44,7 @@ Timing timeMedian(Work&& work, double units, int repeats, double minimumNs = 2e6
         } while (elapsed < minimumNs);
         perUnit.push_back(elapsed / (static_cast<double>(calls) * units));
     }
-    std::sort(perUnit.begin(), perUnit.end());
-    auto quantile = [&](double q) { return perUnit[static_cast<std::size_t>(q * static_cast<double>(perUnit.size() - 1) + 0.5)]; };
-    Timing t;
-    t.medianNs = quantile(0.5);
-    t.spread = t.medianNs > 0.0 ? (quantile(0.75) - quantile(0.25)) / t.medianNs : 0.0;
-    return t;
+    return timingOf(std::move(perUnit));
 }
 
 }  // namespace shadecheck::trade
