@@ -11,12 +11,14 @@
 #include <string>
 
 #include "cli/bench_command.h"
+#include "cli/isa_option.h"
 #include "cli/list_command.h"
 #include "cli/merge_command.h"
 #include "cli/plugin_runner.h"
 #include "cli/report_command.h"
 #include "cli/scene_commands.h"
 #include "cli/validate_command.h"
+#include "models/isa.h"
 
 namespace {
 
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(0, 1);
 
     int jobs = 0;  // 0: one per core
+    std::string isa;  // empty: SHADECHECK_ISA, else native
 
     shadecheck::cli::ListOptions listOptions;
     CLI::App* list = app.add_subcommand(
@@ -104,6 +107,7 @@ int main(int argc, char** argv) {
     render->add_flag("--distant-approximation", renderOptions.distantApproximation,
                      "The lecture's distant light and viewer: one constant half vector H");
     render->add_option("--scene-tool", renderOptions.sceneTool, "The shadecheck_scene executable (default: the built one)");
+    shadecheck::cli::addIsaOption(*render, isa);
 
     shadecheck::cli::CompareOptions compareOptions;
     CLI::App* compare = app.add_subcommand(
@@ -117,6 +121,7 @@ int main(int argc, char** argv) {
     compare->add_option("--scene-tool", compareOptions.sceneTool, "The shadecheck_scene executable (default: the built one)");
     addReportOutputs(*compare, compareOptions.outputs);
     compare->add_option("--jobs", jobs, "Scenes compared at once (default: one per core)")->check(CLI::PositiveNumber);
+    shadecheck::cli::addIsaOption(*compare, isa);
 
     shadecheck::cli::BenchOptions benchOptions;
     CLI::App* bench = app.add_subcommand(
@@ -136,6 +141,7 @@ int main(int argc, char** argv) {
     bench->add_option("--bench-dir", benchOptions.benchDir, "Folder of the benchmark executables (default: the built ones)");
     bench->add_option("--references", benchOptions.references, "Reference scenes for the trade's render axes");
     bench->add_option("--json", benchOptions.json, "Write the combined results here");
+    shadecheck::cli::addIsaOption(*bench, isa);
 
     shadecheck::cli::ReportOptions r;
     CLI::App* report = app.add_subcommand(
@@ -151,6 +157,7 @@ int main(int argc, char** argv) {
     report->add_option("--scene-tool", r.sceneTool, "The shadecheck_scene executable (default: the built one)");
     report->add_option("--trade", r.trade, "Plot this speed/accuracy trade JSON (from shadecheck bench --trade --json FILE)");
     report->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(CLI::PositiveNumber);
+    shadecheck::cli::addIsaOption(*report, isa);
     std::vector<std::filesystem::path> mergeFiles;
     report->add_option("--merge", mergeFiles,
                        "Merge these shard JSON reports into one report instead (checks they cover the suite once)\n"
@@ -160,6 +167,12 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
+    }
+    try {
+        shadecheck::cli::applyIsaOption(isa);
+    } catch (const shadecheck::IsaError& e) {
+        std::cerr << "shadecheck: " << e.what() << "\n";
+        return 2;
     }
     std::optional<tbb::global_control> threads;
     if (jobs > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs));

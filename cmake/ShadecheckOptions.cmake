@@ -40,3 +40,51 @@ function(shadecheck_add_gtest target)
     DISCOVERY_MODE PRE_TEST
     DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# The instruction sets a test can be forced down to (models/isa.h), lowest first.
+set(SHADECHECK_ISAS sse2 sse4.2 avx avx2 avx512)
+
+# Registers a GoogleTest executable once per instruction set in SHADECHECK_ISAS, each run with
+# SHADECHECK_ISA set to it and named "<area>.<isa>.<Suite>.<Test>", so that a machine with
+# AVX-512 also tests the 8- and 4-wide paths. The tests skip themselves, saying why, under an ISA
+# the CPU lacks (tests/isa_test_support.h).
+function(shadecheck_add_isa_gtest target)
+  cmake_parse_arguments(ARG "" "TIER;AREA" "SOURCES;LIBRARIES" ${ARGN})
+  if(NOT ARG_TIER)
+    set(ARG_TIER quick)
+  endif()
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main shadecheck::options)
+  foreach(isa IN LISTS SHADECHECK_ISAS)
+    gtest_discover_tests(${target}
+      TEST_PREFIX "${ARG_AREA}.${isa}."
+      PROPERTIES LABELS "${ARG_TIER}" ENVIRONMENT "SHADECHECK_ISA=${isa}"
+      DISCOVERY_MODE PRE_TEST
+      DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+
+# Compiler flags of each batch-kernel instruction set (models/batch_eval.h).
+set(SHADECHECK_KERNEL_FLAGS_sse2 -march=x86-64 -mtune=generic)
+set(SHADECHECK_KERNEL_FLAGS_sse4.2 -march=x86-64-v2 -mtune=generic)
+set(SHADECHECK_KERNEL_FLAGS_avx2 -march=x86-64-v3)
+set(SHADECHECK_KERNEL_FLAGS_avx512 -march=x86-64-v4 -mprefer-vector-width=512)
+
+# Adds `source`, compiled once per instruction set of the batch kernels (sse2, sse4.2, avx2,
+# avx512), to `target`: one binary holds every ISA's kernels and chooses at run time. -fno-weak
+# makes every inline function and template instantiation in those objects local to its object,
+# so the linker can never hand the rest of the program a copy compiled for a wider ISA (a weak
+# definition is otherwise taken from whichever object comes first). With -fno-weak GCC 12 warns,
+# with no option to turn it off, that each inline variable gets a copy per object, which is what
+# is wanted here (they are constants); so warnings are off for these objects alone: the same
+# headers are compiled with every warning, fatal, in every other translation unit.
+function(shadecheck_add_isa_kernels target)
+  cmake_parse_arguments(ARG "" "SOURCE" "LIBRARIES" ${ARGN})
+  foreach(isa IN ITEMS sse2 sse4.2 avx2 avx512)
+    string(REPLACE "." "" id "${isa}")
+    add_library(${target}_${id} OBJECT ${ARG_SOURCE})
+    target_compile_options(${target}_${id} PRIVATE ${SHADECHECK_KERNEL_FLAGS_${isa}} -fno-weak -w)
+    target_link_libraries(${target}_${id} PRIVATE ${ARG_LIBRARIES} xsimd shadecheck::options)
+    target_sources(${target} PRIVATE $<TARGET_OBJECTS:${target}_${id}>)
+  endforeach()
+endfunction()

@@ -1,9 +1,17 @@
 # The reflection models and the shading maths they share. Uses nothing else of the project.
 add_library(shadecheck_models STATIC
+  isa.cpp
   parameters.cpp
   registry.cpp)
 add_library(shadecheck::models ALIAS shadecheck_models)
 target_link_libraries(shadecheck_models PUBLIC shadecheck::options)
+
+# Batch (SIMD) evaluation: every ISA's kernels in one library, chosen at run time (batch_eval.h).
+# In-tree only: the installed package is the scalar models.
+add_library(shadecheck_batch STATIC batch_eval.cpp)
+add_library(shadecheck::batch ALIAS shadecheck_batch)
+target_link_libraries(shadecheck_batch PUBLIC shadecheck::models shadecheck::options)
+shadecheck_add_isa_kernels(shadecheck_batch SOURCE batch_kernels.cpp LIBRARIES shadecheck::models)
 
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(models_test AREA models
@@ -29,22 +37,7 @@ if(SHADECHECK_BUILD_TESTS)
       registry_test.cpp
     LIBRARIES shadecheck::models)
 
-  # The batch instantiations, built for AVX2 (8 lanes) and AVX-512 (16 lanes) in executables of
-  # their own (models/simd.h explains why no scalar code may be compiled for a wider ISA than the
-  # rest of a program). Each is registered only where the build machine can run its ISA; the
-  # AVX-512 tests are named models.avx512.Simd.*.
-  file(READ /proc/cpuinfo cpuinfo)
-  if(cpuinfo MATCHES " avx2 ")
-    shadecheck_add_gtest(models_simd_test AREA models SOURCES simd_test.cpp LIBRARIES shadecheck::models xsimd)
-    target_compile_options(models_simd_test PRIVATE -march=x86-64-v3
-      -Wno-uninitialized -Wno-maybe-uninitialized -Wno-array-bounds)
-  else()
-    message(STATUS "shadecheck: this CPU lacks AVX2; the SIMD batch tests are not built")
-  endif()
-  if(cpuinfo MATCHES " avx512f ")
-    shadecheck_add_gtest(models_simd_test_avx512 AREA models.avx512 SOURCES simd_test.cpp
-      LIBRARIES shadecheck::models xsimd)
-    target_compile_options(models_simd_test_avx512 PRIVATE -march=x86-64-v4 -mprefer-vector-width=512
-      -Wno-uninitialized -Wno-maybe-uninitialized -Wno-array-bounds)
-  endif()
+  # Every ISA's batch kernels against the scalar path, in one executable: each ISA the CPU lacks
+  # is skipped with its reason (models.Simd.*).
+  shadecheck_add_gtest(models_simd_test AREA models SOURCES simd_test.cpp LIBRARIES shadecheck::batch xsimd)
 endif()

@@ -1,76 +1,146 @@
-// The batch instantiation of a model is the same formula as the scalar one: with the same
-// operation order and correctly rounded +, ×, ÷, √ in both, the results agree to the bit.
-// Built for AVX2 (x86-64-v3) and for AVX-512 (x86-64-v4), each as its own executable; see
-// models/CMakeLists.txt.
-#include "models/simd.h"
+// Every ISA's batch kernel computes the same formula as the scalar float instantiation: with the
+// same operation order and correctly rounded +, ×, ÷, √ and fma in both, the results agree to the
+// bit. One executable holds every ISA's kernels (models/batch_eval.h); each ISA this CPU lacks is
+// skipped, saying so.
+#include "models/batch_eval.h"
 
 #include <gtest/gtest.h>
+#include <xsimd/xsimd.hpp>
 
 #include <bit>
-#include <cstring>
+#include <functional>
+#include <map>
 
 #include "models/blinn_phong.h"
 #include "models/cook_torrance.h"
 #include "models/lambert.h"
 #include "models/phong.h"
+#include "models/registry.h"
 #include "models/rng.h"
 #include "models/warps.h"
 
 namespace shadecheck {
 namespace {
 
-using Batch = xsimd::batch<float>;
+template <typename T>
+using Aligned = std::vector<T, xsimd::aligned_allocator<T, 64>>;
 
-TEST(Simd, PolynomialPowBatchEqualsScalarToTheBit) {
-    alignas(64) float x[Batch::size], n[Batch::size], out[Batch::size];
-    for (std::uint64_t i = 0; i < 20000; ++i) {
+class Simd : public ::testing::TestWithParam<Isa> {
+protected:
+    void SetUp() override {
+        if (!cpuSupports(GetParam()))
+            GTEST_SKIP() << isaName(GetParam()) << ": this CPU (" << cpuModel() << ") lacks it; it allows up to "
+                         << isaName(nativeIsa());
+    }
+};
+
+TEST_P(Simd, PolynomialPowBatchEqualsScalarToTheBit) {
+    constexpr std::size_t kCount = 16 * 20000;
+    Aligned<float> x(kCount), n(kCount), out(kCount);
+    for (std::size_t i = 0; i < kCount; ++i) {
         CounterRng rng(21, i);
-        for (std::size_t lane = 0; lane < Batch::size; ++lane) {
-            x[lane] = rng.uniform<float>();
-            n[lane] = lane % 4 == 0 ? 0.0f : 2000.0f * rng.uniform<float>();
-        }
-        if (i == 0) x[1] = 0.0f;
-        PolynomialPow<3, 5>::pow(Batch::load_aligned(x), Batch::load_aligned(n)).store_aligned(out);
-        for (std::size_t lane = 0; lane < Batch::size; ++lane) {
-            float scalar = PolynomialPow<3, 5>::pow(x[lane], n[lane]);
-            ASSERT_EQ(std::bit_cast<std::uint32_t>(out[lane]), std::bit_cast<std::uint32_t>(scalar))
-                << "x=" << x[lane] << " n=" << n[lane] << " batch " << out[lane] << " scalar " << scalar;
-        }
+        x[i] = i == 1 ? 0.0f : rng.uniform<float>();
+        n[i] = i % 4 == 0 ? 0.0f : 2000.0f * rng.uniform<float>();
+    }
+    batchPolynomialPow35(GetParam(), x.data(), n.data(), out.data(), kCount);
+    for (std::size_t i = 0; i < kCount; ++i) {
+        const float scalar = PolynomialPow<3, 5>::pow(x[i], n[i]);
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(out[i]), std::bit_cast<std::uint32_t>(scalar))
+            << isaName(GetParam()) << ": x=" << x[i] << " n=" << n[i] << " batch " << out[i] << " scalar " << scalar;
     }
 }
+
+// The scalar float evaluation of each model with batch kernels, by registry name.
+using ScalarGreen = std::function<float(const Vec3<float>&, const Vec3<float>&)>;
 
 template <template <typename> class M>
-void expectBatchEqualsScalar() {
-    const ParameterSet values = ParameterSet::defaults(M<double>::schema());
-    const M<Batch> batchModel = M<Batch>::fromParameters(values);
-    const M<float> scalarModel = M<float>::fromParameters(values);
-    alignas(64) float v[6][Batch::size], out[Batch::size];
-    for (std::uint64_t i = 0; i < 5000; ++i) {
-        for (std::size_t lane = 0; lane < Batch::size; ++lane) {
-            CounterRng rng(22, i * Batch::size + lane);
-            Vec3<double> a = sampleUniformHemisphere(rng.uniform2<double>());
-            Vec3<double> b = sampleUniformHemisphere(rng.uniform2<double>());
-            double c[6] = {a.x, a.y, a.z, b.x, b.y, rng.uniform<double>() < 0.1 ? -b.z : b.z};
-            for (int k = 0; k < 6; ++k) v[k][lane] = float(c[k]);
-        }
-        DirectionArrays<float> wi{v[0], v[1], v[2]}, wo{v[3], v[4], v[5]};
-        evalGreenBatch<Batch>(batchModel, wi, wo, out, Batch::size);
-        for (std::size_t lane = 0; lane < Batch::size; ++lane) {
-            float scalar = scalarModel.eval({v[0][lane], v[1][lane], v[2][lane]}, {v[3][lane], v[4][lane], v[5][lane]}).g;
-            ASSERT_EQ(std::bit_cast<std::uint32_t>(out[lane]), std::bit_cast<std::uint32_t>(scalar))
-                << M<double>::info().name << ": batch " << out[lane] << " scalar " << scalar;
-        }
-    }
+std::pair<std::string, ScalarGreen> scalarOf() {
+    const M<float> model = M<float>::fromParameters(ParameterSet::defaults(M<double>::schema()));
+    return {M<double>::info().name, [model](const Vec3<float>& wi, const Vec3<float>& wo) { return model.eval(wi, wo).g; }};
 }
 
-TEST(Simd, LambertBatchEqualsScalar) { expectBatchEqualsScalar<Lambert>(); }
-TEST(Simd, PhongNormalizedPolyPowBatchEqualsScalar) { expectBatchEqualsScalar<PhongNormalizedPolyPow35>(); }
-TEST(Simd, BlinnPhongNormalizedPolyPowBatchEqualsScalar) { expectBatchEqualsScalar<BlinnPhongNormalizedPolyPow35>(); }
-TEST(Simd, BlinnPhongPolyPow47BatchEqualsScalar) { expectBatchEqualsScalar<BlinnPhongNormalizedPolyPow47>(); }
-TEST(Simd, GgxSchlickBatchEqualsScalar) { expectBatchEqualsScalar<CookTorranceGgxSmithCorrelatedSchlick>(); }
-TEST(Simd, GgxDielectricBatchEqualsScalar) { expectBatchEqualsScalar<CookTorranceGgxSmithCorrelatedDielectric>(); }
-TEST(Simd, GgxConductorBatchEqualsScalar) { expectBatchEqualsScalar<CookTorranceGgxSmithCorrelatedConductor>(); }
-TEST(Simd, GgxSeparableBatchEqualsScalar) { expectBatchEqualsScalar<CookTorranceGgxSmithSeparableSchlick>(); }
+const std::map<std::string, ScalarGreen>& scalarModels() {
+    static const std::map<std::string, ScalarGreen> models{
+        scalarOf<Lambert>(),
+        scalarOf<Phong>(),
+        scalarOf<PhongNormalized>(),
+        scalarOf<PhongNormalizedPolyPow35>(),
+        scalarOf<BlinnPhong>(),
+        scalarOf<BlinnPhongNormalized>(),
+        scalarOf<BlinnPhongNormalizedPolyPow24>(),
+        scalarOf<BlinnPhongNormalizedPolyPow35>(),
+        scalarOf<BlinnPhongNormalizedPolyPow47>(),
+        scalarOf<CookTorranceGgxSmithCorrelatedSchlick>(),
+        scalarOf<CookTorranceGgxSmithCorrelatedDielectric>(),
+        scalarOf<CookTorranceGgxSmithCorrelatedConductor>(),
+        scalarOf<CookTorranceGgxSmithSeparableSchlick>(),
+        scalarOf<CookTorranceGgxVCavitySchlick>(),
+    };
+    return models;
+}
+
+// The models whose batch calls xsimd::pow where the scalar calls std::pow: two libraries, two
+// roundings, so not equal to the bit; their error against long double is bounded per ISA by
+// bench.BatchAccuracy.* instead.
+bool callsLibraryPow(const std::string& name) {
+    return name == "phong" || name == "phong-normalized" || name == "blinn-phong" || name == "blinn-phong-normalized";
+}
+
+// Random hemisphere pairs, one in ten with wo below the horizon, at the models' defaults.
+TEST_P(Simd, EveryModelsBatchEqualsScalarToTheBit) {
+    constexpr std::size_t kPairs = 16 * 5000;
+    Aligned<float> v[6], out(kPairs);
+    for (auto& a : v) a.resize(kPairs);
+    for (std::size_t i = 0; i < kPairs; ++i) {
+        CounterRng rng(22, i);
+        const Vec3<double> a = sampleUniformHemisphere(rng.uniform2<double>());
+        const Vec3<double> b = sampleUniformHemisphere(rng.uniform2<double>());
+        const double c[6] = {a.x, a.y, a.z, b.x, b.y, rng.uniform<double>() < 0.1 ? -b.z : b.z};
+        for (int k = 0; k < 6; ++k) v[k][i] = float(c[k]);
+    }
+    const DirectionArrays<float> wi{v[0].data(), v[1].data(), v[2].data()}, wo{v[3].data(), v[4].data(), v[5].data()};
+    for (const std::string& name : batchModelNames()) {
+        ASSERT_TRUE(scalarModels().contains(name)) << name << " has batch kernels but no scalar twin in this test";
+        if (callsLibraryPow(name)) continue;
+        const ModelEntry* entry = findModel(name);
+        ASSERT_NE(entry, nullptr) << name;
+        const BatchEvaluator batch(name, ParameterSet::defaults(entry->schema), GetParam());
+        EXPECT_EQ(batch.isa(), batchKernelIsa(GetParam()));
+        batch.evalGreen(wi, wo, out.data(), kPairs);
+        const ScalarGreen& scalar = scalarModels().at(name);
+        for (std::size_t i = 0; i < kPairs; ++i) {
+            const float expected = scalar({wi.x[i], wi.y[i], wi.z[i]}, {wo.x[i], wo.y[i], wo.z[i]});
+            ASSERT_EQ(std::bit_cast<std::uint32_t>(out[i]), std::bit_cast<std::uint32_t>(expected))
+                << name << " on " << isaName(GetParam()) << " (" << batch.arch() << "), pair " << i << ": batch "
+                << out[i] << " scalar " << expected;
+        }
+    }
+    EXPECT_EQ(batchModelNames().size(), scalarModels().size());
+}
+
+TEST_P(Simd, KernelWidthFollowsTheIsa) {
+    const BatchEvaluator batch("lambert", ParameterSet::defaults(findModel("lambert")->schema), GetParam());
+    EXPECT_EQ(batch.lanes(), GetParam() == Isa::Avx512 ? 16 : GetParam() == Isa::Avx2 ? 8 : 4) << batch.arch();
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryIsa, Simd, ::testing::ValuesIn(kAllIsas),
+                         [](const ::testing::TestParamInfo<Isa>& p) {
+                             std::string name(isaName(p.param));
+                             std::erase(name, '.');
+                             return name;
+                         });
+
+TEST(BatchEvaluator, RefusesAnIsaTheCpuLacksAndUnknownModels) {
+    const ParameterSet lambert = ParameterSet::defaults(findModel("lambert")->schema);
+    for (Isa isa : kAllIsas) {
+        if (!cpuSupports(isa)) {
+            EXPECT_THROW(BatchEvaluator("lambert", lambert, isa), IsaError) << isaName(isa);
+        }
+    }
+    EXPECT_THROW(BatchEvaluator("no-such-model", lambert, Isa::Sse2), std::invalid_argument);
+    EXPECT_THROW(BatchEvaluator("ward", ParameterSet::defaults(findModel("ward")->schema), Isa::Sse2),
+                 std::invalid_argument);  // a built-in model without batch kernels
+}
 
 }  // namespace
 }  // namespace shadecheck

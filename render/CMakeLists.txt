@@ -38,16 +38,23 @@ if(SHADECHECK_BUILD_TESTS)
       povray_integrator_test.cpp
       direct_integrator_test.cpp
       furnace_integrator_test.cpp
-      packet_test.cpp
     LIBRARIES shadecheck::render embree nlohmann_json::nlohmann_json)
   target_compile_definitions(render_test PRIVATE
     SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
 
-  # One CTest entry per reference scene: our render against the committed POV-Ray EXR.
-  shadecheck_add_gtest(render_reference_test AREA render
-    SOURCES reference_test.cpp image_io_test.cpp distant_approximation_test.cpp
+  shadecheck_add_gtest(render_image_test AREA render
+    SOURCES image_io_test.cpp distant_approximation_test.cpp
     LIBRARIES shadecheck::render_io)
-  target_compile_definitions(render_reference_test PRIVATE
+  target_compile_definitions(render_image_test PRIVATE
+    SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
+
+  # Under every instruction set Embree can be held to (render.<isa>.*): one CTest entry per
+  # reference scene, our render against the committed POV-Ray EXR, and the packet queries against
+  # the one-ray ones.
+  shadecheck_add_isa_gtest(render_isa_test AREA render
+    SOURCES reference_test.cpp packet_test.cpp
+    LIBRARIES shadecheck::render_io embree)
+  target_compile_definitions(render_isa_test PRIVATE
     SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
 
   # A fresh POV-Ray render of every reference equals the committed one (needs povray; slow).

@@ -10,6 +10,8 @@
 #include <string>
 #include <utility>
 
+#include "models/isa.h"
+
 namespace shadecheck::render {
 
 template <typename Handle, void (*Release)(Handle)>
@@ -43,18 +45,28 @@ private:
 using SceneHandle = EmbreeHandle<RTCScene, rtcReleaseScene>;
 using GeometryHandle = EmbreeHandle<RTCGeometry, rtcReleaseGeometry>;
 
+// An Embree device whose kernels are held to one instruction set (models/isa.h).
 class EmbreeDevice {
 public:
-    EmbreeDevice() : errors_(std::make_unique<ErrorLog>()) {
-        RTCDevice device = rtcNewDevice(nullptr);
+    explicit EmbreeDevice(Isa isa) : errors_(std::make_unique<ErrorLog>()) {
+        const std::string config = embreeDeviceConfig(isa);
+        RTCDevice device = rtcNewDevice(config.c_str());
         if (!device)
-            throw std::runtime_error("Embree: rtcNewDevice failed (error " +
+            throw std::runtime_error("Embree: rtcNewDevice(\"" + config + "\") failed (error " +
                                      std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
         rtcSetDeviceErrorFunction(device, &EmbreeDevice::onError, errors_.get());
         device_ = DeviceHandle(device);
     }
 
     RTCDevice get() const { return device_.get(); }
+
+    // The widest ray packet (16, 8 or 4) that the device's kernels trace natively; wider queries
+    // go through Embree's ray-stream path, split into packets of this width.
+    int nativePacketWidth() const {
+        if (rtcGetDeviceProperty(get(), RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) return 16;
+        if (rtcGetDeviceProperty(get(), RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) return 8;
+        return 4;
+    }
 
     // Throws if Embree reported an error since construction.
     void check(const std::string& what) const {

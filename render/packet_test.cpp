@@ -1,6 +1,8 @@
 // The packet paths against the single-ray ones: RayTracer's 16-ray intersect/occluded queries give
 // each lane what the one-ray query gives, and the renderer (packets of primary and shadow rays)
-// gives every reference scene the image of the per-pixel general path.
+// gives every reference scene the image of the per-pixel general path. CTest runs these once per
+// instruction set (SHADECHECK_ISA): below AVX-512 Embree splits each packet into 8- or 4-wide
+// ones, which call the user geometry with the rays in other lanes than the packet's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +11,7 @@
 #include <random>
 #include <string>
 
+#include "models/isa_test_support.h"
 #include "render/camera.h"
 #include "render/povray_integrator.h"
 #include "render/ray_tracer.h"
@@ -47,7 +50,18 @@ std::vector<Ray> randomRays(std::size_t count, unsigned seed) {
     return rays;
 }
 
-TEST(RayPacket, EveryLaneGetsTheSingleRayHit) {
+class Packets : public shadecheck::testing::UnderSelectedIsa {};
+
+// The ISA asked for is the one Embree runs: 16-wide packets natively only with AVX-512.
+TEST_F(Packets, EmbreeRunsTheSelectedInstructionSet) {
+    const Scene scene = parseScene(kMixedScene, "mixed.json", ".");
+    const RayTracer tracer(scene);
+    EXPECT_EQ(tracer.isa(), selectedIsa());
+    EXPECT_EQ(tracer.nativePacketWidth(), tracer.isa() == Isa::Avx512 ? 16 : tracer.isa() >= Isa::Avx ? 8 : 4)
+        << isaName(tracer.isa());
+}
+
+TEST_F(Packets, EveryLaneGetsTheSingleRayHit) {
     const Scene scene = parseScene(kMixedScene, "mixed.json", ".");
     const RayTracer tracer(scene);
     const std::vector<Ray> rays = randomRays(16 * 200, 7);
@@ -80,7 +94,7 @@ TEST(RayPacket, EveryLaneGetsTheSingleRayHit) {
     EXPECT_GT(hits, 16 * 100);  // the rays do reach the shapes
 }
 
-TEST(RayPacket, EveryLaneGetsTheSingleRayOcclusion) {
+TEST_F(Packets, EveryLaneGetsTheSingleRayOcclusion) {
     const Scene scene = parseScene(kMixedScene, "mixed.json", ".");
     const RayTracer tracer(scene);
     const std::vector<Ray> rays = randomRays(16 * 200, 11);
@@ -114,7 +128,7 @@ TEST(RayPacket, EveryLaneGetsTheSingleRayOcclusion) {
 // double ulps, which the float image can round one float step apart: one float ulp at the
 // brightest reference values (< 8) is 2^-20 ≈ 9.5e-7, so 1e-6 absolute, far below the references'
 // 1e-3.
-TEST(RayPacket, RendererMatchesTheOneRayGeneralPathOnEveryReferenceScene) {
+TEST_F(Packets, RendererMatchesTheOneRayGeneralPathOnEveryReferenceScene) {
     constexpr double kTolerance = 1e-6;
     for (const std::string& name : testing::referenceSceneNames()) {
         const Scene scene = loadScene(std::filesystem::path(SHADECHECK_REFERENCES_DIR) / name / "scene.json");

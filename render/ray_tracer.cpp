@@ -18,14 +18,17 @@ constexpr unsigned kMaskVisible = 1u;
 constexpr unsigned kMaskShadow = 2u;
 
 // The double-precision rays travel beside Embree's float rays (Embree's documented way of passing
-// per-ray data to user geometry: extend the intersect context). Lane k of a packet query is ray k;
-// a single-ray query uses lane 0.
+// per-ray data to user geometry: extend the intersect context), indexed by the ray's id: packet
+// ray k carries id k, a single ray id 0. A callback's lane is not the ray's index in the query:
+// without a native 16-wide kernel (no AVX-512, or a lower ISA forced), Embree splits a 16-ray
+// packet into 8- or 4-wide packets through its ray-stream path, and the callbacks for rays 8-15
+// see them in lanes 0-7 (callbackRay).
 struct DoubleContext {
     RTCIntersectContext base;
     const Ray* rays = nullptr;
     const double* tMax = nullptr;  // per lane
     double tMin = 0.0;
-    // Best user-geometry hit so far, per lane (t and normal are valid where bestGeometry is set;
+    // Best user-geometry hit so far, per ray (t and normal are valid where bestGeometry is set;
     // left uninitialised otherwise: zeroing them for every query was a measurable cost).
     double bestT[kPacketSize];
     double bestNormal[kPacketSize][3];
@@ -157,6 +160,10 @@ void boundsCallback(const RTCBoundsFunctionArguments* args) {
     args->bounds_o->upper_z = upward(hi.z);
 }
 
+// The index into DoubleContext's per-ray arrays of the ray in `lane` of a callback's packet: the id
+// every query sets (below kPacketSize), which Embree carries through its splitting.
+unsigned callbackRay(RTCRayN* ray, unsigned n, unsigned lane) { return RTCRayN_id(ray, n, lane); }
+
 void intersectCallback(const RTCIntersectFunctionNArguments* args) {
     auto* ctx = reinterpret_cast<DoubleContext*>(args->context);
     const auto& p = *static_cast<const Primitive*>(args->geometryUserPtr);
@@ -165,18 +172,19 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
     RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, n);
     for (unsigned lane = 0; lane < n; ++lane) {
         if (args->valid[lane] != -1) continue;
+        const unsigned r = callbackRay(ray, n, lane);
         const unsigned geometry = RTCHitN_geomID(hit, n, lane);
-        double best = ctx->tMax[lane];
+        double best = ctx->tMax[r];
         if (geometry != RTC_INVALID_GEOMETRY_ID)
-            best = geometry == ctx->bestGeometry[lane] ? ctx->bestT[lane] : double(RTCRayN_tfar(ray, n, lane));
-        const Roots roots = shapeRoots(p, ctx->rays[lane]);
+            best = geometry == ctx->bestGeometry[r] ? ctx->bestT[r] : double(RTCRayN_tfar(ray, n, lane));
+        const Roots roots = shapeRoots(p, ctx->rays[r]);
         for (int k = 0; k < roots.count; ++k) {
             if (roots.t[k] >= ctx->tMin && roots.t[k] < best) {
-                ctx->bestT[lane] = roots.t[k];
-                ctx->bestNormal[lane][0] = roots.normal[k].x;
-                ctx->bestNormal[lane][1] = roots.normal[k].y;
-                ctx->bestNormal[lane][2] = roots.normal[k].z;
-                ctx->bestGeometry[lane] = p.object;
+                ctx->bestT[r] = roots.t[k];
+                ctx->bestNormal[r][0] = roots.normal[k].x;
+                ctx->bestNormal[r][1] = roots.normal[k].y;
+                ctx->bestNormal[r][2] = roots.normal[k].z;
+                ctx->bestGeometry[r] = p.object;
                 RTCRayN_tfar(ray, n, lane) = std::nextafter(float(roots.t[k]), INFINITY);
                 RTCHitN_geomID(hit, n, lane) = p.object;
                 RTCHitN_primID(hit, n, lane) = args->primID;
@@ -198,9 +206,10 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
     const unsigned n = args->N;
     for (unsigned lane = 0; lane < n; ++lane) {
         if (args->valid[lane] != -1) continue;
-        const Roots roots = shapeRoots(p, ctx->rays[lane]);
+        const unsigned r = callbackRay(args->ray, n, lane);
+        const Roots roots = shapeRoots(p, ctx->rays[r]);
         for (int k = 0; k < roots.count; ++k) {
-            if (roots.t[k] > ctx->tMin && roots.t[k] < ctx->tMax[lane]) {
+            if (roots.t[k] > ctx->tMin && roots.t[k] < ctx->tMax[r]) {
                 RTCRayN_tfar(args->ray, n, lane) = -INFINITY;
                 break;
             }
@@ -261,7 +270,7 @@ RTCRay floatRay(const Ray& ray, double tMin, double tMax, unsigned mask) {
 
 }  // namespace
 
-RayTracer::RayTracer(const Scene& scene) {
+RayTracer::RayTracer(const Scene& scene, Isa isa) : isa_(isa), device_(isa) {
     RTCDevice device = device_.get();
     scene_ = SceneHandle(rtcNewScene(device));
     rtcSetSceneFlags(scene_.get(), RTC_SCENE_FLAG_ROBUST);
@@ -423,7 +432,7 @@ bool RayTracer::occluded(const Ray& ray, double tMin, double tMax) const {
 
 namespace {
 
-// Lane k of a float packet from the double ray (as floatRay does for one ray).
+// Lane k of a float packet from the double ray (as floatRay does for one ray), with id k.
 template <typename FloatPacket>
 void setLane(FloatPacket& r, int k, const Ray& ray, double tMin, double tMax, unsigned mask) {
     const RTCRay one = floatRay(ray, tMin, tMax, mask);
@@ -439,6 +448,17 @@ void setLane(FloatPacket& r, int k, const Ray& ray, double tMin, double tMax, un
     r.time[k] = 0.0f;
     r.flags[k] = 0;
     r.id[k] = unsigned(k);
+}
+
+// An inactive lane, off whichever way Embree reads it: its valid entry 0 and, for the ray-stream
+// path (which ignores the valid array and takes a lane as active when tnear ≤ tfar), tnear > tfar.
+// Whatever data the caller left in that lane of its packet never reaches Embree.
+template <typename FloatPacket>
+void setInactiveLane(FloatPacket& r, int k, int* valid, unsigned mask) {
+    setLane(r, k, Ray{{0, 0, 0}, {0, 0, 1}}, 0.0, 1.0, mask);
+    r.tnear[k] = 1.0f;
+    r.tfar[k] = -INFINITY;
+    valid[k] = 0;
 }
 
 }  // namespace
@@ -464,12 +484,15 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
     alignas(64) int valid[kPacketSize];
     alignas(64) RTCRayHit16 rayhit;
     for (int k = 0; k < kPacketSize; ++k) {
-        const bool active = (packet.active >> k) & 1u;
-        valid[k] = active ? -1 : 0;
-        setLane(rayhit.ray, k, active ? packet.rays[k] : Ray{{0, 0, 0}, {0, 0, 1}}, tMin, 1.0, kMaskVisible);
-        rayhit.ray.tfar[k] = farEnd(tMax[k]);
         rayhit.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
         rayhit.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        if (!((packet.active >> k) & 1u)) {
+            setInactiveLane(rayhit.ray, k, valid, kMaskVisible);
+            continue;
+        }
+        valid[k] = -1;
+        setLane(rayhit.ray, k, packet.rays[k], tMin, 1.0, kMaskVisible);
+        rayhit.ray.tfar[k] = farEnd(tMax[k]);
     }
     rtcIntersect16(valid, scene_.get(), &ctx.base, &rayhit);
     for (int k = 0; k < kPacketSize; ++k) {
@@ -501,10 +524,13 @@ std::uint32_t RayTracer::occluded(const RayPacket& packet, double tMin) const {
     std::uint32_t any = 0;
     for (int k = 0; k < kPacketSize; ++k) {
         const bool active = ((packet.active >> k) & 1u) && packet.tMax[k] > tMin && !((byPlane >> k) & 1u);
-        valid[k] = active ? -1 : 0;
-        any |= active ? 1u << k : 0u;
-        setLane(rays, k, active ? packet.rays[k] : Ray{{0, 0, 0}, {0, 0, 1}}, tMin, active ? packet.tMax[k] : 1.0,
-                kMaskShadow);
+        if (!active) {
+            setInactiveLane(rays, k, valid, kMaskShadow);
+            continue;
+        }
+        valid[k] = -1;
+        any |= 1u << k;
+        setLane(rays, k, packet.rays[k], tMin, packet.tMax[k], kMaskShadow);
     }
     if (any == 0) return byPlane & packet.active;
     rtcOccluded16(valid, scene_.get(), &ctx.base, &rays);

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "models/isa.h"
 #include "render/camera.h"
 #include "render/embree_handles.h"
 #include "render/scene.h"
@@ -49,7 +50,8 @@ using PacketHits = std::array<std::optional<Hit>, kPacketSize>;
 
 class RayTracer {
 public:
-    explicit RayTracer(const Scene& scene);
+    // Embree's kernels held to `isa` (by default SHADECHECK_ISA, else the CPU's widest).
+    explicit RayTracer(const Scene& scene, Isa isa = selectedIsa());
     RayTracer(const RayTracer&) = delete;
     RayTracer& operator=(const RayTracer&) = delete;
 
@@ -65,6 +67,10 @@ public:
     void intersect(const RayPacket& packet, double tMin, PacketHits& hits) const;
     std::uint32_t occluded(const RayPacket& packet, double tMin) const;
 
+    Isa isa() const { return isa_; }
+    // 16 where Embree traces a packet in one go, 8 or 4 where it splits it (a lower ISA).
+    int nativePacketWidth() const { return device_.nativePacketWidth(); }
+
 private:
     struct PlaneHit {
         double t = std::numeric_limits<double>::infinity();
@@ -74,6 +80,7 @@ private:
     PlaneHit nearestPlane(const Ray& ray, double tMin) const;
     bool planeOccludes(const Ray& ray, double tMin, double tMax) const;
 
+    Isa isa_;
     EmbreeDevice device_;
     SceneHandle scene_;
     std::vector<Primitive> primitives_;

@@ -1,12 +1,16 @@
 // Every reference scene rendered by the `povray` integrator against the committed POV-Ray render:
-// every pixel within the scene's tolerance after rounding to half, at most the scene's share over.
+// every pixel finite and within the scene's tolerance after rounding to half, at most the scene's
+// share over. CTest runs these once per instruction set (SHADECHECK_ISA), so Embree's 16-, 8- and
+// 4-wide kernels are each checked on any machine that has them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "models/isa_test_support.h"
 #include "render/image_compare.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
@@ -18,12 +22,24 @@ namespace {
 
 using testing::referenceSceneNames;
 
-class ReferenceScene : public ::testing::TestWithParam<std::string> {};
+// Pixels of `image` that are NaN or infinite, in any channel.
+long nonFinitePixels(const Image& image) {
+    long count = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const float* p = image.at(x, y);
+            count += !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
+        }
+    return count;
+}
+
+class ReferenceScene : public shadecheck::testing::UnderSelectedIsaWithParam<std::string> {};
 
 TEST_P(ReferenceScene, PovrayIntegratorMatchesPovray) {
     const std::filesystem::path dir = std::filesystem::path(SHADECHECK_REFERENCES_DIR) / GetParam();
     const Scene scene = loadScene(dir / "scene.json");
     const Image ours = renderScene(scene);
+    EXPECT_EQ(nonFinitePixels(ours), 0) << "under " << isaName(selectedIsa());
     const Image reference = readImage(dir / "povray.exr");
     ImageComparison c = compareImages(scene.name, ours, reference, scene.thresholds);
     const auto diff = std::filesystem::path(::testing::TempDir()) / ("shadecheck-" + scene.name + "-diff.png");
@@ -51,12 +67,13 @@ std::vector<std::string> scenesWithMaterials() {
     return names;
 }
 
-class MaterialReferenceScene : public ::testing::TestWithParam<std::string> {};
+class MaterialReferenceScene : public shadecheck::testing::UnderSelectedIsaWithParam<std::string> {};
 
 TEST_P(MaterialReferenceScene, DirectIntegratorMatchesPovray) {
     const std::filesystem::path dir = std::filesystem::path(SHADECHECK_REFERENCES_DIR) / GetParam();
     const Scene scene = loadScene(dir / "scene.json");
     const Image ours = renderScene(scene, {.integrator = Integrator::Direct});
+    EXPECT_EQ(nonFinitePixels(ours), 0) << "under " << isaName(selectedIsa());
     ImageComparison c = compareImages(scene.name, ours, readImage(dir / "povray.exr"), scene.thresholds);
     c.reproduce = "shadecheck_scene compare " + (dir / "scene.json").string() + " " + (dir / "povray.exr").string() +
                   " --integrator direct";

@@ -1,0 +1,61 @@
+#include "models/batch_eval.h"
+
+#include <stdexcept>
+
+#include "models/batch_kernels.h"
+#include "models/registry.h"
+
+namespace shadecheck {
+namespace {
+
+// Only called for an ISA the CPU has: a table's first use runs code built for its ISA.
+const batch::KernelTable& tableFor(Isa kernelIsa) {
+    switch (kernelIsa) {
+        case Isa::Sse2: return batch::kernelTable<Isa::Sse2>();
+        case Isa::Sse42: return batch::kernelTable<Isa::Sse42>();
+        case Isa::Avx2: return batch::kernelTable<Isa::Avx2>();
+        case Isa::Avx512: return batch::kernelTable<Isa::Avx512>();
+        case Isa::Avx: break;
+    }
+    throw std::logic_error("no batch kernels for " + std::string(isaName(kernelIsa)));
+}
+
+void requireCpuSupport(Isa isa) {
+    if (!cpuSupports(isa))
+        throw IsaError("batch evaluation on " + std::string(isaName(isa)) + ": this CPU (" + cpuModel() + ") lacks it");
+}
+
+}  // namespace
+
+Isa batchKernelIsa(Isa isa) { return isa == Isa::Avx ? Isa::Sse42 : isa; }
+
+std::vector<std::string> batchModelNames() {
+    std::vector<std::string> names;
+    for (const batch::Kernel& k : tableFor(Isa::Sse2).kernels) names.push_back(k.model);
+    return names;
+}
+
+BatchEvaluator::BatchEvaluator(std::string_view model, const ParameterSet& values, Isa isa) {
+    requireCpuSupport(isa);
+    const ModelEntry* entry = findModel(model);
+    if (!entry) throw std::invalid_argument("batch evaluation: no built-in model '" + std::string(model) + "'");
+    entry->create(values);  // the registry's parameter checks, in baseline code, before any kernel runs
+    const batch::KernelTable& table = tableFor(batchKernelIsa(isa));
+    for (const batch::Kernel& k : table.kernels) {
+        if (k.model != model) continue;
+        model_ = std::shared_ptr<const void>(k.make(values), k.destroy);
+        eval_ = k.evalGreen;
+        isa_ = table.isa;
+        lanes_ = table.lanes;
+        arch_ = table.arch;
+        return;
+    }
+    throw std::invalid_argument("batch evaluation: model '" + std::string(model) + "' has no batch kernel");
+}
+
+void batchPolynomialPow35(Isa isa, const float* x, const float* n, float* out, std::size_t count) {
+    requireCpuSupport(isa);
+    tableFor(batchKernelIsa(isa)).polynomialPow35(x, n, out, count);
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,70 @@
+// The batch kernels of models/batch_kernels.h for the instruction set this translation unit is
+// built for (shadecheck_add_isa_kernels builds it once per ISA, with -fno-weak, so the scalar
+// inline functions compiled here stay private to this object).
+#include "models/batch_kernels.h"
+
+#include <array>
+#include <type_traits>
+
+#include "models/blinn_phong.h"
+#include "models/cook_torrance.h"
+#include "models/lambert.h"
+#include "models/phong.h"
+#include "models/simd.h"
+
+namespace shadecheck::batch {
+namespace {
+
+using Arch = xsimd::default_arch;
+using Batch = xsimd::batch<float, Arch>;
+
+constexpr Isa isaOf() {
+    if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) return Isa::Avx512;
+    else if constexpr (std::is_base_of_v<xsimd::avx2, Arch>) return Isa::Avx2;
+    else if constexpr (std::is_base_of_v<xsimd::sse4_2, Arch>) return Isa::Sse42;
+    else return Isa::Sse2;
+}
+constexpr Isa kThisIsa = isaOf();
+
+template <template <typename> class M>
+Kernel kernel() {
+    return {
+        M<double>::info().name,
+        [](const ParameterSet& values) -> void* { return new M<Batch>(M<Batch>::fromParameters(values)); },
+        [](void* model) { delete static_cast<M<Batch>*>(model); },
+        [](const void* model, DirectionArrays<float> wi, DirectionArrays<float> wo, float* out, std::size_t n) {
+            evalGreenBatch<Batch>(*static_cast<const M<Batch>*>(model), wi, wo, out, n);
+        },
+    };
+}
+
+void polynomialPow35(const float* x, const float* n, float* out, std::size_t count) {
+    for (std::size_t i = 0; i < count; i += Batch::size)
+        PolynomialPow<3, 5>::pow(Batch::load_aligned(x + i), Batch::load_aligned(n + i)).store_aligned(out + i);
+}
+
+}  // namespace
+
+template <>
+const KernelTable& kernelTable<kThisIsa>() {
+    static const std::array kernels{
+        kernel<Lambert>(),
+        kernel<Phong>(),
+        kernel<PhongNormalized>(),
+        kernel<PhongNormalizedPolyPow35>(),
+        kernel<BlinnPhong>(),
+        kernel<BlinnPhongNormalized>(),
+        kernel<BlinnPhongNormalizedPolyPow24>(),
+        kernel<BlinnPhongNormalizedPolyPow35>(),
+        kernel<BlinnPhongNormalizedPolyPow47>(),
+        kernel<CookTorranceGgxSmithCorrelatedSchlick>(),
+        kernel<CookTorranceGgxSmithCorrelatedDielectric>(),
+        kernel<CookTorranceGgxSmithCorrelatedConductor>(),
+        kernel<CookTorranceGgxSmithSeparableSchlick>(),
+        kernel<CookTorranceGgxVCavitySchlick>(),
+    };
+    static const KernelTable table{kThisIsa, Arch::name(), int(Batch::size), kernels, polynomialPow35};
+    return table;
+}
+
+}  // namespace shadecheck::batch

@@ -1,0 +1,79 @@
+#include "models/isa.h"
+
+#include <cpuid.h>
+
+#include <cstdlib>
+#include <cstring>
+
+namespace shadecheck {
+
+std::string_view isaName(Isa isa) {
+    switch (isa) {
+        case Isa::Sse2: return "sse2";
+        case Isa::Sse42: return "sse4.2";
+        case Isa::Avx: return "avx";
+        case Isa::Avx2: return "avx2";
+        case Isa::Avx512: return "avx512";
+    }
+    return "?";
+}
+
+std::optional<Isa> parseIsa(std::string_view name) {
+    for (Isa isa : kAllIsas)
+        if (isaName(isa) == name) return isa;
+    return std::nullopt;
+}
+
+bool cpuSupports(Isa isa) {
+    // libgcc's checks include the OS's XSAVE state (XCR0) for the AVX and AVX-512 registers.
+    switch (isa) {
+        case Isa::Sse2: return true;  // part of x86-64
+        case Isa::Sse42: return __builtin_cpu_supports("x86-64-v2");
+        case Isa::Avx: return __builtin_cpu_supports("x86-64-v2") && __builtin_cpu_supports("avx");
+        case Isa::Avx2: return __builtin_cpu_supports("x86-64-v3");
+        case Isa::Avx512: return __builtin_cpu_supports("x86-64-v4");
+    }
+    return false;
+}
+
+Isa nativeIsa() {
+    Isa best = Isa::Sse2;
+    for (Isa isa : kAllIsas)
+        if (cpuSupports(isa)) best = isa;
+    return best;
+}
+
+std::string cpuModel() {
+    unsigned regs[12]{};
+    unsigned maxLeaf = __get_cpuid_max(0x80000000u, nullptr);
+    if (maxLeaf < 0x80000004u) return "unknown CPU";
+    for (unsigned k = 0; k < 3; ++k)
+        __get_cpuid(0x80000002u + k, &regs[4 * k], &regs[4 * k + 1], &regs[4 * k + 2], &regs[4 * k + 3]);
+    char brand[sizeof regs + 1]{};
+    std::memcpy(brand, regs, sizeof regs);
+    std::string model(brand);
+    const auto first = model.find_first_not_of(' ');
+    const auto last = model.find_last_not_of(' ');
+    return first == std::string::npos ? "unknown CPU" : model.substr(first, last - first + 1);
+}
+
+Isa resolveIsa(std::string_view request, std::string_view source) {
+    if (request.empty() || request == "native") return nativeIsa();
+    const std::optional<Isa> isa = parseIsa(request);
+    if (!isa)
+        throw IsaError(std::string(source) + " = '" + std::string(request) +
+                       "': not an instruction set (sse2, sse4.2, avx, avx2, avx512 or native)");
+    if (!cpuSupports(*isa))
+        throw IsaError(std::string(source) + " = '" + std::string(request) + "': this CPU (" + cpuModel() +
+                       ") lacks it; it allows up to " + std::string(isaName(nativeIsa())));
+    return *isa;
+}
+
+Isa selectedIsa() {
+    const char* value = std::getenv(kIsaVariable);
+    return resolveIsa(value ? value : "", kIsaVariable);
+}
+
+std::string embreeDeviceConfig(Isa isa) { return "isa=" + std::string(isaName(isa)); }
+
+}  // namespace shadecheck

@@ -1,0 +1,54 @@
+// The x86-64 instruction sets the SIMD paths (Embree's kernels, the batch evaluation) can be held
+// to, and the one switch that chooses them for a whole run: SHADECHECK_ISA, or --isa on the
+// commands that render or benchmark. Forcing a lower ISA than the CPU has is how the 8-wide and
+// 4-wide paths are tested on an AVX-512 machine.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace shadecheck {
+
+// Ordered: each includes every one before it. Avx2 means x86-64-v3 (AVX2, FMA, BMI2), Avx512
+// x86-64-v4 (AVX-512 F, BW, CD, DQ, VL), Sse42 x86-64-v2 (SSE4.2, POPCNT).
+enum class Isa { Sse2, Sse42, Avx, Avx2, Avx512 };
+
+inline constexpr std::array kAllIsas{Isa::Sse2, Isa::Sse42, Isa::Avx, Isa::Avx2, Isa::Avx512};
+
+inline constexpr const char* kIsaVariable = "SHADECHECK_ISA";
+
+// "sse2", "sse4.2", "avx", "avx2", "avx512": the names SHADECHECK_ISA takes, and Embree's.
+std::string_view isaName(Isa isa);
+
+// The ISA of that name (not "native"); nullopt for any other text.
+std::optional<Isa> parseIsa(std::string_view name);
+
+// Whether this CPU, and the operating system's saving of its registers, allow the ISA.
+bool cpuSupports(Isa isa);
+
+// The widest ISA this CPU allows: what "native" means.
+Isa nativeIsa();
+
+// The processor's brand string ("AMD EPYC 9R45 ..."), or "unknown CPU".
+std::string cpuModel();
+
+// Bad input: an unknown ISA name, or one this CPU lacks.
+struct IsaError : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+// `request` ("native", "" or an ISA's name) as an ISA this CPU allows. Throws IsaError naming
+// `source` (e.g. "SHADECHECK_ISA" or "--isa") and the value when the name is unknown or the CPU
+// lacks that ISA.
+Isa resolveIsa(std::string_view request, std::string_view source);
+
+// SHADECHECK_ISA resolved (native when unset or empty); throws IsaError as resolveIsa does.
+Isa selectedIsa();
+
+// Embree's device configuration that holds its kernels to `isa` ("isa=avx2").
+std::string embreeDeviceConfig(Isa isa);
+
+}  // namespace shadecheck
