@@ -2,33 +2,16 @@
 add_executable(shadecheck_bench scalar_model_bench.cpp)
 target_link_libraries(shadecheck_bench PRIVATE shadecheck::models benchmark::benchmark shadecheck::options)
 
-# The batch benchmarks, built once per instruction set: every translation unit of such a binary
-# is compiled for that ISA, so no scalar code compiled for a wider ISA leaks into a narrower one.
-# GCC 12 reports false positives from inside avx512fintrin.h (_mm512_undefined_*) and xsimd's
-# scalar-pointer constructor under inlining; they are silenced for these targets only.
-file(READ /proc/cpuinfo shadecheck_cpuinfo)
-set(isa_cpu_flag_avx2 avx2)
-set(isa_cpu_flag_avx512 avx512f)
-foreach(isa IN ITEMS avx2 avx512)
-  if(isa STREQUAL "avx2")
-    set(arch_flags -march=x86-64-v3)
-  else()
-    set(arch_flags -march=x86-64-v4 -mprefer-vector-width=512)
-  endif()
-  add_executable(shadecheck_bench_batch_${isa} batch_eval_bench.cpp)
-  target_compile_options(shadecheck_bench_batch_${isa} PRIVATE ${arch_flags}
-    -Wno-uninitialized -Wno-maybe-uninitialized -Wno-array-bounds)
-  target_link_libraries(shadecheck_bench_batch_${isa} PRIVATE shadecheck::models xsimd benchmark::benchmark
-    shadecheck::options)
-  # The documented maximum error of each batch evaluation against long double, for each ISA the
-  # build machine can run: tests bench.<isa>.BatchAccuracy.*.
-  if(SHADECHECK_BUILD_TESTS AND shadecheck_cpuinfo MATCHES " ${isa_cpu_flag_${isa}} ")
-    shadecheck_add_gtest(batch_accuracy_test_${isa} AREA bench.${isa} SOURCES batch_accuracy_test.cpp
-      LIBRARIES shadecheck::models xsimd)
-    target_compile_options(batch_accuracy_test_${isa} PRIVATE ${arch_flags}
-      -Wno-uninitialized -Wno-maybe-uninitialized -Wno-array-bounds)
-  endif()
-endforeach()
+# The batch benchmarks: every ISA's kernels in one binary (models/batch_eval.h), each ISA this CPU
+# has timed, or SHADECHECK_ISA's alone.
+add_executable(shadecheck_bench_batch batch_eval_bench.cpp)
+target_link_libraries(shadecheck_bench_batch PRIVATE shadecheck::batch xsimd benchmark::benchmark shadecheck::options)
+# The documented maximum error of each ISA's batch evaluation against long double: tests
+# bench.EveryIsa/BatchAccuracy.*, an ISA the CPU lacks skipped with its reason.
+if(SHADECHECK_BUILD_TESTS)
+  shadecheck_add_gtest(batch_accuracy_test AREA bench SOURCES batch_accuracy_test.cpp
+    LIBRARIES shadecheck::batch xsimd)
+endif()
 
 # The validators' own cost: chi-square at 10^6 samples, the albedo and stability sweeps, the quick tier.
 add_executable(shadecheck_bench_validators validator_bench.cpp)
@@ -40,23 +23,12 @@ add_executable(shadecheck_bench_measured measured_bench.cpp)
 target_link_libraries(shadecheck_bench_measured PRIVATE shadecheck::measured benchmark::benchmark shadecheck::options)
 
 # The speed/accuracy trade runner (bench/trade.h): every axis where accuracy is bought with time,
-# error and time side by side, and the Pareto front, as a table and as JSON. The SIMD axis's kernels
-# are one source built once per instruction set into object libraries of their own; the runner,
-# built for the baseline, calls the wider ones only on a CPU that has them.
-set(trade_isa_flags_avx2 -march=x86-64-v3)
-set(trade_isa_flags_avx512 -march=x86-64-v4 -mprefer-vector-width=512)
-set(trade_simd_objects)
-foreach(isa IN ITEMS avx2 avx512)
-  add_library(shadecheck_trade_simd_${isa} OBJECT trade_simd_kernels.cpp)
-  target_compile_options(shadecheck_trade_simd_${isa} PRIVATE ${trade_isa_flags_${isa}}
-    -Wno-uninitialized -Wno-maybe-uninitialized -Wno-array-bounds)
-  target_link_libraries(shadecheck_trade_simd_${isa} PRIVATE shadecheck::models xsimd shadecheck::options)
-  list(APPEND trade_simd_objects $<TARGET_OBJECTS:shadecheck_trade_simd_${isa}>)
-endforeach()
+# error and time side by side, and the Pareto front, as a table and as JSON. The SIMD axis runs
+# the batch kernels of every ISA this CPU has (models/batch_eval.h).
 add_library(shadecheck_trade_core STATIC pareto.cpp trade_json.cpp trade_runner.cpp trade_eval.cpp trade_brdf_axes.cpp
-  trade_render_axes.cpp trade_monte_carlo_axes.cpp trade_measured_axes.cpp ${trade_simd_objects})
+  trade_render_axes.cpp trade_monte_carlo_axes.cpp trade_measured_axes.cpp)
 target_link_libraries(shadecheck_trade_core PUBLIC shadecheck::models shadecheck::options
-  PRIVATE shadecheck::render shadecheck::validators shadecheck::measured TBB::tbb nlohmann_json::nlohmann_json)
+  PRIVATE shadecheck::batch shadecheck::render shadecheck::validators shadecheck::measured TBB::tbb nlohmann_json::nlohmann_json)
 add_executable(shadecheck_trade trade_main.cpp)
 target_link_libraries(shadecheck_trade PRIVATE shadecheck_trade_core shadecheck::report shadecheck::options)
 target_compile_definitions(shadecheck_trade PRIVATE SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
@@ -88,4 +60,15 @@ target_compile_definitions(shadecheck_bench_scaling PRIVATE SHADECHECK_REFERENCE
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(bench_timing_test AREA bench SOURCES power_law_fit_test.cpp povray_statistics_test.cpp
     LIBRARIES shadecheck_bench_timing)
+endif()
+
+# No baseline code calls into code built for a wider ISA (tests/isa_leak_check.py): checked in the
+# disassembly of every executable that holds the batch kernels, so on any machine.
+if(SHADECHECK_BUILD_TESTS)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME bench.IsaLeakCheck.NoBaselineCodeCallsWiderIsaCode
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/isa_leak_check.py
+      $<TARGET_FILE:shadecheck_bench_batch> $<TARGET_FILE:batch_accuracy_test> $<TARGET_FILE:shadecheck_trade>
+      $<TARGET_FILE:models_simd_test>)
+  set_tests_properties(bench.IsaLeakCheck.NoBaselineCodeCallsWiderIsaCode PROPERTIES LABELS quick)
 endif()

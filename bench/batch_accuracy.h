@@ -1,6 +1,6 @@
 // The error of a model's SIMD batch evaluation against its long double evaluation, over a
 // direction grid that reaches grazing angles: the figure the batch benchmarks report and the
-// quick test (bench/batch_accuracy_test.cpp) bounds. Include only in per-ISA translation units.
+// quick test (bench/batch_accuracy_test.cpp) bounds, for whichever ISA's kernel the evaluator runs.
 #pragma once
 
 #include <algorithm>
@@ -10,9 +10,11 @@
 #include <limits>
 #include <vector>
 
+#include <xsimd/memory/xsimd_aligned_allocator.hpp>
+
+#include "models/batch_eval.h"
 #include "models/frame.h"
 #include "models/parameters.h"
-#include "models/simd.h"
 
 namespace shadecheck {
 
@@ -60,20 +62,19 @@ private:
     }
 };
 
-// Evaluates M<Batch> on the grid and compares each green value with M<long double> evaluated on
-// the same float directions (converted exactly), so the figure is the error of the formula in
-// float arithmetic, not of rounding the directions. A non-finite batch value counts as infinite
-// error.
-template <class Batch, template <typename> class M>
-BatchError measureBatchError(const ParameterSet& values) {
+// Evaluates the batch on the grid and compares each green value with the model (`name`, at
+// `values`, as `batch` was made) evaluated in long double on the same float directions (converted
+// exactly), so the figure is the error of the formula in float arithmetic, not of rounding the
+// directions. A non-finite batch value counts as infinite error.
+inline BatchError measureBatchError(const BatchEvaluator& batch, std::string_view name, const ParameterSet& values) {
     static const ErrorGrid grid;
     std::vector<float, xsimd::aligned_allocator<float, 64>> out(grid.size());
-    evalGreenBatch<Batch>(M<Batch>::fromParameters(values), grid.wi(), grid.wo(), out.data(), grid.size());
-    const M<long double> reference = M<long double>::fromParameters(values);
+    batch.evalGreen(grid.wi(), grid.wo(), out.data(), grid.size());
+    const LongDoubleGreen reference = scalarLongDoubleGreen(name, values);
     BatchError e;
     for (std::size_t i = 0; i < grid.size(); ++i) {
         Vec3<long double> wi{grid.wix[i], grid.wiy[i], grid.wiz[i]}, wo{grid.wox[i], grid.woy[i], grid.woz[i]};
-        double ref = double(reference.eval(wi, wo).g);
+        double ref = double(reference(wi, wo));
         double got = out[i];
         double absolute = std::isfinite(got) ? std::abs(got - ref) : std::numeric_limits<double>::infinity();
         if (std::abs(ref) < kSmallestComparedValue) {

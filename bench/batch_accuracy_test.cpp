@@ -1,7 +1,8 @@
 // The documented maximum error of each batch (SIMD) evaluation against the long double
 // evaluation of the same model, over the grazing-angle grid of bench/batch_accuracy.h, at the
-// models' default parameters. Built per instruction set (bench/CMakeLists.txt); the bounds hold
-// for every ISA, since the batch path rounds each operation as the scalar float path does.
+// models' default parameters, for every ISA's kernel in one executable (an ISA this CPU lacks is
+// skipped, saying so); the bounds hold for every ISA, since the batch path rounds each operation
+// as the scalar float path does.
 #include "bench/batch_accuracy.h"
 
 #include <gtest/gtest.h>
@@ -10,14 +11,12 @@
 #include <limits>
 #include <string>
 
-#include "models/blinn_phong.h"
-#include "models/cook_torrance.h"
-#include "models/lambert.h"
+#include "models/batch_models.h"
+#include "models/registry.h"
 
 namespace shadecheck {
 namespace {
 
-using Batch = xsimd::batch<float>;
 // One float ulp relative to a value in [1, 2): 2^-23. A rounding costs at most half of it.
 constexpr double kUlp = std::numeric_limits<float>::epsilon();
 
@@ -46,42 +45,59 @@ constexpr double kBlinnPhongRoundingBound = 288 * kUlp;
 constexpr double kBlinnPhongExponent = 16;  // ke/2 at the default ke = 32
 
 template <template <typename> class M>
-void expectWithin(double bound) {
-    const BatchError e = measureBatchError<Batch, M>(ParameterSet::defaults(M<double>::schema()));
-    const std::string name = M<double>::info().name;
-    EXPECT_GT(e.compared, 1000u) << name << ": the grid must reach the lobe's non-negligible values";
-    EXPECT_LE(e.maxRelative, bound) << name << ": " << e.maxUlps << " ulps at wi=" << e.worstWi
-                                    << " wo=" << e.worstWo << ": batch " << e.worstValue << ", long double "
-                                    << e.worstReference << " (lanes " << Batch::size << ")";
-    // Where the reference is below 2^-100 the batch may flush to zero, but not return more.
-    EXPECT_LE(e.maxAbsoluteBelow, kSmallestComparedValue) << name;
-    std::printf("%-55s max rel %.3g (%.1f ulp), bound %.3g, %zu points\n", name.c_str(), e.maxRelative, e.maxUlps,
-                bound, e.compared);
+std::string nameOf() {
+    return M<double>::info().name;
 }
 
-TEST(BatchAccuracy, Lambert) { expectWithin<Lambert>(kLambertBound); }
-TEST(BatchAccuracy, GgxSmithCorrelatedSchlick) { expectWithin<CookTorranceGgxSmithCorrelatedSchlick>(kGgxSchlickBound); }
-TEST(BatchAccuracy, GgxSmithCorrelatedDielectric) {
-    expectWithin<CookTorranceGgxSmithCorrelatedDielectric>(kGgxExactFresnelBound);
+class BatchAccuracy : public ::testing::TestWithParam<Isa> {
+protected:
+    void SetUp() override {
+        if (!cpuSupports(GetParam()))
+            GTEST_SKIP() << isaName(GetParam()) << ": this CPU (" << cpuModel() << ") lacks it; it allows up to "
+                         << isaName(nativeIsa());
+    }
+
+    void expectWithin(const std::string& name, double bound) {
+        const ParameterSet values = ParameterSet::defaults(findModel(name)->schema);
+        const BatchEvaluator batch(name, values, GetParam());
+        const BatchError e = measureBatchError(batch, name, values);
+        EXPECT_GT(e.compared, 1000u) << name << ": the grid must reach the lobe's non-negligible values";
+        EXPECT_LE(e.maxRelative, bound) << name << ": " << e.maxUlps << " ulps at wi=" << e.worstWi
+                                        << " wo=" << e.worstWo << ": batch " << e.worstValue << ", long double "
+                                        << e.worstReference << " (" << batch.arch() << ", lanes " << batch.lanes() << ")";
+        // Where the reference is below 2^-100 the batch may flush to zero, but not return more.
+        EXPECT_LE(e.maxAbsoluteBelow, kSmallestComparedValue) << name;
+        std::printf("%-8s %-55s max rel %.3g (%.1f ulp), bound %.3g, %zu points\n", std::string(isaName(batch.isa())).c_str(),
+                    name.c_str(), e.maxRelative, e.maxUlps, bound, e.compared);
+    }
+};
+
+TEST_P(BatchAccuracy, Lambert) { expectWithin(nameOf<Lambert>(), kLambertBound); }
+TEST_P(BatchAccuracy, GgxSmithCorrelatedSchlick) { expectWithin(nameOf<CookTorranceGgxSmithCorrelatedSchlick>(), kGgxSchlickBound); }
+TEST_P(BatchAccuracy, GgxSmithCorrelatedDielectric) {
+    expectWithin(nameOf<CookTorranceGgxSmithCorrelatedDielectric>(), kGgxExactFresnelBound);
 }
-TEST(BatchAccuracy, GgxSmithCorrelatedConductor) {
-    expectWithin<CookTorranceGgxSmithCorrelatedConductor>(kGgxExactFresnelBound);
+TEST_P(BatchAccuracy, GgxSmithCorrelatedConductor) {
+    expectWithin(nameOf<CookTorranceGgxSmithCorrelatedConductor>(), kGgxExactFresnelBound);
 }
-TEST(BatchAccuracy, GgxSmithSeparableSchlick) { expectWithin<CookTorranceGgxSmithSeparableSchlick>(kGgxSchlickBound); }
-TEST(BatchAccuracy, GgxVCavitySchlick) { expectWithin<CookTorranceGgxVCavitySchlick>(kGgxSchlickBound); }
-TEST(BatchAccuracy, BlinnPhongNormalizedLibraryPow) { expectWithin<BlinnPhongNormalized>(kBlinnPhongRoundingBound); }
-TEST(BatchAccuracy, BlinnPhongNormalizedPolyPow24) {
-    expectWithin<BlinnPhongNormalizedPolyPow24>(PolynomialPow<2, 4>::errorBound(kBlinnPhongExponent) +
-                                                kBlinnPhongRoundingBound);
+TEST_P(BatchAccuracy, GgxSmithSeparableSchlick) { expectWithin(nameOf<CookTorranceGgxSmithSeparableSchlick>(), kGgxSchlickBound); }
+TEST_P(BatchAccuracy, GgxVCavitySchlick) { expectWithin(nameOf<CookTorranceGgxVCavitySchlick>(), kGgxSchlickBound); }
+TEST_P(BatchAccuracy, BlinnPhongNormalizedLibraryPow) { expectWithin(nameOf<BlinnPhongNormalized>(), kBlinnPhongRoundingBound); }
+TEST_P(BatchAccuracy, BlinnPhongNormalizedPolyPow24) {
+    expectWithin(nameOf<BlinnPhongNormalizedPolyPow24>(), PolynomialPow<2, 4>::errorBound(kBlinnPhongExponent) + kBlinnPhongRoundingBound);
 }
-TEST(BatchAccuracy, BlinnPhongNormalizedPolyPow35) {
-    expectWithin<BlinnPhongNormalizedPolyPow35>(PolynomialPow<3, 5>::errorBound(kBlinnPhongExponent) +
-                                                kBlinnPhongRoundingBound);
+TEST_P(BatchAccuracy, BlinnPhongNormalizedPolyPow35) {
+    expectWithin(nameOf<BlinnPhongNormalizedPolyPow35>(), PolynomialPow<3, 5>::errorBound(kBlinnPhongExponent) + kBlinnPhongRoundingBound);
 }
-TEST(BatchAccuracy, BlinnPhongNormalizedPolyPow47) {
-    expectWithin<BlinnPhongNormalizedPolyPow47>(PolynomialPow<4, 7>::errorBound(kBlinnPhongExponent) +
-                                                kBlinnPhongRoundingBound);
+TEST_P(BatchAccuracy, BlinnPhongNormalizedPolyPow47) {
+    expectWithin(nameOf<BlinnPhongNormalizedPolyPow47>(), PolynomialPow<4, 7>::errorBound(kBlinnPhongExponent) + kBlinnPhongRoundingBound);
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryIsa, BatchAccuracy, ::testing::ValuesIn(kBatchIsas), [](const ::testing::TestParamInfo<Isa>& p) {
+    std::string name(isaName(p.param));
+    std::erase(name, '.');
+    return name;
+});
 
 }  // namespace
 }  // namespace shadecheck

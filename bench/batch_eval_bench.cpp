@@ -1,6 +1,9 @@
 // Batch (structure-of-arrays) evaluation of each model with explicit SIMD: the same model
-// formula instantiated with xsimd::batch<float>. Built once per instruction set (see
-// bench/CMakeLists.txt); the binary's name says which, and it refuses to run on a CPU without it.
+// formula instantiated with xsimd batches, through models/batch_eval.h, which holds a kernel per
+// instruction set and chooses at run time. Benchmarks are named batch/<isa>/<model>/<pairs> and
+// run for every ISA with kernels that this CPU has (with SHADECHECK_ISA set, that ISA's kernel
+// alone); the ISAs skipped are printed on one line, with why, and kept in the JSON context with
+// the CPU model, which the regression baselines are keyed by (scripts/bench-compare).
 //
 // Each benchmark runs at three sizes (the argument, in direction pairs): 1024 pairs (28 KiB of
 // inputs and output, resident in L1), 16384 (448 KiB, in L2) and 2^22 (112 MiB, streamed from
@@ -17,19 +20,18 @@
 #include <cstdio>
 #include <vector>
 
+#include <cstdlib>
+#include <string>
+
 #include "bench/batch_accuracy.h"
-#include "models/blinn_phong.h"
-#include "models/cook_torrance.h"
-#include "models/lambert.h"
-#include "models/phong.h"
+#include "models/batch_eval.h"
+#include "models/registry.h"
 #include "models/rng.h"
-#include "models/simd.h"
 #include "models/warps.h"
 
 namespace shadecheck {
 namespace {
 
-using Batch = xsimd::batch<float>;
 using AlignedFloats = std::vector<float, xsimd::aligned_allocator<float, 64>>;
 
 constexpr std::int64_t kL1Pairs = 1024;
@@ -68,68 +70,92 @@ SoaPairs& pairsOf(std::int64_t n) {
     return n == kL1Pairs ? l1 : (n == kL2Pairs ? l2 : streamed);
 }
 
-template <template <typename> class M>
-void evalBatch(benchmark::State& state) {
+void evalBatch(benchmark::State& state, Isa isa, const std::string& name) {
     SoaPairs& p = pairsOf(state.range(0));
     const std::size_t n = p.size();
-    const ParameterSet values = ParameterSet::defaults(M<double>::schema());
-    const M<Batch> model = M<Batch>::fromParameters(values);
+    const ParameterSet values = ParameterSet::defaults(findModel(name)->schema);
+    const BatchEvaluator batch(name, values, isa);
     for (auto _ : state) {
-        evalGreenBatch<Batch>(model, p.wi(), p.wo(), p.out(), n);
+        batch.evalGreen(p.wi(), p.wo(), p.out(), n);
         benchmark::ClobberMemory();
     }
     // Check the result is the right number: the batch against the scalar float instantiation (the
     // same formula, rounded alike: equal to the bit unless the model calls a library function
     // whose batch version rounds differently, e.g. xsimd::pow). Every pair below 2^16, a stride
     // of 61 above.
-    const M<float> scalar = M<float>::fromParameters(values);
+    const FloatGreen scalar = scalarFloatGreen(name, values);
     const DirectionArrays<float> wi = p.wi(), wo = p.wo();
     double worst = 0, mismatches = 0;
     for (std::size_t i = 0; i < n; i += n <= 65536 ? 1 : 61) {
-        float ref = scalar.eval({wi.x[i], wi.y[i], wi.z[i]}, {wo.x[i], wo.y[i], wo.z[i]}).g;
+        float ref = scalar({wi.x[i], wi.y[i], wi.z[i]}, {wo.x[i], wo.y[i], wo.z[i]});
         float got = p.out()[i];
         if (std::bit_cast<std::uint32_t>(got) != std::bit_cast<std::uint32_t>(ref)) ++mismatches;
         worst = std::max(worst, double(std::abs(got - ref)) / std::max(1e-30, double(std::abs(ref))));
         if (!std::isfinite(got)) worst = std::numeric_limits<double>::infinity();
     }
-    const BatchError error = measureBatchError<Batch, M>(values);
+    const BatchError error = measureBatchError(batch, name, values);
     state.counters["bitMismatchesVsScalar"] = mismatches;
     state.counters["maxRelErrVsScalar"] = worst;
     state.counters["maxRelErrVsLongDouble"] = error.maxRelative;
     state.counters["maxUlpsVsLongDouble"] = error.maxUlps;
-    state.counters["lanes"] = double(Batch::size);
+    state.counters["lanes"] = double(batch.lanes());
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n));
 }
 
 void sizes(benchmark::internal::Benchmark* b) { b->Arg(kL1Pairs)->Arg(kL2Pairs)->Arg(kStreamedPairs); }
 
-BENCHMARK_TEMPLATE(evalBatch, Lambert)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, Phong)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, PhongNormalized)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, PhongNormalizedPolyPow35)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, BlinnPhong)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, BlinnPhongNormalized)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, BlinnPhongNormalizedPolyPow24)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, BlinnPhongNormalizedPolyPow35)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, BlinnPhongNormalizedPolyPow47)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, CookTorranceGgxSmithCorrelatedSchlick)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, CookTorranceGgxSmithCorrelatedDielectric)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, CookTorranceGgxSmithCorrelatedConductor)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, CookTorranceGgxSmithSeparableSchlick)->Apply(sizes);
-BENCHMARK_TEMPLATE(evalBatch, CookTorranceGgxVCavitySchlick)->Apply(sizes);
+// The ISAs to time: SHADECHECK_ISA's kernel alone when it names one, else every kernel ISA this
+// CPU has. What is left out, with why, goes into `skipped`.
+std::vector<Isa> isasToRun(std::string& skipped) {
+    const char* requested = std::getenv(kIsaVariable);
+    if (requested && *requested && std::string_view(requested) != "native") {
+        const Isa isa = batchKernelIsa(selectedIsa());
+        skipped = "every ISA but " + std::string(isaName(isa)) + " (" + kIsaVariable + "=" + requested + ")";
+        return {isa};
+    }
+    std::vector<Isa> isas;
+    std::string lacking;
+    for (Isa isa : kBatchIsas) {
+        if (cpuSupports(isa)) {
+            isas.push_back(isa);
+            continue;
+        }
+        if (!lacking.empty()) lacking += ", ";
+        lacking += isaName(isa);
+    }
+    if (!lacking.empty()) skipped = lacking + ": this CPU (" + cpuModel() + ") lacks it";
+    return isas;
+}
 
 }  // namespace
 }  // namespace shadecheck
 
 int main(int argc, char** argv) {
-    if (xsimd::available_architectures().best < xsimd::default_arch::version()) {
-        std::fprintf(stderr, "this benchmark is built for %s, which this CPU lacks\n", xsimd::default_arch::name());
+    using namespace shadecheck;
+    std::string skipped;
+    std::vector<Isa> isas;
+    try {
+        isas = isasToRun(skipped);
+    } catch (const IsaError& e) {
+        std::fprintf(stderr, "shadecheck_bench_batch: %s\n", e.what());
         return 2;
     }
+    if (!skipped.empty()) std::fprintf(stderr, "shadecheck_bench_batch: skipped %s\n", skipped.c_str());
+    for (Isa isa : isas)
+        for (const std::string& name : batchModelNames())
+            benchmark::RegisterBenchmark(("batch/" + std::string(isaName(isa)) + "/" + name).c_str(), evalBatch, isa, name)
+                ->Apply(sizes);
     // Flush-to-zero and denormals-are-zero: denormal lobe values would time microcode assists
     // (performance-notes.md), not shading.
     _mm_setcsr(_mm_getcsr() | _MM_FLUSH_ZERO_ON | 0x0040u /* DAZ */);
-    benchmark::AddCustomContext("simd_arch", xsimd::default_arch::name());
+    std::string timed;
+    for (Isa isa : isas) {
+        if (!timed.empty()) timed += ",";
+        timed += isaName(isa);
+    }
+    benchmark::AddCustomContext("simd_isas", timed);
+    benchmark::AddCustomContext("simd_skipped", skipped.empty() ? "none" : skipped);
+    benchmark::AddCustomContext("cpu_model", cpuModel());
     benchmark::AddCustomContext("denormals", "flushed: MXCSR FTZ and DAZ");
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;

@@ -61,7 +61,7 @@ TEST(BenchCommand, AllPlansTheTimedToolsAndTheValidatorSuiteBeforeRunningAnythin
     // one is named, and with only the suites present, the timed tools are what is missing.
     const std::string dir = "/tmp/shadecheck-bench-plan-" + std::to_string(::getpid());
     std::filesystem::create_directories(dir);
-    for (const char* present : {"shadecheck_bench", "shadecheck_bench_batch_avx2", "shadecheck_bench_batch_avx512",
+    for (const char* present : {"shadecheck_bench", "shadecheck_bench_batch",
                                 "shadecheck_bench_measured", "shadecheck_bench_validators", "shadecheck_trade"})
         std::filesystem::copy_file("/bin/true", dir + "/" + present);
     CommandRun r = runShadecheck("bench --all --bench-dir " + dir);

@@ -5,6 +5,7 @@
 
 #include "bench/trade.h"
 #include "bench/trade_eval.h"
+#include "models/batch_eval.h"
 #include "models/blinn_phong.h"
 #include "models/cook_torrance.h"
 #include "models/registry.h"
@@ -84,42 +85,37 @@ TradeAxis precisionAxis(TradeSize size) {
     return axis;
 }
 
-EvalKernel<float> batchKernel(BatchKernel kernel, BlinnPhongParameters parameters) {
-    return [kernel, parameters](const SoaView<float>& in, float* out, std::size_t n) { kernel(parameters, in, out, n); };
+EvalKernel<float> batchKernel(const BatchEvaluator& batch) {
+    return [batch](const SoaView<float>& in, float* out, std::size_t n) {
+        batch.evalGreen({in.wix, in.wiy, in.wiz}, {in.wox, in.woy, in.woz}, out, n);
+    };
 }
 
 TradeAxis simdAxis(TradeSize size) {
     const ParameterSet values = typicalValues<BlinnPhongNormalized>();
-    const BlinnPhongParameters parameters{static_cast<float>(values.color("ks").g), static_cast<float>(values.scalar("ke"))};
     EvalBench bench(size, longDoubleReference<BlinnPhongNormalized>(values));
-    TradeAxis axis{"simd", "blinn-phong-normalized ks 0.5, ke 32: scalar float vs xsimd batches of 8 and 16 floats "
-                           "(the ISAs this CPU has), std::pow (xsimd::pow in batches) and polynomial pow",
+    TradeAxis axis{"simd", "blinn-phong-normalized ks 0.5, ke 32: scalar float vs xsimd batches of 4, 8 and 16 floats "
+                           "(the kernel ISAs this CPU has), std::pow (xsimd::pow in batches) and polynomial pow",
                    "blinn-phong-normalized with std::pow in long double", kGridMetric, "ns per evaluation", {}};
     axis.variants.push_back(scalarVariant<BlinnPhongNormalized>("scalar, std::pow", bench, values));
     axis.variants.push_back(scalarVariant<BlinnPhongNormalizedPolyPow35>("scalar, polypow35", bench, values));
-    std::vector<BatchKernels> sets;
-    if (cpuHas(SimdIsa::Avx2)) sets.push_back(batchKernels<SimdIsa::Avx2>());
-    if (cpuHas(SimdIsa::Avx512)) sets.push_back(batchKernels<SimdIsa::Avx512>());
-    for (const BatchKernels& k : sets) {
-        std::string prefix = std::string(k.arch) + " x" + std::to_string(k.lanes) + ", ";
-        axis.variants.push_back(measureEval<float>(prefix + "xsimd::pow", bench, batchKernel(k.libraryPow, parameters)));
-        axis.variants.push_back(measureEval<float>(prefix + "polypow24", bench, batchKernel(k.polynomialPow24, parameters)));
-        axis.variants.push_back(measureEval<float>(prefix + "polypow35", bench, batchKernel(k.polynomialPow35, parameters)));
-        axis.variants.push_back(measureEval<float>(prefix + "polypow47", bench, batchKernel(k.polynomialPow47, parameters)));
+    const std::pair<std::string, std::string> pows[] = {
+        {"xsimd::pow", BlinnPhongNormalized<double>::info().name},
+        {"polypow24", BlinnPhongNormalizedPolyPow24<double>::info().name},
+        {"polypow35", BlinnPhongNormalizedPolyPow35<double>::info().name},
+        {"polypow47", BlinnPhongNormalizedPolyPow47<double>::info().name}};
+    for (Isa isa : kBatchIsas) {
+        if (!cpuSupports(isa)) continue;
+        for (const auto& [pow, model] : pows) {
+            const BatchEvaluator batch(model, values, isa);
+            const std::string prefix = std::string(isaName(isa)) + " x" + std::to_string(batch.lanes()) + ", ";
+            axis.variants.push_back(measureEval<float>(prefix + pow, bench, batchKernel(batch)));
+        }
     }
     return axis;
 }
 
 }  // namespace
-
-bool cpuHas(SimdIsa isa) {
-    switch (isa) {
-        case SimdIsa::Sse2: return true;  // the x86-64 baseline
-        case SimdIsa::Avx2: return __builtin_cpu_supports("x86-64-v3");
-        case SimdIsa::Avx512: return __builtin_cpu_supports("x86-64-v4");
-    }
-    return false;
-}
 
 std::vector<TradeAxis> brdfAxes(TradeSize size) {
     return {fresnelGold(size), fresnelGlass(size), powAxis(size), precisionAxis(size), simdAxis(size)};

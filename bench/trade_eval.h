@@ -14,10 +14,15 @@
 #include <vector>
 
 #include "bench/trade.h"
-#include "bench/trade_simd_kernels.h"
 #include "models/vec.h"
 
 namespace shadecheck::trade {
+
+// Direction pairs as six arrays (structure of arrays), each aligned to 64 bytes.
+template <typename T>
+struct SoaView {
+    const T *wix, *wiy, *wiz, *wox, *woy, *woz;
+};
 
 // Direction pairs exact in float (so every precision and every kernel sees the same inputs), held
 // in long double for the reference.

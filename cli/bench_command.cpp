@@ -71,8 +71,7 @@ bool isTimedTool(const std::string& name) {
 
 std::vector<std::string> defaultSuites() {
     std::vector<std::string> suites = {"shadecheck_bench"};
-    if (__builtin_cpu_supports("x86-64-v3")) suites.push_back("shadecheck_bench_batch_avx2");
-    if (__builtin_cpu_supports("x86-64-v4")) suites.push_back("shadecheck_bench_batch_avx512");
+    suites.push_back("shadecheck_bench_batch");  // every kernel ISA this CPU has; it says which it skipped
     suites.push_back("shadecheck_bench_measured");
     suites.push_back("shadecheck_bench_validators");
     return suites;

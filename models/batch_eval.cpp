@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "models/batch_kernels.h"
+#include "models/batch_models.h"
 #include "models/registry.h"
 
 namespace shadecheck {
@@ -25,7 +26,36 @@ void requireCpuSupport(Isa isa) {
         throw IsaError("batch evaluation on " + std::string(isaName(isa)) + ": this CPU (" + cpuModel() + ") lacks it");
 }
 
+// The first model M of the list named `name`, made from `values` at scalar type T, as `make`
+// turns it into a green-channel function.
+template <typename T, typename Make, template <typename> class... M>
+auto scalarGreen(std::string_view name, const ParameterSet& values, Make make, batch::ModelList<M...>) {
+    const ModelEntry* entry = findModel(name);
+    if (!entry) throw std::invalid_argument("batch evaluation: no built-in model '" + std::string(name) + "'");
+    entry->create(values);
+    decltype(make(Lambert<T>{})) green;
+    ((!green && M<double>::info().name == name ? (green = make(M<T>::fromParameters(values)), 0) : 0), ...);
+    if (!green) throw std::invalid_argument("batch evaluation: model '" + std::string(name) + "' has no batch kernel");
+    return green;
+}
+
 }  // namespace
+
+FloatGreen scalarFloatGreen(std::string_view model, const ParameterSet& values) {
+    auto make = [](auto m) -> FloatGreen { return [m](const Vec3<float>& wi, const Vec3<float>& wo) { return m.eval(wi, wo).g; }; };
+    return scalarGreen<float>(model, values, make, batch::BatchModels{});
+}
+
+LongDoubleGreen scalarLongDoubleGreen(std::string_view model, const ParameterSet& values) {
+    auto make = [](auto m) -> LongDoubleGreen {
+        return [m](const Vec3<long double>& wi, const Vec3<long double>& wo) { return m.eval(wi, wo).g; };
+    };
+    return scalarGreen<long double>(model, values, make, batch::BatchModels{});
+}
+
+bool batchCallsLibraryPow(std::string_view model) {
+    return model == "phong" || model == "phong-normalized" || model == "blinn-phong" || model == "blinn-phong-normalized";
+}
 
 Isa batchKernelIsa(Isa isa) { return isa == Isa::Avx ? Isa::Sse42 : isa; }
 

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -14,6 +15,7 @@
 #include "models/direction_arrays.h"
 #include "models/isa.h"
 #include "models/parameters.h"
+#include "models/vec.h"
 
 namespace shadecheck {
 
@@ -25,6 +27,18 @@ Isa batchKernelIsa(Isa isa);
 
 // The built-in models that have batch kernels, by registry name.
 std::vector<std::string> batchModelNames();
+
+// The same model's green channel from its scalar instantiation at float, the reference a batch
+// kernel equals to the bit (except where the batch calls xsimd::pow and the scalar std::pow), and
+// at long double, for the batch path's error. Throw as BatchEvaluator's constructor does.
+using FloatGreen = std::function<float(const Vec3<float>& wi, const Vec3<float>& wo)>;
+using LongDoubleGreen = std::function<long double(const Vec3<long double>& wi, const Vec3<long double>& wo)>;
+FloatGreen scalarFloatGreen(std::string_view model, const ParameterSet& values);
+LongDoubleGreen scalarLongDoubleGreen(std::string_view model, const ParameterSet& values);
+
+// Whether the model's batch calls xsimd::pow where its scalar calls std::pow (two libraries, two
+// roundings: not equal to the bit).
+bool batchCallsLibraryPow(std::string_view model);
 
 // One model with fixed parameters, ready to evaluate on one ISA's kernel. Copies share the model.
 class BatchEvaluator {

@@ -6,10 +6,7 @@
 #include <array>
 #include <type_traits>
 
-#include "models/blinn_phong.h"
-#include "models/cook_torrance.h"
-#include "models/lambert.h"
-#include "models/phong.h"
+#include "models/batch_models.h"
 #include "models/simd.h"
 
 namespace shadecheck::batch {
@@ -38,6 +35,11 @@ Kernel kernel() {
     };
 }
 
+template <template <typename> class... M>
+std::array<Kernel, sizeof...(M)> kernelsOf(ModelList<M...>) {
+    return {kernel<M>()...};
+}
+
 void polynomialPow35(const float* x, const float* n, float* out, std::size_t count) {
     for (std::size_t i = 0; i < count; i += Batch::size)
         PolynomialPow<3, 5>::pow(Batch::load_aligned(x + i), Batch::load_aligned(n + i)).store_aligned(out + i);
@@ -47,22 +49,7 @@ void polynomialPow35(const float* x, const float* n, float* out, std::size_t cou
 
 template <>
 const KernelTable& kernelTable<kThisIsa>() {
-    static const std::array kernels{
-        kernel<Lambert>(),
-        kernel<Phong>(),
-        kernel<PhongNormalized>(),
-        kernel<PhongNormalizedPolyPow35>(),
-        kernel<BlinnPhong>(),
-        kernel<BlinnPhongNormalized>(),
-        kernel<BlinnPhongNormalizedPolyPow24>(),
-        kernel<BlinnPhongNormalizedPolyPow35>(),
-        kernel<BlinnPhongNormalizedPolyPow47>(),
-        kernel<CookTorranceGgxSmithCorrelatedSchlick>(),
-        kernel<CookTorranceGgxSmithCorrelatedDielectric>(),
-        kernel<CookTorranceGgxSmithCorrelatedConductor>(),
-        kernel<CookTorranceGgxSmithSeparableSchlick>(),
-        kernel<CookTorranceGgxVCavitySchlick>(),
-    };
+    static const auto kernels = kernelsOf(BatchModels{});
     static const KernelTable table{kThisIsa, Arch::name(), int(Batch::size), kernels, polynomialPow35};
     return table;
 }

@@ -5,16 +5,11 @@
 #include "models/batch_eval.h"
 
 #include <gtest/gtest.h>
-#include <xsimd/xsimd.hpp>
+#include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include <bit>
-#include <functional>
-#include <map>
 
-#include "models/blinn_phong.h"
-#include "models/cook_torrance.h"
-#include "models/lambert.h"
-#include "models/phong.h"
+#include "models/pow.h"
 #include "models/registry.h"
 #include "models/rng.h"
 #include "models/warps.h"
@@ -50,42 +45,6 @@ TEST_P(Simd, PolynomialPowBatchEqualsScalarToTheBit) {
     }
 }
 
-// The scalar float evaluation of each model with batch kernels, by registry name.
-using ScalarGreen = std::function<float(const Vec3<float>&, const Vec3<float>&)>;
-
-template <template <typename> class M>
-std::pair<std::string, ScalarGreen> scalarOf() {
-    const M<float> model = M<float>::fromParameters(ParameterSet::defaults(M<double>::schema()));
-    return {M<double>::info().name, [model](const Vec3<float>& wi, const Vec3<float>& wo) { return model.eval(wi, wo).g; }};
-}
-
-const std::map<std::string, ScalarGreen>& scalarModels() {
-    static const std::map<std::string, ScalarGreen> models{
-        scalarOf<Lambert>(),
-        scalarOf<Phong>(),
-        scalarOf<PhongNormalized>(),
-        scalarOf<PhongNormalizedPolyPow35>(),
-        scalarOf<BlinnPhong>(),
-        scalarOf<BlinnPhongNormalized>(),
-        scalarOf<BlinnPhongNormalizedPolyPow24>(),
-        scalarOf<BlinnPhongNormalizedPolyPow35>(),
-        scalarOf<BlinnPhongNormalizedPolyPow47>(),
-        scalarOf<CookTorranceGgxSmithCorrelatedSchlick>(),
-        scalarOf<CookTorranceGgxSmithCorrelatedDielectric>(),
-        scalarOf<CookTorranceGgxSmithCorrelatedConductor>(),
-        scalarOf<CookTorranceGgxSmithSeparableSchlick>(),
-        scalarOf<CookTorranceGgxVCavitySchlick>(),
-    };
-    return models;
-}
-
-// The models whose batch calls xsimd::pow where the scalar calls std::pow: two libraries, two
-// roundings, so not equal to the bit; their error against long double is bounded per ISA by
-// bench.BatchAccuracy.* instead.
-bool callsLibraryPow(const std::string& name) {
-    return name == "phong" || name == "phong-normalized" || name == "blinn-phong" || name == "blinn-phong-normalized";
-}
-
 // Random hemisphere pairs, one in ten with wo below the horizon, at the models' defaults.
 TEST_P(Simd, EveryModelsBatchEqualsScalarToTheBit) {
     constexpr std::size_t kPairs = 16 * 5000;
@@ -100,14 +59,15 @@ TEST_P(Simd, EveryModelsBatchEqualsScalarToTheBit) {
     }
     const DirectionArrays<float> wi{v[0].data(), v[1].data(), v[2].data()}, wo{v[3].data(), v[4].data(), v[5].data()};
     for (const std::string& name : batchModelNames()) {
-        ASSERT_TRUE(scalarModels().contains(name)) << name << " has batch kernels but no scalar twin in this test";
-        if (callsLibraryPow(name)) continue;
+        // xsimd::pow and std::pow round differently; bench.BatchAccuracy.* bounds those models.
+        if (batchCallsLibraryPow(name)) continue;
         const ModelEntry* entry = findModel(name);
         ASSERT_NE(entry, nullptr) << name;
-        const BatchEvaluator batch(name, ParameterSet::defaults(entry->schema), GetParam());
+        const ParameterSet values = ParameterSet::defaults(entry->schema);
+        const BatchEvaluator batch(name, values, GetParam());
         EXPECT_EQ(batch.isa(), batchKernelIsa(GetParam()));
         batch.evalGreen(wi, wo, out.data(), kPairs);
-        const ScalarGreen& scalar = scalarModels().at(name);
+        const FloatGreen scalar = scalarFloatGreen(name, values);
         for (std::size_t i = 0; i < kPairs; ++i) {
             const float expected = scalar({wi.x[i], wi.y[i], wi.z[i]}, {wo.x[i], wo.y[i], wo.z[i]});
             ASSERT_EQ(std::bit_cast<std::uint32_t>(out[i]), std::bit_cast<std::uint32_t>(expected))
@@ -115,7 +75,6 @@ TEST_P(Simd, EveryModelsBatchEqualsScalarToTheBit) {
                 << out[i] << " scalar " << expected;
         }
     }
-    EXPECT_EQ(batchModelNames().size(), scalarModels().size());
 }
 
 TEST_P(Simd, KernelWidthFollowsTheIsa) {
