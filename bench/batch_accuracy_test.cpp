@@ -12,6 +12,7 @@
 #include <string>
 
 #include "models/batch_models.h"
+#include "models/isa_test_support.h"
 #include "models/registry.h"
 
 namespace shadecheck {
@@ -49,14 +50,8 @@ std::string nameOf() {
     return M<double>::info().name;
 }
 
-class BatchAccuracy : public ::testing::TestWithParam<Isa> {
+class BatchAccuracy : public testing::OnEachIsa {
 protected:
-    void SetUp() override {
-        if (!cpuSupports(GetParam()))
-            GTEST_SKIP() << isaName(GetParam()) << ": this CPU (" << cpuModel() << ") lacks it; it allows up to "
-                         << isaName(nativeIsa());
-    }
-
     void expectWithin(const std::string& name, double bound) {
         const ParameterSet values = ParameterSet::defaults(findModel(name)->schema);
         const BatchEvaluator batch(name, values, GetParam());
@@ -93,11 +88,7 @@ TEST_P(BatchAccuracy, BlinnPhongNormalizedPolyPow47) {
     expectWithin(nameOf<BlinnPhongNormalizedPolyPow47>(), PolynomialPow<4, 7>::errorBound(kBlinnPhongExponent) + kBlinnPhongRoundingBound);
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIsa, BatchAccuracy, ::testing::ValuesIn(kBatchIsas), [](const ::testing::TestParamInfo<Isa>& p) {
-    std::string name(isaName(p.param));
-    std::erase(name, '.');
-    return name;
-});
+INSTANTIATE_TEST_SUITE_P(EveryIsa, BatchAccuracy, ::testing::ValuesIn(kBatchIsas), testing::isaTestName);
 
 }  // namespace
 }  // namespace shadecheck

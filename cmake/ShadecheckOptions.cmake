@@ -21,44 +21,41 @@ if(SHADECHECK_SANITIZE)
   target_link_options(shadecheck_options INTERFACE $<BUILD_INTERFACE:-fsanitize=${SHADECHECK_SANITIZE}>)
 endif()
 
-# Registers a GoogleTest executable with CTest, one CTest entry per test case, named
-# "<area>.<Suite>.<Test>" and labelled with its tier ("quick" runs on every change, "full" is the
-# thorough tier): `ctest -L quick -R '^models\.'`. (CMake 3.25's gtest_discover_tests drops all
-# but the first of several LABELS, so the area goes in the name.)
-function(shadecheck_add_gtest target)
-  cmake_parse_arguments(ARG "" "TIER;AREA" "SOURCES;LIBRARIES" ${ARGN})
-  if(NOT ARG_TIER)
-    set(ARG_TIER quick)
-  endif()
-  add_executable(${target} ${ARG_SOURCES})
-  target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main shadecheck::options)
-  gtest_discover_tests(${target}
-    TEST_PREFIX "${ARG_AREA}."
-    PROPERTIES LABELS "${ARG_TIER}"
-    # Discovered when CTest runs, so a test that enumerates data (a new reference scene) is seen
-    # without relinking.
-    DISCOVERY_MODE PRE_TEST
-    DISCOVERY_TIMEOUT 60)
-endfunction()
-
 # The instruction sets a test can be forced down to (models/isa.h), lowest first.
 set(SHADECHECK_ISAS sse2 sse4.2 avx avx2 avx512)
 
-# Registers a GoogleTest executable once per instruction set in SHADECHECK_ISAS, each run with
-# SHADECHECK_ISA set to it and named "<area>.<isa>.<Suite>.<Test>", so that a machine with
-# AVX-512 also tests the 8- and 4-wide paths. The tests skip themselves, saying why, under an ISA
-# the CPU lacks (tests/isa_test_support.h).
-function(shadecheck_add_isa_gtest target)
-  cmake_parse_arguments(ARG "" "TIER;AREA" "SOURCES;LIBRARIES" ${ARGN})
+# Registers a GoogleTest executable with CTest, one CTest entry per test case, named
+# "<area>.<Suite>.<Test>" and labelled with its tier ("quick" runs on every change, "full" is the
+# thorough tier): `ctest -L quick -R '^models\.'`. (CMake 3.25's gtest_discover_tests drops all
+# but the first of several LABELS, so the area goes in the name.) With EVERY_ISA, every test case
+# is registered once per instruction set in SHADECHECK_ISAS, run with SHADECHECK_ISA set to it and
+# named "<area>.<isa>.<Suite>.<Test>", so that a machine with AVX-512 also tests the 8- and 4-wide
+# paths; the tests skip themselves, saying why, under an ISA the CPU lacks
+# (models/isa_test_support.h).
+function(shadecheck_add_gtest target)
+  cmake_parse_arguments(ARG "EVERY_ISA" "TIER;AREA" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_TIER)
     set(ARG_TIER quick)
   endif()
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main shadecheck::options)
-  foreach(isa IN LISTS SHADECHECK_ISAS)
+  set(runs plain)  # one run, SHADECHECK_ISA left as it is
+  if(ARG_EVERY_ISA)
+    set(runs ${SHADECHECK_ISAS})
+  endif()
+  foreach(run IN LISTS runs)
+    if(run STREQUAL "plain")
+      set(prefix "${ARG_AREA}.")
+      set(properties LABELS "${ARG_TIER}")
+    else()
+      set(prefix "${ARG_AREA}.${run}.")
+      set(properties LABELS "${ARG_TIER}" ENVIRONMENT "SHADECHECK_ISA=${run}")
+    endif()
     gtest_discover_tests(${target}
-      TEST_PREFIX "${ARG_AREA}.${isa}."
-      PROPERTIES LABELS "${ARG_TIER}" ENVIRONMENT "SHADECHECK_ISA=${isa}"
+      TEST_PREFIX "${prefix}"
+      PROPERTIES ${properties}
+      # Discovered when CTest runs, so a test that enumerates data (a new reference scene) is seen
+      # without relinking.
       DISCOVERY_MODE PRE_TEST
       DISCOVERY_TIMEOUT 60)
   endforeach()

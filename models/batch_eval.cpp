@@ -53,9 +53,16 @@ LongDoubleGreen scalarLongDoubleGreen(std::string_view model, const ParameterSet
     return scalarGreen<long double>(model, values, make, batch::BatchModels{});
 }
 
-bool batchCallsLibraryPow(std::string_view model) {
-    return model == "phong" || model == "phong-normalized" || model == "blinn-phong" || model == "blinn-phong-normalized";
+namespace {
+
+template <template <typename> class... M>
+bool callsLibraryPow(std::string_view name, batch::ModelList<M...>) {
+    return ((M<double>::info().name == name && batch::kCallsLibraryPow<M<float>>) || ...);
 }
+
+}  // namespace
+
+bool batchCallsLibraryPow(std::string_view model) { return callsLibraryPow(model, batch::BatchModels{}); }
 
 Isa batchKernelIsa(Isa isa) { return isa == Isa::Avx ? Isa::Sse42 : isa; }
 

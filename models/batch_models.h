@@ -18,4 +18,13 @@ using BatchModels = ModelList<Lambert, Phong, PhongNormalized, PhongNormalizedPo
                               CookTorranceGgxSmithCorrelatedDielectric, CookTorranceGgxSmithCorrelatedConductor,
                               CookTorranceGgxSmithSeparableSchlick, CookTorranceGgxVCavitySchlick>;
 
+// Whether a model calls the library pow (std::pow for scalars, xsimd::pow for batches: two
+// libraries, two roundings).
+template <typename Model>
+inline constexpr bool kCallsLibraryPow = false;
+template <typename T, LobeForm Form>
+inline constexpr bool kCallsLibraryPow<PhongModel<T, Form, LibraryPow>> = true;
+template <typename T, LobeForm Form>
+inline constexpr bool kCallsLibraryPow<BlinnPhongModel<T, Form, LibraryPow>> = true;
+
 }  // namespace shadecheck::batch

@@ -10,6 +10,7 @@
 #include <bit>
 
 #include "models/pow.h"
+#include "models/isa_test_support.h"
 #include "models/registry.h"
 #include "models/rng.h"
 #include "models/warps.h"
@@ -20,14 +21,7 @@ namespace {
 template <typename T>
 using Aligned = std::vector<T, xsimd::aligned_allocator<T, 64>>;
 
-class Simd : public ::testing::TestWithParam<Isa> {
-protected:
-    void SetUp() override {
-        if (!cpuSupports(GetParam()))
-            GTEST_SKIP() << isaName(GetParam()) << ": this CPU (" << cpuModel() << ") lacks it; it allows up to "
-                         << isaName(nativeIsa());
-    }
-};
+class Simd : public testing::OnEachIsa {};
 
 TEST_P(Simd, PolynomialPowBatchEqualsScalarToTheBit) {
     constexpr std::size_t kCount = 16 * 20000;
@@ -82,12 +76,7 @@ TEST_P(Simd, KernelWidthFollowsTheIsa) {
     EXPECT_EQ(batch.lanes(), GetParam() == Isa::Avx512 ? 16 : GetParam() == Isa::Avx2 ? 8 : 4) << batch.arch();
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIsa, Simd, ::testing::ValuesIn(kAllIsas),
-                         [](const ::testing::TestParamInfo<Isa>& p) {
-                             std::string name(isaName(p.param));
-                             std::erase(name, '.');
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(EveryIsa, Simd, ::testing::ValuesIn(kAllIsas), testing::isaTestName);
 
 TEST(BatchEvaluator, RefusesAnIsaTheCpuLacksAndUnknownModels) {
     const ParameterSet lambert = ParameterSet::defaults(findModel("lambert")->schema);

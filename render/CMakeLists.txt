@@ -51,7 +51,7 @@ if(SHADECHECK_BUILD_TESTS)
   # Under every instruction set Embree can be held to (render.<isa>.*): one CTest entry per
   # reference scene, our render against the committed POV-Ray EXR, and the packet queries against
   # the one-ray ones.
-  shadecheck_add_isa_gtest(render_isa_test AREA render
+  shadecheck_add_gtest(render_isa_test EVERY_ISA AREA render
     SOURCES reference_test.cpp packet_test.cpp
     LIBRARIES shadecheck::render_io embree)
   target_compile_definitions(render_isa_test PRIVATE
