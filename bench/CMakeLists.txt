@@ -57,9 +57,19 @@ target_link_libraries(shadecheck_bench_scaling PRIVATE shadecheck_bench_timing s
   nlohmann_json::nlohmann_json shadecheck::options)
 target_compile_definitions(shadecheck_bench_scaling PRIVATE SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
 
+target_link_libraries(shadecheck_bench_timing PUBLIC shadecheck::models)
+
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(bench_timing_test AREA bench SOURCES power_law_fit_test.cpp povray_statistics_test.cpp
     LIBRARIES shadecheck_bench_timing)
+  # Both timed tools refuse an unknown --isa as bad usage (exit 2) naming the option and the value,
+  # before any work.
+  foreach(tool shadecheck_bench_render shadecheck_bench_scaling)
+    add_test(NAME bench.Tools.${tool}RefusesAnUnknownIsa
+      COMMAND sh -c "\"$1\" --isa avx3 2>&1; echo \"exit $?\"" sh $<TARGET_FILE:${tool}>)
+    set_tests_properties(bench.Tools.${tool}RefusesAnUnknownIsa PROPERTIES LABELS quick
+      PASS_REGULAR_EXPRESSION "--isa = 'avx3': not an instruction set[^\n]*\nexit 2")
+  endforeach()
 endif()
 
 # No baseline code calls into code built for a wider ISA (tests/isa_leak_check.py): checked in the

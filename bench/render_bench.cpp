@@ -5,9 +5,11 @@
 //
 //   shadecheck_bench_render [scene-dir|scene.json ...] [--size W H] [--threads 1,2]
 //                           [--repetitions N] [--json FILE] [--work-dir DIR] [--ours-only]
+//                           [--isa sse2|sse4.2|avx|avx2|avx512|native]
 //
 // Defaults: references/19_mesh_100k, 1024×1024, threads 1 and 2, 5 repetitions. --ours-only skips
-// POV-Ray (no ratios, no image check): our times alone, e.g. under a profiler.
+// POV-Ray (no ratios, no image check): our times alone, e.g. under a profiler. --isa holds Embree
+// to an instruction set (default $SHADECHECK_ISA, else native); the JSON names it and the CPU.
 // Times (seconds, medians over the repetitions):
 //   POV-Ray: trace and parse, wall and CPU, as POV-Ray reports them (+GA statistics); whole
 //            process: wall time of the povray command (parse, bounding, trace, writing the EXR).
@@ -54,7 +56,9 @@ using namespace shadecheck::render;
 using Json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
+using bench::applyIsaArgument;
 using bench::integerArgument;
+using bench::runIsa;
 using bench::UsageError;
 
 class InternalError : public std::runtime_error {
@@ -91,6 +95,8 @@ Options parseArguments(const std::vector<std::string>& args) {
             o.json = args[++k];
         } else if (a == "--work-dir" && left >= 1) {
             o.workDir = args[++k];
+        } else if (a == "--isa" && left >= 1) {
+            applyIsaArgument(args[++k]);
         } else if (a == "--ours-only") {
             o.oursOnly = true;
         } else if (a.starts_with("--")) {
@@ -298,6 +304,7 @@ void printRow(const std::string& scene, const Json& r) {
 }
 
 int run(const Options& o) {
+    const std::string isa = runIsa();  // a bad SHADECHECK_ISA is a usage error before any work
     const bool ownWorkDir = o.workDir.empty();
     const std::filesystem::path work =
         ownWorkDir ? std::filesystem::temp_directory_path() / ("shadecheck-bench-render-" + std::to_string(getpid()))
@@ -305,6 +312,8 @@ int run(const Options& o) {
     std::filesystem::create_directories(work);
     Json out;
     out["tool"] = "shadecheck_bench_render";
+    out["cpu_model"] = cpuModel();
+    out["isa"] = isa;
     out["width"] = o.width;
     out["height"] = o.height;
     out["repetitions"] = o.repetitions;

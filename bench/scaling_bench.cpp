@@ -2,6 +2,7 @@
 // exponent b of cost ∝ size^b fitted by least squares in log-log space (bench/power_law_fit.h).
 //
 //   shadecheck_bench_scaling [--repetitions N] [--threads T] [--json FILE] [--quick]
+//                            [--isa sse2|sse4.2|avx|avx2|avx512|native]
 //
 // Axes (medians of N repetitions, default 5, on T threads, default 1):
 //   pixels     the `povray` integrator's trace of references/19_mesh_100k at 128² … 1024²
@@ -11,7 +12,8 @@
 //   evaluations Blinn-Phong eval (double) over random directions, 10^4 … 10^7 calls
 //   samples    the furnace integrator on references/23_lecture_models, 16 … 256 samples per pixel
 // Each cost is the median CPU time of the process (so T > 1 sums the threads).
-// --quick uses fewer and smaller sizes (for a smoke run). Exit 2 on bad usage, 3 on an internal
+// --quick uses fewer and smaller sizes (for a smoke run). --isa holds Embree to an instruction
+// set (default $SHADECHECK_ISA, else native); the JSON names it and the CPU. Exit 2 on bad usage, 3 on an internal
 // error.
 #include <tbb/global_control.h>
 
@@ -45,7 +47,9 @@ using namespace shadecheck;
 using namespace shadecheck::render;
 using Json = nlohmann::ordered_json;
 
+using bench::applyIsaArgument;
 using bench::integerArgument;
+using bench::runIsa;
 using bench::UsageError;
 
 struct Options {
@@ -219,12 +223,14 @@ Options parseArguments(const std::vector<std::string>& args) {
         else if (a == "--threads" && hasValue) o.threads = integerArgument(a, args[++k], 1, 256);
         else if (a == "--json" && hasValue) o.json = args[++k];
         else if (a == "--quick") o.quick = true;
+        else if (a == "--isa" && hasValue) applyIsaArgument(args[++k]);
         else throw UsageError(a + ": unknown option or missing value");
     }
     return o;
 }
 
 int run(const Options& o) {
+    const std::string isa = runIsa();  // a bad SHADECHECK_ISA is a usage error before any work
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(o.threads));
     const Scene mesh = loadScene(reference("19_mesh_100k"));
     std::vector<Axis> axes;
@@ -235,6 +241,8 @@ int run(const Options& o) {
     axes.push_back(samplesAxis(o));
     Json out;
     out["tool"] = "shadecheck_bench_scaling";
+    out["cpu_model"] = cpuModel();
+    out["isa"] = isa;
     out["threads"] = o.threads;
     out["repetitions"] = o.repetitions;
     out["statistic"] = "median process CPU time over repetitions; exponent b of cost = a size^b, least squares on logs";

@@ -15,7 +15,7 @@
 
 #include "cli/install_layout.h"
 #include "io/atomic_file.h"
-#include "report/build_info.h"
+#include "report/build_info_json.h"
 #include "report/report.h"
 #include "report/trade_document.h"
 
@@ -145,14 +145,12 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     }
     fs::remove_all(work);
     if (!options.json.empty()) {
-        const BuildInfo build = buildInfo();
-        const MachineInfo machine = machineInfo();
         nlohmann::json combined = {
             {"schema", "shadecheck-bench"},
             {"schemaVersion", 1},
             {"createdAt", utcTimestamp()},
-            {"build", {{"version", build.version}, {"compiler", build.compiler}, {"flags", build.flags}, {"commit", build.commit}}},
-            {"machine", {{"cpu", machine.cpu}, {"hardwareThreads", machine.hardwareThreads}, {"os", machine.os}}},
+            {"build", buildJson(buildInfo())},
+            {"machine", machineJson(machineInfo())},
             {"suites", results},
             {"trade", trade}};
         try {

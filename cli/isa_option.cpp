@@ -1,7 +1,5 @@
 #include "cli/isa_option.h"
 
-#include <cstdlib>
-
 #include "models/isa.h"
 
 namespace shadecheck::cli {
@@ -14,7 +12,7 @@ void addIsaOption(CLI::App& command, std::string& isa) {
 
 void applyIsaOption(const std::string& isa) {
     const Isa chosen = isa.empty() ? selectedIsa() : resolveIsa(isa, "--isa");
-    if (!isa.empty()) ::setenv(kIsaVariable, std::string(isaName(chosen)).c_str(), 1);
+    if (!isa.empty()) setSelectedIsa(chosen);
 }
 
 }  // namespace shadecheck::cli

@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 
 namespace shadecheck {
 
@@ -43,10 +44,27 @@ Isa nativeIsa() {
     return best;
 }
 
-std::string cpuModel() {
+namespace {
+
+// The "model name" line of /proc/cpuinfo: what the operating system (lscpu, Google Benchmark,
+// scripts/bench-compare's baseline key) calls the CPU. Empty when there is none.
+std::string osCpuModel() {
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    for (std::string line; std::getline(cpuinfo, line);) {
+        if (line.rfind("model name", 0) != 0) continue;
+        const auto colon = line.find(':');
+        const auto first = colon == std::string::npos ? colon : line.find_first_not_of(" \t", colon + 1);
+        return first == std::string::npos ? std::string() : line.substr(first);
+    }
+    return {};
+}
+
+// The processor's brand string from CPUID leaves 0x80000002-4 (a hypervisor may set it apart from
+// the operating system's name). Empty when the CPU has none.
+std::string cpuidBrand() {
     unsigned regs[12]{};
     unsigned maxLeaf = __get_cpuid_max(0x80000000u, nullptr);
-    if (maxLeaf < 0x80000004u) return "unknown CPU";
+    if (maxLeaf < 0x80000004u) return {};
     for (unsigned k = 0; k < 3; ++k)
         __get_cpuid(0x80000002u + k, &regs[4 * k], &regs[4 * k + 1], &regs[4 * k + 2], &regs[4 * k + 3]);
     char brand[sizeof regs + 1]{};
@@ -54,7 +72,15 @@ std::string cpuModel() {
     std::string model(brand);
     const auto first = model.find_first_not_of(' ');
     const auto last = model.find_last_not_of(' ');
-    return first == std::string::npos ? "unknown CPU" : model.substr(first, last - first + 1);
+    return first == std::string::npos ? std::string() : model.substr(first, last - first + 1);
+}
+
+}  // namespace
+
+std::string cpuModel() {
+    if (std::string model = osCpuModel(); !model.empty()) return model;
+    if (std::string brand = cpuidBrand(); !brand.empty()) return brand;
+    return "unknown CPU";
 }
 
 Isa resolveIsa(std::string_view request, std::string_view source) {
@@ -73,6 +99,8 @@ Isa selectedIsa() {
     const char* value = std::getenv(kIsaVariable);
     return resolveIsa(value ? value : "", kIsaVariable);
 }
+
+void setSelectedIsa(Isa isa) { ::setenv(kIsaVariable, std::string(isaName(isa)).c_str(), 1); }
 
 std::string embreeDeviceConfig(Isa isa) { return "isa=" + std::string(isaName(isa)); }
 

@@ -32,7 +32,8 @@ bool cpuSupports(Isa isa);
 // The widest ISA this CPU allows: what "native" means.
 Isa nativeIsa();
 
-// The processor's brand string ("AMD EPYC 9R45 ..."), or "unknown CPU".
+// The CPU's name as the operating system gives it (/proc/cpuinfo's "model name", "AMD EPYC"), else
+// the CPUID brand string, else "unknown CPU".
 std::string cpuModel();
 
 // Bad input: an unknown ISA name, or one this CPU lacks.
@@ -47,6 +48,10 @@ Isa resolveIsa(std::string_view request, std::string_view source);
 
 // SHADECHECK_ISA resolved (native when unset or empty); throws IsaError as resolveIsa does.
 Isa selectedIsa();
+
+// Sets SHADECHECK_ISA to `isa` for this process and the children it starts (the scene tool, the
+// benchmark executables): how --isa reaches everything a command runs.
+void setSelectedIsa(Isa isa);
 
 // Embree's device configuration that holds its kernels to `isa` ("isa=avx2").
 std::string embreeDeviceConfig(Isa isa);

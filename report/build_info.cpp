@@ -2,9 +2,9 @@
 
 #include <sys/utsname.h>
 
-#include <fstream>
 #include <thread>
 
+#include "models/isa.h"
 #include "report/build_info_config.h"
 
 namespace shadecheck {
@@ -27,18 +27,12 @@ BuildInfo buildInfo() {
 
 MachineInfo machineInfo() {
     MachineInfo info;
+    info.cpu = cpuModel();
     info.hardwareThreads = std::thread::hardware_concurrency();
-    std::ifstream cpuinfo("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(cpuinfo, line)) {
-        if (line.rfind("model name", 0) == 0) {
-            auto colon = line.find(':');
-            if (colon != std::string::npos) info.cpu = line.substr(line.find_first_not_of(' ', colon + 1));
-            break;
-        }
-    }
     struct utsname name {};
     if (::uname(&name) == 0) info.os = std::string(name.sysname) + " " + name.release + " " + name.machine;
+    info.isa = isaName(selectedIsa());
+    info.nativeIsa = isaName(nativeIsa());
     return info;
 }
 

@@ -14,12 +14,15 @@ struct BuildInfo {
 };
 
 struct MachineInfo {
-    std::string cpu;  // model name from /proc/cpuinfo
+    std::string cpu;  // the processor's brand string
     unsigned hardwareThreads = 0;
-    std::string os;   // uname: sysname release machine
+    std::string os;         // uname: sysname release machine
+    std::string isa;        // the instruction set the SIMD paths were held to (SHADECHECK_ISA): "avx2"
+    std::string nativeIsa;  // the widest one this CPU allows: "avx512"
 };
 
 BuildInfo buildInfo();
+// Throws IsaError when SHADECHECK_ISA is unknown or names an ISA this CPU lacks.
 MachineInfo machineInfo();
 
 }  // namespace shadecheck

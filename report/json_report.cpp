@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "report/build_info_json.h"
+
 namespace shadecheck {
 namespace {
 
@@ -243,13 +245,8 @@ std::string toJsonText(const Report& report) {
              {"shard", m.shard},
              {"createdAt", m.createdAt},
              {"wallSeconds", m.wallSeconds},
-             {"build",
-              {{"version", m.build.version},
-               {"compiler", m.build.compiler},
-               {"flags", m.build.flags},
-               {"buildType", m.build.buildType},
-               {"commit", m.build.commit}}},
-             {"machine", {{"cpu", m.machine.cpu}, {"hardwareThreads", m.machine.hardwareThreads}, {"os", m.machine.os}}},
+             {"build", buildJson(m.build)},
+             {"machine", machineJson(m.machine)},
              {"summary",
               {{"total", counts.total()},
                {"pass", counts.pass},
@@ -287,6 +284,9 @@ Report parseJsonReport(std::string_view text, const std::string& sourceName) {
     m.machine.cpu = in.string(machine, root / "machine", "cpu");
     m.machine.hardwareThreads = static_cast<unsigned>(in.unsignedInt(machine, root / "machine", "hardwareThreads"));
     m.machine.os = in.string(machine, root / "machine", "os");
+    // Reports written before the ISA was recorded lack both fields; they stay readable.
+    if (machine.contains("isa")) m.machine.isa = in.string(machine, root / "machine", "isa");
+    if (machine.contains("nativeIsa")) m.machine.nativeIsa = in.string(machine, root / "machine", "nativeIsa");
     const json& results = in.array(j, root, "results");
     for (std::size_t i = 0; i < results.size(); ++i)
         report.results.push_back(resultFromJson(in, results[i], root / "results" / i));

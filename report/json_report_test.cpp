@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "report/test_report.h"
 
 namespace shadecheck {
@@ -14,6 +16,8 @@ TEST(JsonReport, RoundTripsEveryField) {
     EXPECT_EQ(back.meta.seed, 7u);
     EXPECT_EQ(back.meta.build.commit, "abc123");
     EXPECT_EQ(back.meta.machine.hardwareThreads, 2u);
+    EXPECT_EQ(back.meta.machine.isa, "avx2");
+    EXPECT_EQ(back.meta.machine.nativeIsa, "avx512");
     ASSERT_EQ(back.results.size(), original.results.size());
     for (std::size_t i = 0; i < original.results.size(); ++i) {
         const auto& a = original.results[i];
@@ -41,6 +45,15 @@ TEST(JsonReport, CarriesASummaryAndTheSchemaVersion) {
     EXPECT_NE(text.find("\"schemaVersion\": 1"), std::string::npos);
     EXPECT_NE(text.find("\"fail\": 1"), std::string::npos);
     EXPECT_NE(text.find("\"total\": 5"), std::string::npos);
+}
+
+TEST(JsonReport, ReportsWithoutTheInstructionSetStayReadable) {
+    nlohmann::ordered_json older = nlohmann::ordered_json::parse(toJsonText(testing::sampleReport()));
+    ASSERT_EQ(older["machine"].erase("isa"), 1u);
+    ASSERT_EQ(older["machine"].erase("nativeIsa"), 1u);
+    Report back = parseJsonReport(older.dump(), "older.json");
+    EXPECT_EQ(back.meta.machine.isa, "");
+    EXPECT_EQ(back.meta.machine.cpu, "Test CPU");
 }
 
 void expectError(const std::string& text, const std::string& fragment) {

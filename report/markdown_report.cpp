@@ -79,7 +79,10 @@ std::string toMarkdown(const Report& report) {
         md << "\n  `" << r.reproduce << "`\n";
     }
     md << "\n" << report.meta.build.compiler << ", commit " << report.meta.build.commit << ", " << report.meta.machine.cpu
-       << " (" << report.meta.machine.hardwareThreads << " threads)\n";
+       << " (" << report.meta.machine.hardwareThreads << " threads";
+    if (!report.meta.machine.isa.empty())
+        md << "; instruction set " << report.meta.machine.isa << ", the CPU allows " << report.meta.machine.nativeIsa;
+    md << ")\n";
     return md.str();
 }
 

@@ -16,6 +16,7 @@ TEST(MarkdownReport, SummarisesCountsTableAndFailures) {
     EXPECT_NE(md.find("## Failures"), std::string::npos);
     EXPECT_NE(md.find("`shadecheck validate --model broken<&> --preset typical --validator energy`"), std::string::npos);
     EXPECT_NE(md.find("plugin crashed: SIGSEGV"), std::string::npos);
+    EXPECT_NE(md.find("Test CPU (2 threads; instruction set avx2, the CPU allows avx512)"), std::string::npos);
 }
 
 TEST(MarkdownReport, AllGoodSaysSo) {

@@ -13,7 +13,7 @@ inline Report sampleReport() {
     report.meta.seed = 7;
     report.meta.createdAt = "2026-12-13T00:00:00Z";
     report.meta.build = {"0.1.0", "GCC 12.2.0", "-O3", "Release", "abc123"};
-    report.meta.machine = {"Test CPU", 2, "Linux"};
+    report.meta.machine = {"Test CPU", 2, "Linux", "avx2", "avx512"};
     auto make = [](std::string model, std::string validator, Verdict v) {
         ValidationResult r;
         r.model = std::move(model);

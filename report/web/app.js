@@ -35,7 +35,8 @@ function header() {
   const m = report;
   document.getElementById("meta").textContent =
     `${m.createdAt} · tier ${m.tier} · seed ${m.seed} · shard ${m.shard} · ${m.build.compiler} ` +
-    `(${m.build.buildType}) · commit ${m.build.commit} · ${m.machine.cpu}, ${m.machine.hardwareThreads} threads · ` +
+    `(${m.build.buildType}) · commit ${m.build.commit} · ${m.machine.cpu}, ${m.machine.hardwareThreads} threads` +
+    (m.machine.isa ? `, instruction set ${m.machine.isa} (the CPU allows ${m.machine.nativeIsa})` : "") + " · " +
     `${number(m.wallSeconds)} s`;
   const s = m.summary;
   document.getElementById("counts").textContent =
