@@ -13,6 +13,10 @@
 // BRDF is the sum divided by Li cosθi: f = [k cos^b θi C + (I_p + I_s) tint] / cosθi.
 // Ambient, emission and reflection are not per-light terms and are not part of f.
 //
+// These terms exist once: `lightRadiance` is what both this BRDF's `eval` and the renderer's
+// `povray` integrator (render/povray_integrator.cpp) compute per light, so the validators judge
+// the very formula the POV-Ray reference comparison checks.
+//
 // Claims: not reciprocal (the 1/cosθi, brilliance and the light-angle metallic F are all
 // asymmetric), not energy-conserving (a heuristic with no normalization), isotropic.
 //
@@ -59,6 +63,51 @@ inline double povraySpecularFromAlbedo(double k, double exponent) {
 // POV-Ray's roughness keyword is stored as its reciprocal; roughness 0 is stored as exponent 0
 // ("Zero roughness used").
 inline double povraySpecularExponent(double roughness) { return roughness > 0 ? 1 / roughness : 0; }
+
+// POV-Ray's empirical metallic Fresnel curve F(x), x = acos(cosAngle)/(π/2) (§2.4): 0 head-on,
+// 1 at grazing. The highlights take the light's angle, metallic reflection the view's (§4.2).
+template <typename T>
+T povrayMetallicFresnel(T cosAngle) {
+    using std::acos;
+    T x = acos(clampTo(cosAngle, T(-1), T(1))) / (T(0.5) * kPi<T>);
+    return clamp01(convertScalar<T>(0.014567225) / sqr(x - convertScalar<T>(1.12)) - convertScalar<T>(0.011612903));
+}
+
+// The metallic tint 1 + m(1 − F)(C − 1), per channel of the pigment C: 1 when m is 0.
+template <typename T>
+Rgb<T> povrayMetallicTint(T metallic, T cosAngle, const Rgb<T>& pigment) {
+    T scale = selectComputed(metallic > T(0), [&] { return metallic * (T(1) - povrayMetallicFresnel(cosAngle)); }, T(0));
+    return perChannel(pigment, [&](T c) { return T(1) + scale * (c - T(1)); });
+}
+
+// One light at a surface point, in any one frame (the local shading frame for the BRDF, world
+// space for the renderer).
+template <typename T>
+struct PovrayLightGeometry {
+    Vec3<T> normal;    // N, facing the viewer (§2.1)
+    Vec3<T> toLight;   // L, unit
+    Vec3<T> toViewer;  // V = −D, unit
+    Vec3<T> halfway;   // any positive multiple of the half vector: L + V, or a constant one (§2.4)
+
+    // R_v·L, R_v = D − 2(D·N)N the mirror direction of the eye ray.
+    T cosMirror() const {
+        Vec3<T> eye = -toViewer;
+        return dot(eye - (T(2) * dot(eye, normal)) * normal, toLight);
+    }
+    // N·Ĥ; 0 when the half vector vanishes (POV-Ray then skips the term).
+    T cosHalf() const {
+        T halfLength = length(halfway);
+        return select(halfLength > T(0), dot(halfway, normal) / halfLength, T(0));
+    }
+};
+
+// The terms a caller knows every finish it shades to lack (the renderer compiled for a scene's
+// features): one left out is skipped, and is one whose value would change nothing.
+struct PovrayTermsUsed {
+    bool brilliance = true;  // some brilliance ≠ 1
+    bool highlights = true;  // some phong or specular > 0
+    bool metallic = true;    // some metallic > 0
+};
 
 template <typename T>
 struct PovrayFinish {
@@ -128,38 +177,46 @@ struct PovrayFinish {
                 convertScalar<T>(p.scalar("metallic"))};
     }
 
-    // The metallic highlight tint 1 + m(1 − F)(C − 1), F of the light's angle (§2.4).
-    Rgb<T> highlightTint(T cosThetaI) const {
-        using std::acos;
-        using std::min;
+    // The metallic highlight tint, F of the light's angle (§2.4).
+    Rgb<T> highlightTint(T cosThetaI) const { return povrayMetallicTint(metallic, cosThetaI, pigment); }
+
+    // What Trace::ComputeOneDiffuseLight adds for a light of unit colour that is in front of the
+    // surface (§2.4): k cos^b θi C + (I_p + I_s) tint. cosThetaI is N·L, which the caller has
+    // already (it decides whether the light counts). `highlights` false drops I_p and I_s, as
+    // POV-Ray does for shadowless lights (§3.4).
+    template <PovrayTermsUsed Used = PovrayTermsUsed{}>
+    Rgb<T> lightRadiance(T cosThetaI, const PovrayLightGeometry<T>& g, bool highlights = true) const {
         using std::max;
-        T x = acos(min(max(cosThetaI, T(-1)), T(1))) / (T(0.5) * kPi<T>);
-        T fresnel = clamp01(convertScalar<T>(0.014567225) / sqr(x - convertScalar<T>(1.12)) -
-                            convertScalar<T>(0.011612903));
-        T scale = metallic * (T(1) - fresnel);
-        return perChannel(pigment, [&](T c) { return T(1) + scale * (c - T(1)); });
+        using std::pow;
+        T cosPower = cosThetaI;
+        if constexpr (Used.brilliance)
+            cosPower = selectComputed(brilliance != T(1), [&] { return pow(cosThetaI, brilliance); }, cosThetaI);
+        Rgb<T> radiance = pigment * (diffuse * cosPower);
+        if constexpr (Used.highlights) {
+            if (!highlights) return radiance;
+            // The cosines and powers only where a coefficient is non-zero (scalar code skips them).
+            T phongTerm = selectComputed(phong > T(0), [&] {
+                T cosMirror = g.cosMirror();
+                auto phongCut = (phongSize >= T(60)) & (cosMirror <= convertScalar<T>(0.0008));
+                return selectComputed((cosMirror > T(0)) & !phongCut,
+                                      [&] { return phong * pow(max(cosMirror, T(0)), phongSize); }, T(0));
+            }, T(0));
+            T specularTerm = selectComputed(specular > T(0), [&] {
+                T cosHalf = g.cosHalf();
+                return selectComputed(cosHalf > T(0),
+                                      [&] { return specular * pow(max(cosHalf, T(0)), specularExponent); }, T(0));
+            }, T(0));
+            Rgb<T> tint = Used.metallic ? highlightTint(cosThetaI) : Rgb<T>(T(1));
+            radiance = radiance + tint * (phongTerm + specularTerm);
+        }
+        return radiance;
     }
 
     Rgb<T> eval(const Vec3<T>& wi, const Vec3<T>& wo) const {
-        using std::max;
-        using std::pow;
         auto lit = (wi.z >= backFaceEpsilon()) & (wo.z > T(0));
-        T cosThetaI = select(lit, wi.z, T(1));  // keeps 1/0 and 0/0 out of the unlit lanes
-
-        T diffuseTerm = diffuse * select(brilliance == T(1), cosThetaI, pow(cosThetaI, brilliance));
-
-        T cosMirror = dot(reflectAboutNormal(wo), wi);  // R_v·L
-        auto phongCut = (phongSize >= T(60)) & (cosMirror <= convertScalar<T>(0.0008));
-        T phongTerm = select((cosMirror > T(0)) & !phongCut,
-                             phong * pow(max(cosMirror, T(0)), phongSize), T(0));
-
-        Vec3<T> h = wi + wo;
-        h.z = select(lit, h.z, T(1));
-        T cosHalf = h.z / length(h);  // N·Ĥ
-        T specularTerm = select(cosHalf > T(0), specular * pow(max(cosHalf, T(0)), specularExponent), T(0));
-
-        Rgb<T> radiance = pigment * diffuseTerm + highlightTint(cosThetaI) * (phongTerm + specularTerm);
-        return radiance * select(lit, T(1) / cosThetaI, T(0));
+        T cosThetaI = select(lit, wi.z, T(1));  // keeps 1/0 and pow of negatives out of the unlit lanes
+        PovrayLightGeometry<T> g{{T(0), T(0), T(1)}, wi, wo, wi + wo};
+        return lightRadiance(cosThetaI, g) * select(lit, T(1) / cosThetaI, T(0));
     }
 
     struct LobeChoice {

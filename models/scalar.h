@@ -48,6 +48,17 @@ constexpr T select(bool condition, T ifTrue, T ifFalse) {
     return condition ? ifTrue : ifFalse;
 }
 
+// select(condition, ifTrue(), ifFalse), calling ifTrue() only where a scalar condition holds: a
+// scalar formula skips the work (a pow, an acos) that a batch does in every lane and discards.
+template <typename M, typename F, typename T>
+T selectComputed(const M& condition, F&& ifTrue, T ifFalse) {
+    if constexpr (std::is_arithmetic_v<M>) {  // bool, or the int of a scalar `a & b`
+        return condition ? T(ifTrue()) : ifFalse;
+    } else {
+        return select(condition, T(ifTrue()), ifFalse);
+    }
+}
+
 // a·b + c rounded once (IEEE 754 fusedMultiplyAdd): std::fma for scalars; models/simd.h
 // specialises it for batches with the lane-wise FMA instruction. Scalar and batch code then
 // round alike, so their results still agree to the bit.

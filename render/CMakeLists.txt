@@ -36,6 +36,7 @@ if(SHADECHECK_BUILD_TESTS)
       image_test.cpp
       povray_export_test.cpp
       povray_integrator_test.cpp
+      povray_finish_agreement_test.cpp
       direct_integrator_test.cpp
       furnace_integrator_test.cpp
     LIBRARIES shadecheck::render embree nlohmann_json::nlohmann_json)

@@ -17,19 +17,20 @@ constexpr double kShadowTolerance = 1e-3;  // shadow window (1e-3, dist − 1e-3
 
 bool nearZero(const Rgbd& c) { return std::abs(c.r) < kEpsilon && std::abs(c.g) < kEpsilon && std::abs(c.b) < kEpsilon; }
 
-// Metallic tint 1 + m(1 − F)(C − 1), per channel.
-Rgbd metallicTint(double metallic, double cosAngle, const Rgbd& pigment) {
-    const double k = metallic * (1.0 - povrayMetallicFresnel(cosAngle));
-    return {1.0 + k * (pigment.r - 1.0), 1.0 + k * (pigment.g - 1.0), 1.0 + k * (pigment.b - 1.0)};
+// The object's per-light finish as the BRDF that the validators judge (models/povray_finish.h).
+PovrayFinish<double> lightFinishOf(const Object& object) {
+    const Finish& f = object.finish;
+    return {.pigment = object.pigment,
+            .diffuse = f.diffuse,
+            .brilliance = f.brilliance,
+            .phong = f.phong,
+            .phongSize = f.phongSize,
+            .specular = f.specular,
+            .specularExponent = povraySpecularExponent(f.roughness),
+            .metallic = f.metallic};
 }
 
 }  // namespace
-
-double povrayMetallicFresnel(double cosAngle) {
-    const double x = std::acos(std::clamp(cosAngle, -1.0, 1.0)) / (std::numbers::pi / 2.0);
-    const double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
-    return std::clamp(f, 0.0, 1.0);
-}
 
 double povrayFresnel(double c, double ior) {
     const double g2 = ior * ior + c * c - 1.0;
@@ -42,8 +43,8 @@ double povrayFresnel(double c, double ior) {
 
 PovrayIntegrator::PovrayIntegrator(const Scene& scene, const RayTracer& tracer, DistantApproximation distant)
     : scene_(scene), tracer_(tracer) {
-    specularExponents_.reserve(scene.objects.size());
-    for (const Object& object : scene.objects) specularExponents_.push_back(1.0 / object.finish.roughness);
+    lightFinishes_.reserve(scene.objects.size());
+    for (const Object& object : scene.objects) lightFinishes_.push_back(lightFinishOf(object));
     if (!distant.enabled) return;
     const CameraSpec& camera = scene.camera;
     const Vec3d centre = camera.lookAt ? *camera.lookAt : camera.location + normalize(camera.direction.value_or(Vec3d{0, 0, 1}));
@@ -91,38 +92,16 @@ void PovrayIntegrator::queryLight(const Light& light, const SurfacePoint& s, Lig
 template <unsigned Features>
 void PovrayIntegrator::addLightContribution(const Object& object, std::size_t lightIndex, const LightQuery& q,
                                             const Vec3d& normal, const Vec3d& d, Rgbd& total) const {
-    const Finish& f = object.finish;
-    const Rgbd& pigment = object.pigment;
-    const Light& light = scene_.lights[lightIndex];
+    constexpr PovrayTermsUsed used{.brilliance = (Features & kBrilliance) != 0,
+                                   .highlights = (Features & kHighlights) != 0,
+                                   .metallic = (Features & kMetallic) != 0};
     const Vec3d& toLight = q.sample.toLight;
-    const Rgbd& lightColor = q.sample.color;
-    const double cosThetaI = q.cosThetaI;
-    Rgbd sum(0.0);
-    if (f.diffuse > 0.0) {
-        const double intensity =
-            f.diffuse * (!(Features & kBrilliance) || f.brilliance == 1.0 ? cosThetaI : std::pow(cosThetaI, f.brilliance));
-        sum += intensity * (pigment * lightColor);
-    }
-    if (!(Features & kHighlights) || light.shadowless) {  // fill lights give no highlights (§3.4)
-        total += sum;
-        return;
-    }
-    const Rgbd highlight = (Features & kMetallic) && f.metallic > 0.0 ? lightColor * metallicTint(f.metallic, cosThetaI, pigment) : lightColor;
-    if (f.phong > 0.0) {
-        const Vec3d reflected = d - 2.0 * dot(d, normal) * normal;
-        const double c = dot(reflected, toLight);
-        if (c > 0.0 && !(f.phongSize >= 60.0 && c <= 0.0008))
-            sum += (f.phong * std::pow(c, f.phongSize)) * highlight;
-    }
-    if (f.specular > 0.0) {
-        const Vec3d halfway = constantHalfVectors_.empty() ? 0.5 * (toLight - d) : constantHalfVectors_[lightIndex];
-        const double halfLength = length(halfway);
-        if (halfLength > 0.0) {
-            const double c = dot(halfway, normal) / halfLength;
-            if (c > 0.0) sum += (f.specular * std::pow(c, specularExponents_[std::size_t(&object - scene_.objects.data())])) * highlight;
-        }
-    }
-    total += sum;
+    const Vec3d toViewer = -d;
+    const PovrayLightGeometry<double> geometry{
+        normal, toLight, toViewer, constantHalfVectors_.empty() ? toLight + toViewer : constantHalfVectors_[lightIndex]};
+    const PovrayFinish<double>& finish = lightFinishes_[std::size_t(&object - scene_.objects.data())];
+    // Fill lights give no highlights (§3.4).
+    total += finish.lightRadiance<used>(q.cosThetaI, geometry, !scene_.lights[lightIndex].shadowless) * q.sample.color;
 }
 
 template <unsigned Features>
@@ -172,7 +151,7 @@ Rgbd PovrayIntegrator::addReflection(const Ray& ray, const Object& object, const
         rho = reflectance * r.max + (1.0 - reflectance) * r.min;
         childWeight = weight * maxChannel(rho);
     }
-    if ((Features & kMetallic) && r.metallic != 0.0) rho *= metallicTint(r.metallic, cosTheta, object.pigment);
+    if ((Features & kMetallic) && r.metallic != 0.0) rho *= povrayMetallicTint(r.metallic, cosTheta, object.pigment);
     if (rho.r == 0.0 && rho.g == 0.0 && rho.b == 0.0) return color;
     const Vec3d reflected = normalize(d - 2.0 * dot(d, normal) * normal);
     Rgbd traced = traceWith<Features>({s.point, reflected}, level, childWeight);

@@ -1,10 +1,12 @@
 // The `povray` integrator: POV-Ray 3.7's classic finish, lights, shadows and reflection exactly as
-// in shared/reference/povray-3.7-shading.md (§2-§4), in double precision.
+// in shared/reference/povray-3.7-shading.md (§2-§4), in double precision. Each light's diffuse and
+// highlights are the `PovrayFinish` BRDF's own terms (models/povray_finish.h), not a copy.
 #pragma once
 
 #include <array>
 #include <vector>
 
+#include "models/povray_finish.h"
 #include "render/lights.h"
 #include "render/ray_tracer.h"
 #include "render/scene.h"
@@ -85,8 +87,8 @@ private:
     const RayTracer& tracer_;
     // One constant unit half vector per light when the distant approximation is on.
     std::vector<Vec3d> constantHalfVectors_;
-    // 1 / roughness per object (the specular exponent), divided once rather than per light per hit.
-    std::vector<double> specularExponents_;
+    // Each object's per-light finish, the BRDF of models/povray_finish.h (built once, not per hit).
+    std::vector<PovrayFinish<double>> lightFinishes_;
 };
 
 // The povray path compiled for a feature set: call as (integrator.*path)(ray, 0, 1.0).
@@ -97,9 +99,6 @@ PovrayPath povrayPathFor(unsigned features);
 using PovrayPacketPath = void (PovrayIntegrator::*)(const RayPacket&, PovrayIntegrator::PacketScratch&,
                                                     std::array<Rgbd, kPacketSize>&) const;
 PovrayPacketPath povrayPacketPathFor(unsigned features);
-
-// POV-Ray's empirical metallic Fresnel curve F(x), x = angle/(π/2) (§2.4): 0 head-on, 1 grazing.
-double povrayMetallicFresnel(double cosAngle);
 
 // Unpolarised dielectric Fresnel reflectance as POV-Ray computes it (§4.2).
 double povrayFresnel(double cosTheta, double ior);

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "models/povray_finish.h"
 #include "models/registry.h"
 
 namespace shadecheck::render {
@@ -238,14 +239,11 @@ Finish parseFinish(const Node& node) {
     // POV-Ray 3.7's albedo forms (§2.5), applied with this block's brilliance, phong_size and
     // roughness.
     if (node.has("diffuse_albedo"))
-        f.diffuse = numberIn(node.at("diffuse_albedo"), 0.0, 1e3) * (f.brilliance + 1.0) / 2.0;
-    if (node.has("phong_albedo"))
-        f.phong = numberIn(node.at("phong_albedo"), 0.0, 1e3) * (f.phongSize + 1.0) / 2.0;
-    if (node.has("specular_albedo")) {
-        double r = 1.0 / f.roughness;
-        f.specular = numberIn(node.at("specular_albedo"), 0.0, 1e3) * (r + 2.0) /
-                     (4.0 * (2.0 - std::pow(2.0, -r / 2.0)));
-    }
+        f.diffuse = povrayDiffuseFromAlbedo(numberIn(node.at("diffuse_albedo"), 0.0, 1e3), f.brilliance);
+    if (node.has("phong_albedo")) f.phong = povrayPhongFromAlbedo(numberIn(node.at("phong_albedo"), 0.0, 1e3), f.phongSize);
+    if (node.has("specular_albedo"))
+        f.specular = povraySpecularFromAlbedo(numberIn(node.at("specular_albedo"), 0.0, 1e3),
+                                              povraySpecularExponent(f.roughness));
     if (node.has("metallic")) f.metallic = numberIn(node.at("metallic"), 0.0, 1.0);
     optional(node, "reflection", f.reflection, parseReflection);
     return f;
