@@ -5,61 +5,144 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
 #include "io/deferred_termination.h"
 
+namespace fs = std::filesystem;
+
 namespace shadecheck {
 namespace {
 
-[[noreturn]] void fail(const std::filesystem::path& path, const char* what, int error) {
-    throw FileWriteError("cannot write '" + path.string() + "': " + what + ": " + std::strerror(error));
+[[noreturn]] void fail(const fs::path& target, const std::string& what, int error) {
+    throw FileWriteError("cannot write '" + target.string() + "': " + what + ": " + std::strerror(error));
 }
 
-}  // namespace
+fs::path directoryOf(const fs::path& target) { return target.parent_path().empty() ? fs::path(".") : target.parent_path(); }
 
-void writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
-    // SIGINT or SIGTERM from here on cancels the write (before the rename) or waits for it (after).
-    DeferredTermination deferred;
-    std::filesystem::path directory = path.parent_path().empty() ? "." : path.parent_path();
+// ".NAME.tmp-PID-XXXXXX" beside the target (".STEM.tmp-PID-XXXXXX.EXT" for a file), made unique
+// by mkstemps or mkdtemp. The PID tells a later run whose staging it was.
+fs::path makeStaging(const fs::path& target, Replaced kind) {
+    const std::string ext = kind == Replaced::File ? target.extension().string() : std::string();
+    const std::string stem = kind == Replaced::File ? target.stem().string() : target.filename().string();
     // Built by appending: GCC 12 at -O3 reports a false -Wrestrict on "." + name + suffix.
-    std::string pattern = directory.string();
-    pattern.append("/.").append(path.filename().string()).append(".tmp.XXXXXX");
-    int fd = ::mkstemp(pattern.data());
-    if (fd < 0) fail(path, "creating a temporary file", errno);
+    std::string pattern = directoryOf(target).string();
+    pattern.append("/.").append(stem).append(".tmp-").append(std::to_string(::getpid())).append("-XXXXXX").append(ext);
+    if (kind == Replaced::Folder) {
+        if (::mkdtemp(pattern.data()) == nullptr) fail(target, "creating a staging folder", errno);
+        return pattern;
+    }
+    const int fd = ::mkstemps(pattern.data(), static_cast<int>(ext.size()));
+    if (fd < 0) fail(target, "creating a temporary file", errno);
+    ::close(fd);
+    return pattern;
+}
+
+// Readable by others like anything the user creates (mkstemps makes 0600, mkdtemp 0700).
+void giveUsualMode(const fs::path& path, Replaced kind, const fs::path& target) {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    if (::chmod(path.c_str(), (kind == Replaced::File ? 0666 : 0777) & ~mask) != 0) fail(target, "setting the mode", errno);
+}
+
+void flushToDisk(const fs::path& path, const fs::path& target) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) fail(target, "opening '" + path.string() + "' to flush it", errno);
+    if (::fsync(fd) != 0 && errno != EINVAL) {  // EINVAL: a file system that cannot sync directories
+        const int error = errno;
+        ::close(fd);
+        fail(target, "flushing '" + path.string() + "'", error);
+    }
+    ::close(fd);
+}
+
+void flushTree(const fs::path& staging, Replaced kind, const fs::path& target) {
+    if (kind == Replaced::Folder)
+        for (const auto& entry : fs::recursive_directory_iterator(staging))
+            if (entry.is_regular_file() || entry.is_directory()) flushToDisk(entry.path(), target);
+    flushToDisk(staging, target);
+}
+
+// Moves the old folder aside (onto an empty placeholder, which rename replaces), the new one in,
+// then removes the old one. On failure the old folder is put back.
+void swapFolder(const fs::path& staging, const fs::path& target) {
+    std::string aside = directoryOf(target).string();
+    aside.append("/.").append(target.filename().string()).append(".old-").append(std::to_string(::getpid())).append("-XXXXXX");
+    if (::mkdtemp(aside.data()) == nullptr) fail(target, "creating a place for the old folder", errno);
+    if (::rename(target.c_str(), aside.c_str()) != 0) {
+        const int error = errno;
+        ::rmdir(aside.c_str());
+        fail(target, "moving the old folder aside", error);
+    }
+    if (::rename(staging.c_str(), target.c_str()) != 0) {
+        const int error = errno;
+        ::rename(aside.c_str(), target.c_str());
+        fail(target, "moving the new folder into place", error);
+    }
+    std::error_code ignored;
+    fs::remove_all(aside, ignored);
+}
+
+void writeWhole(const fs::path& path, std::string_view contents, const fs::path& target) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+    if (fd < 0) fail(target, "opening the temporary file", errno);
     const char* data = contents.data();
     std::size_t left = contents.size();
     while (left > 0) {
-        ssize_t written = ::write(fd, data, left);
+        const ssize_t written = ::write(fd, data, left);
         if (written < 0) {
             if (errno == EINTR) continue;
-            int error = errno;
+            const int error = errno;
             ::close(fd);
-            ::unlink(pattern.c_str());
-            fail(path, "writing", error);
+            fail(target, "writing", error);
         }
         data += written;
         left -= static_cast<std::size_t>(written);
     }
-    // Readable by others like any file the user creates (mkstemp makes it 0600).
-    mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::fchmod(fd, 0666 & ~mask);
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        int error = errno;
-        ::unlink(pattern.c_str());
-        fail(path, "flushing", error);
+    if (::close(fd) != 0) fail(target, "writing", errno);
+}
+
+}  // namespace
+
+void replaceAtomically(const fs::path& target, Replaced kind, const std::function<void(const fs::path& staging)>& write) {
+    DeferredTermination deferred;
+    if (kind == Replaced::Folder) {
+        std::error_code error;
+        fs::create_directories(directoryOf(target), error);
+        if (error) throw FileWriteError("cannot write '" + target.string() + "': creating its parent folder: " + error.message());
     }
-    if (deferred.interrupted()) {  // the old file stays; the signal ends the process on return
-        ::unlink(pattern.c_str());
-        return;
+    const fs::path staging = makeStaging(target, kind);
+    try {
+        write(staging);
+        giveUsualMode(staging, kind, target);
+        flushTree(staging, kind, target);
+        if (deferred.interrupted()) {  // the old content stays; the signal ends the process on return
+            fs::remove_all(staging);
+            return;
+        }
+        if (kind == Replaced::Folder && fs::exists(fs::symlink_status(target))) {
+            swapFolder(staging, target);
+        } else if (::rename(staging.c_str(), target.c_str()) != 0) {
+            fail(target, kind == Replaced::File ? "renaming the temporary file into place" : "moving the new folder into place",
+                 errno);
+        }
+    } catch (...) {
+        std::error_code ignored;
+        fs::remove_all(staging, ignored);
+        throw;
     }
-    if (::rename(pattern.c_str(), path.c_str()) != 0) {
-        int error = errno;
-        ::unlink(pattern.c_str());
-        fail(path, "renaming the temporary file into place", error);
+    // The rename itself, on disk. Best effort: the replacement has happened, so a failure here
+    // must not report it as not done.
+    if (const int fd = ::open(directoryOf(target).c_str(), O_RDONLY | O_CLOEXEC); fd >= 0) {
+        ::fsync(fd);
+        ::close(fd);
     }
+}
+
+void writeFileAtomically(const fs::path& path, std::string_view contents) {
+    replaceAtomically(path, Replaced::File, [&](const fs::path& staging) { writeWhole(staging, contents, path); });
 }
 
 }  // namespace shadecheck

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -59,6 +60,61 @@ TEST_F(AtomicFile, FailureNamesThePathAndKeepsTheOldFile) {
     int files = 0;
     for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir_)) ++files;
     EXPECT_EQ(files, 2) << "report.json and busy/, no temporary left behind";
+}
+
+int entriesIn(const std::filesystem::path& dir) {
+    int n = 0;
+    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++n;
+    return n;
+}
+
+TEST_F(AtomicFile, AStagedFileKeepsTheExtensionAndGetsTheUsualMode) {
+    const mode_t previousMask = ::umask(022);
+    const auto target = dir_ / "image.exr";
+    std::filesystem::path seen;
+    replaceAtomically(target, Replaced::File, [&](const std::filesystem::path& staging) {
+        seen = staging;
+        std::ofstream(staging) << "pixels";
+    });
+    ::umask(previousMask);
+    EXPECT_EQ(seen.extension(), ".exr") << seen;
+    EXPECT_EQ(seen.parent_path(), dir_) << "staged beside the target, so the rename stays in one file system";
+    EXPECT_EQ(readAll(target), "pixels");
+    EXPECT_EQ(std::filesystem::status(target).permissions(), std::filesystem::perms(0644));
+    EXPECT_EQ(entriesIn(dir_), 1);
+}
+
+TEST_F(AtomicFile, AFolderIsReplacedWholeAndNothingIsLeftBeside) {
+    const auto target = dir_ / "report";
+    auto writeFolder = [](const std::string& text) {
+        return [text](const std::filesystem::path& staging) {
+            std::filesystem::create_directories(staging / "images");
+            std::ofstream(staging / "index.html") << text;
+            std::ofstream(staging / "images" / "a.png") << text;
+        };
+    };
+    replaceAtomically(target, Replaced::Folder, writeFolder("first"));
+    std::ofstream(target / "stale.txt") << "from the first run";
+    replaceAtomically(target, Replaced::Folder, writeFolder("second"));
+    EXPECT_EQ(readAll(target / "index.html"), "second");
+    EXPECT_EQ(readAll(target / "images" / "a.png"), "second");
+    EXPECT_FALSE(std::filesystem::exists(target / "stale.txt")) << "the folder is replaced, not merged";
+    EXPECT_EQ(entriesIn(dir_), 1) << "no staging folder and no old folder left beside it";
+}
+
+TEST_F(AtomicFile, AFailingWriterLeavesTheOldFolderAndNoStaging) {
+    const auto target = dir_ / "report";
+    replaceAtomically(target, Replaced::Folder, [](const std::filesystem::path& staging) {
+        std::ofstream(staging / "index.html") << "good";
+    });
+    EXPECT_THROW(replaceAtomically(target, Replaced::Folder,
+                                   [](const std::filesystem::path& staging) {
+                                       std::ofstream(staging / "index.html") << "half";
+                                       throw std::runtime_error("asset missing");
+                                   }),
+                 std::runtime_error);
+    EXPECT_EQ(readAll(target / "index.html"), "good");
+    EXPECT_EQ(entriesIn(dir_), 1);
 }
 
 // A reader that keeps opening the file while it is replaced never finds it missing or short:

@@ -13,7 +13,6 @@
 // I is povray (default), direct or furnace. It is a separate tool, not a `shadecheck` subcommand,
 // because OpenImageIO adds about 0.7 s of start-up to every process that links it.
 // Exit codes: 0 success (compare: pass), 1 compare failed, 2 bad input or usage.
-#include <unistd.h>
 
 #include <charconv>
 #include <chrono>
@@ -29,7 +28,6 @@
 #include "render/renderer.h"
 #include "render/scene.h"
 #include "io/atomic_file.h"
-#include "io/deferred_termination.h"
 #include "report/json_report.h"
 
 namespace {
@@ -149,28 +147,12 @@ void refuseReferenceOutput(const std::filesystem::path& file) {
                          "' (only scripts/regenerate-references writes references)");
 }
 
-// An image written to a temporary name beside `file` and renamed into place, with SIGINT and
-// SIGTERM held off meanwhile: an interrupted run leaves the previous image whole.
+// An image replaced atomically (io/atomic_file.h): an interrupted run leaves the previous image
+// whole. `write` writes the image to the path it is given, choosing the format by its extension.
 template <typename Write>
 void writeImageAtomically(const std::filesystem::path& file, Write&& write) {
     refuseReferenceOutput(file);
-    shadecheck::DeferredTermination deferred;
-    const std::filesystem::path dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-    // The image format follows the extension, so the temporary name keeps it.
-    const std::filesystem::path temp =
-        dir / ("." + file.stem().string() + ".tmp-" + std::to_string(::getpid()) + file.extension().string());
-    try {
-        write(temp);
-        if (deferred.interrupted()) {  // the old image stays; the signal ends the process on return
-            std::filesystem::remove(temp);
-            return;
-        }
-        std::filesystem::rename(temp, file);
-    } catch (...) {
-        std::error_code ignored;
-        std::filesystem::remove(temp, ignored);
-        throw;
-    }
+    shadecheck::replaceAtomically(file, shadecheck::Replaced::File, write);
 }
 
 shadecheck::render::Image renderWith(shadecheck::render::Scene scene, const ToolOptions& o) {

@@ -1,14 +1,11 @@
 #include "report/html_report.h"
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
-#include "io/deferred_termination.h"
 #include "report/json_report.h"
 
 namespace shadecheck {
@@ -50,15 +47,9 @@ void writeHtmlReport(const HtmlReportInput& input, const fs::path& outputDir) {
         if (!fs::exists(input.assetsDir / "vendor" / name))
             throw FileWriteError("report assets are incomplete: '" + (input.assetsDir / "vendor" / name).string() +
                                  "' is missing (run scripts/install-deps, then rebuild)");
-    // An interrupting signal cancels the report before the swap, or waits for the swap to end.
-    DeferredTermination deferred;
-    fs::path parent = outputDir.parent_path().empty() ? fs::path(".") : outputDir.parent_path();
-    fs::create_directories(parent);
-    std::string stem = outputDir.filename().string();
-    fs::path staging = parent / ("." + stem + ".tmp-" + std::to_string(::getpid()));
-    fs::path previous = parent / ("." + stem + ".old-" + std::to_string(::getpid()));
-    fs::remove_all(staging);
-    try {
+    // Staged whole, then swapped in: there is a moment with no report at the path, never one with
+    // a half-written report.
+    replaceAtomically(outputDir, Replaced::Folder, [&](const fs::path& staging) {
         fs::create_directories(staging / "vendor");
         fs::create_directories(staging / "images");
         for (const char* name : kVendorFiles) copyInto(input.assetsDir / "vendor" / name, staging / "vendor" / name);
@@ -66,26 +57,7 @@ void writeHtmlReport(const HtmlReportInput& input, const fs::path& outputDir) {
         for (const auto& img : input.images) copyInto(img.file, staging / "images" / img.file.filename());
         writeFileAtomically(staging / "data.js", dataScript(input));
         writeFileAtomically(staging / "report.json", toJsonText(input.report));
-    } catch (...) {
-        fs::remove_all(staging);
-        throw;
-    }
-    if (deferred.interrupted()) {  // the old report stays; the signal ends the process on return
-        fs::remove_all(staging);
-        return;
-    }
-    // Swap: the old report stays whole until the new one is complete; there is a moment with no
-    // report at the path, never one with a half-written report.
-    std::error_code error;
-    bool hadPrevious = fs::exists(outputDir);
-    if (hadPrevious) fs::rename(outputDir, previous, error);
-    if (!error) fs::rename(staging, outputDir, error);
-    if (error) {
-        if (hadPrevious && !fs::exists(outputDir)) fs::rename(previous, outputDir);
-        fs::remove_all(staging);
-        throw FileWriteError("cannot move the report into '" + outputDir.string() + "': " + error.message());
-    }
-    fs::remove_all(previous);
+    });
 }
 
 fs::path defaultReportAssetsDir() {
