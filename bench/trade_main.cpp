@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
         std::cerr << "shadecheck_trade: " << e.what() << "\n";
         return 2;
+    } catch (const FileWriteError& e) {
+        std::cerr << "shadecheck_trade: " << e.what() << "\n";
+        return exitCodeOf(e);
     } catch (const std::exception& e) {
         std::cerr << "shadecheck_trade: internal error: " << e.what() << "\n";
         return 3;

@@ -1,5 +1,7 @@
 #include "cli/bench_command.h"
 
+#include "cli/outputs.h"
+
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -89,6 +91,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     if (runTrade) plan.push_back({"shadecheck_trade", findExecutable("shadecheck_trade", options.benchDir)});
     if (runTools)
         for (const char* tool : kTimedTools) plan.push_back({tool, findExecutable(tool, options.benchDir)});
+    if (auto refused = refusedOutputs({.json = options.json}, {}, err, "shadecheck bench")) return *refused;
     for (const auto& [name, path] : plan)
         if (path.empty()) {
             err << "shadecheck bench: cannot find the executable '" << name << "' "
@@ -157,7 +160,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             writeFileAtomically(options.json, combined.dump(2) + "\n");
         } catch (const FileWriteError& e) {
             err << "shadecheck bench: " << e.what() << "\n";
-            return 3;
+            return exitCodeOf(e);
         }
         out << "results: " << options.json.string() << "\n";
     }

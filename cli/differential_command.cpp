@@ -330,7 +330,7 @@ int runDifferentialWorker(int argc, char** argv) {
         return 2;
     } catch (const FileWriteError& e) {
         std::cerr << e.what() << "\n";
-        return 3;
+        return exitCodeOf(e);
     } catch (const std::exception& e) {
         std::cerr << "internal error: " << e.what() << "\n";
         return 3;

@@ -66,6 +66,7 @@ Report mergeReports(const std::vector<std::filesystem::path>& files) {
 
 int runMerge(const std::vector<std::filesystem::path>& files, const std::filesystem::path& out, std::ostream& cout,
              std::ostream& err) {
+    if (auto refused = refusedOutputs({.html = out}, files, err, "shadecheck report --merge")) return *refused;
     Report merged;
     try {
         merged = mergeReports(files);
@@ -81,7 +82,7 @@ int runMerge(const std::vector<std::filesystem::path>& files, const std::filesys
         writeOutputs(merged, {{}, out / "junit.xml", out / "summary.md", {}});
     } catch (const FileWriteError& e) {
         err << "shadecheck report --merge: " << e.what() << "\n";
-        return 3;
+        return exitCodeOf(e);
     }
     VerdictCounts c = countVerdicts(merged.results);
     cout << "merged " << files.size() << " shards: " << c.total() << " results, " << c.fail << " failures, " << c.error

@@ -36,12 +36,51 @@ std::vector<ModelLobes> lobesFor(const std::vector<ValidationResult>& results) {
     return lobes;
 }
 
+void checkOutputs(const OutputOptions& o, const std::vector<std::filesystem::path>& inputs) {
+    for (const auto* file : {&o.json, &o.junit, &o.markdown}) {
+        if (file->empty()) continue;
+        checkReplaceable(*file, Replaced::File);
+        checkNotAnInput(*file, inputs);
+    }
+    if (!o.html.empty()) {
+        checkHtmlReportReplaceable(o.html);
+        checkNotAnInput(o.html, inputs);
+    }
+}
+
+std::optional<int> refusedOutputs(const OutputOptions& options, const std::vector<std::filesystem::path>& inputs,
+                                  std::ostream& err, std::string_view command) {
+    try {
+        checkOutputs(options, inputs);
+        return std::nullopt;
+    } catch (const OutputRefused& e) {
+        err << command << ": " << e.what() << "\n";
+        return 2;
+    }
+}
+
 void writeOutputs(const Report& report, const OutputOptions& o, const std::vector<ReportImage>& images,
                   const std::string& tradeJson) {
-    if (!o.json.empty()) writeFileAtomically(o.json, toJsonText(report));
-    if (!o.junit.empty()) writeFileAtomically(o.junit, toJUnitXml(report));
-    if (!o.markdown.empty()) writeFileAtomically(o.markdown, toMarkdown(report));
-    if (!o.html.empty()) writeHtmlReport({report, lobesFor(report.results), images, defaultReportAssetsDir(), tradeJson}, o.html);
+    std::string failures;
+    bool allRefused = true;
+    auto attempt = [&](const std::filesystem::path& path, auto&& write) {
+        if (path.empty()) return;
+        try {
+            write();
+        } catch (const FileWriteError& e) {
+            failures += failures.empty() ? e.what() : std::string("; ") + e.what();
+            allRefused = allRefused && exitCodeOf(e) == 2;
+        }
+    };
+    attempt(o.json, [&] { writeFileAtomically(o.json, toJsonText(report)); });
+    attempt(o.junit, [&] { writeFileAtomically(o.junit, toJUnitXml(report)); });
+    attempt(o.markdown, [&] { writeFileAtomically(o.markdown, toMarkdown(report)); });
+    attempt(o.html, [&] {
+        writeHtmlReport({report, lobesFor(report.results), images, defaultReportAssetsDir(), tradeJson}, o.html);
+    });
+    if (failures.empty()) return;
+    if (allRefused) throw OutputRefused(failures);
+    throw FileWriteError(failures);
 }
 
 int exitCodeFor(const std::vector<ValidationResult>& results) {

@@ -38,6 +38,8 @@ int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err
             return 2;
         }
     }
+    const std::vector<fs::path> inputs{options.trade, options.references.empty() ? defaultReferencesDir() : options.references};
+    if (auto refused = refusedOutputs({.html = options.out}, inputs, err, "shadecheck report")) return *refused;
     const auto start = std::chrono::steady_clock::now();
     auto cases = selectBuiltinCases({}, error);
     std::vector<SuiteCase> all = *cases;
@@ -72,7 +74,7 @@ int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err
     } catch (const FileWriteError& e) {
         fs::remove_all(work);
         err << "shadecheck report: " << e.what() << "\n";
-        return 3;
+        return exitCodeOf(e);
     }
     fs::remove_all(work);
     VerdictCounts c = countVerdicts(report.results);

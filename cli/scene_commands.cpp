@@ -79,6 +79,10 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
         }
     }
 
+    std::vector<fs::path> inputs{options.references.empty() ? defaultReferencesDir() : options.references};
+    for (const SceneInput& s : scenes) inputs.insert(inputs.end(), {s.scene, s.referenceImage});
+    if (auto refused = refusedOutputs(options.outputs, inputs, err, "shadecheck compare")) return *refused;
+
     const auto start = std::chrono::steady_clock::now();
     const fs::path work = fs::temp_directory_path() / ("shadecheck-compare-" + std::to_string(::getpid()));
     std::vector<ValidationResult> results;
@@ -95,7 +99,7 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
         writeOutputs(makeReport(results, Tier::Quick, 0, Shard{}, wall), options.outputs, images);
     } catch (const FileWriteError& e) {
         err << "shadecheck compare: " << e.what() << "\n";
-        status = 3;
+        status = exitCodeOf(e);
     }
     std::error_code ignored;
     fs::remove_all(work, ignored);

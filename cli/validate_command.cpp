@@ -40,7 +40,7 @@ std::optional<int> runStep(std::ostream& err, Step&& step) {
         return 2;
     } catch (const FileWriteError& e) {
         err << "shadecheck validate: " << e.what() << "\n";
-        return 3;
+        return exitCodeOf(e);
     }
 }
 
@@ -79,6 +79,12 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
     if (differentialOnly && !differential.comparing()) {
         err << "shadecheck validate: --validator differential needs --reference, --reference-table or --reference-values\n";
         return 2;
+    }
+    const std::vector<std::filesystem::path> inputs{options.plugin, differential.referenceTable, differential.referenceValues};
+    if (auto refused = refusedOutputs(options.outputs, inputs, err, "shadecheck validate")) return *refused;
+    if (!differential.writeReferenceValues.empty()) {
+        if (auto refused = refusedOutputs({.json = differential.writeReferenceValues}, inputs, err, "shadecheck validate"))
+            return *refused;
     }
     const auto start = std::chrono::steady_clock::now();
     std::vector<ValidationResult> results;

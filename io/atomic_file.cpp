@@ -4,9 +4,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <signal.h>
+
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "io/deferred_termination.h"
@@ -21,6 +26,70 @@ namespace {
 }
 
 fs::path directoryOf(const fs::path& target) { return target.parent_path().empty() ? fs::path(".") : target.parent_path(); }
+
+std::string describeType(fs::file_status st) {
+    switch (st.type()) {
+        case fs::file_type::symlink: return "a symbolic link";
+        case fs::file_type::directory: return "a folder";
+        case fs::file_type::regular: return "a file";
+        case fs::file_type::character: return "a character device";
+        case fs::file_type::block: return "a block device";
+        case fs::file_type::fifo: return "a FIFO";
+        case fs::file_type::socket: return "a socket";
+        default: return "not a regular file";
+    }
+}
+
+bool processAlive(long pid) {
+    return pid == static_cast<long>(::getpid()) || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH;
+}
+
+// The PID in a staging or aside name "PREFIX<pid>" or "PREFIX<pid>-XXXXXX" (+ `ext`), the forms
+// this writer and the earlier report writer used; nullopt for any other name.
+std::optional<long> leftoverPid(const std::string& name, const std::string& prefix, const std::string& ext) {
+    if (name.size() <= prefix.size() + ext.size() || name.rfind(prefix, 0) != 0) return std::nullopt;
+    if (!ext.empty() && name.compare(name.size() - ext.size(), ext.size(), ext) != 0) return std::nullopt;
+    const std::string rest = name.substr(prefix.size(), name.size() - prefix.size() - ext.size());
+    std::size_t digits = 0;
+    while (digits < rest.size() && std::isdigit(static_cast<unsigned char>(rest[digits]))) ++digits;
+    if (digits == 0 || digits > 9) return std::nullopt;
+    if (digits != rest.size() && !(rest[digits] == '-' && rest.size() == digits + 7)) return std::nullopt;
+    return std::stol(rest.substr(0, digits));
+}
+
+// What a killed replacement of `target` left: staging of a dead process is removed; a folder moved
+// aside by a dead process is put back if the target is missing (killed between the two renames),
+// else removed (killed after the swap, before the clean-up).
+void cleanUpAfterKilledRuns(const fs::path& target, Replaced kind) {
+    const std::string ext = kind == Replaced::File ? target.extension().string() : std::string();
+    const std::string stem = kind == Replaced::File ? target.stem().string() : target.filename().string();
+    // Built by appending: GCC 12 at -O3 reports a false -Wrestrict on "." + name + suffix.
+    std::string stagingPrefix = ".";
+    stagingPrefix.append(stem).append(".tmp-");
+    std::string asidePrefix = ".";
+    asidePrefix.append(target.filename().string()).append(".old-");
+    std::error_code error;
+    std::vector<fs::path> staging, aside;
+    for (const auto& entry : fs::directory_iterator(directoryOf(target), error)) {
+        const std::string name = entry.path().filename().string();
+        if (auto pid = leftoverPid(name, stagingPrefix, kind == Replaced::File ? ext : ""); pid && !processAlive(*pid))
+            staging.push_back(entry.path());
+        else if (auto oldPid = leftoverPid(name, asidePrefix, ""); kind == Replaced::Folder && oldPid && !processAlive(*oldPid))
+            aside.push_back(entry.path());
+    }
+    std::error_code ignored;
+    for (const auto& p : staging) fs::remove_all(p, ignored);
+    std::sort(aside.begin(), aside.end(), [](const fs::path& a, const fs::path& b) {
+        std::error_code e;
+        return fs::last_write_time(a, e) > fs::last_write_time(b, e);
+    });
+    for (const auto& p : aside) {
+        if (!fs::exists(fs::symlink_status(target, ignored)))
+            fs::rename(p, target, ignored);
+        else
+            fs::remove_all(p, ignored);
+    }
+}
 
 // ".NAME.tmp-PID-XXXXXX" beside the target (".STEM.tmp-PID-XXXXXX.EXT" for a file), made unique
 // by mkstemps or mkdtemp. The PID tells a later run whose staging it was.
@@ -85,8 +154,8 @@ void swapFolder(const fs::path& staging, const fs::path& target) {
     fs::remove_all(aside, ignored);
 }
 
-void writeWhole(const fs::path& path, std::string_view contents, const fs::path& target) {
-    const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+void writeWhole(const fs::path& path, std::string_view contents, const fs::path& target, bool create = false) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC | (create ? O_CREAT : 0), 0666);
     if (fd < 0) fail(target, "opening the temporary file", errno);
     const char* data = contents.data();
     std::size_t left = contents.size();
@@ -106,8 +175,43 @@ void writeWhole(const fs::path& path, std::string_view contents, const fs::path&
 
 }  // namespace
 
+void checkReplaceable(const fs::path& target, Replaced kind) {
+    std::error_code error;
+    const fs::file_status st = fs::symlink_status(target, error);
+    if (!fs::exists(st)) return;
+    const std::string refusing = "refusing to replace '" + target.string() + "': ";
+    if (kind == Replaced::File && !fs::is_regular_file(st))
+        throw OutputRefused(refusing + "it is " + describeType(st) + "; shadecheck writes an output only as a new file or over "
+                                                                     "a regular file it may replace (name another path)");
+    if (kind == Replaced::Folder) {
+        if (!fs::is_directory(st))
+            throw OutputRefused(refusing + "it is " + describeType(st) + ", and a folder goes here (name another path)");
+        if (!fs::is_empty(target, error) && !fs::exists(target / kWrittenByShadecheck, error))
+            throw OutputRefused(refusing + "shadecheck did not write this folder (it has files and no " +
+                                kWrittenByShadecheck + "); name a new folder, or remove this one yourself");
+    }
+}
+
+void checkNotAnInput(const fs::path& output, const std::vector<fs::path>& inputs) {
+    std::error_code error;
+    if (!fs::exists(output, error)) return;
+    const fs::path outputPath = fs::weakly_canonical(output, error);
+    for (const fs::path& input : inputs) {
+        if (input.empty()) continue;
+        const bool same = fs::equivalent(output, input, error);
+        const fs::path inputPath = fs::weakly_canonical(input, error);
+        const auto [end, inside] = std::mismatch(outputPath.begin(), outputPath.end(), inputPath.begin(), inputPath.end());
+        const bool holds = fs::is_directory(output, error) && end == outputPath.end() && inside != inputPath.end();
+        if (same || holds)
+            throw OutputRefused("refusing to write '" + output.string() + "': " + (same ? "it is" : "it holds") +
+                                " this run's input '" + input.string() + "' (name another output)");
+    }
+}
+
 void replaceAtomically(const fs::path& target, Replaced kind, const std::function<void(const fs::path& staging)>& write) {
     DeferredTermination deferred;
+    checkReplaceable(target, kind);
+    cleanUpAfterKilledRuns(target, kind);
     if (kind == Replaced::Folder) {
         std::error_code error;
         fs::create_directories(directoryOf(target), error);
@@ -116,6 +220,7 @@ void replaceAtomically(const fs::path& target, Replaced kind, const std::functio
     const fs::path staging = makeStaging(target, kind);
     try {
         write(staging);
+        if (kind == Replaced::Folder) writeWhole(staging / kWrittenByShadecheck, "", target, true);
         giveUsualMode(staging, kind, target);
         flushTree(staging, kind, target);
         if (deferred.interrupted()) {  // the old content stays; the signal ends the process on return

@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -115,6 +116,99 @@ TEST_F(AtomicFile, AFailingWriterLeavesTheOldFolderAndNoStaging) {
                  std::runtime_error);
     EXPECT_EQ(readAll(target / "index.html"), "good");
     EXPECT_EQ(entriesIn(dir_), 1);
+}
+
+// The OutputRefused a call throws, or "" when it throws nothing.
+template <typename Call>
+std::string refusalOf(Call&& call) {
+    try {
+        call();
+    } catch (const OutputRefused& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST_F(AtomicFile, NeverReplacesASymlinkADeviceOrAFifoAndSaysWhatItIs) {
+    const auto real = dir_ / "real.json";
+    writeFileAtomically(real, "user data");
+    std::filesystem::create_symlink(real, dir_ / "link.json");
+    ASSERT_EQ(::mkfifo((dir_ / "pipe.json").c_str(), 0600), 0);
+    std::filesystem::create_directories(dir_ / "folder.json");
+    for (const auto& [name, kind] : {std::pair{"link.json", "a symbolic link"}, std::pair{"pipe.json", "a FIFO"},
+                                     std::pair{"folder.json", "a folder"}}) {
+        const std::string message = refusalOf([&] { writeFileAtomically(dir_ / name, "report"); });
+        EXPECT_NE(message.find((dir_ / name).string()), std::string::npos) << message;
+        EXPECT_NE(message.find(kind), std::string::npos) << message;
+    }
+    EXPECT_TRUE(std::filesystem::is_symlink(dir_ / "link.json"));
+    EXPECT_EQ(readAll(real), "user data");
+    EXPECT_TRUE(std::filesystem::is_fifo(dir_ / "pipe.json"));
+    EXPECT_EQ(refusalOf([] { checkReplaceable("/dev/null", Replaced::File); }).find("a character device") == std::string::npos,
+              false);
+    EXPECT_EQ(entriesIn(dir_), 4) << "no temporary left behind";
+}
+
+TEST_F(AtomicFile, ReplacesOnlyFoldersItWroteOrEmptyOnes) {
+    const auto users = dir_ / "photos";
+    std::filesystem::create_directories(users);
+    std::ofstream(users / "holiday.jpg") << "irreplaceable";
+    auto fill = [](const std::filesystem::path& staging) { std::ofstream(staging / "index.html") << "report"; };
+    const std::string message = refusalOf([&] { replaceAtomically(users, Replaced::Folder, fill); });
+    EXPECT_NE(message.find("shadecheck did not write this folder"), std::string::npos) << message;
+    EXPECT_EQ(readAll(users / "holiday.jpg"), "irreplaceable");
+    std::ofstream(dir_ / "notes.txt") << "a file";
+    EXPECT_NE(refusalOf([&] { replaceAtomically(dir_ / "notes.txt", Replaced::Folder, fill); }).find("it is a file"),
+              std::string::npos);
+    std::filesystem::create_directories(dir_ / "empty");
+    replaceAtomically(dir_ / "empty", Replaced::Folder, fill);  // an empty folder holds nothing to lose
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "empty" / kWrittenByShadecheck));
+    replaceAtomically(dir_ / "empty", Replaced::Folder, fill);  // and now it is shadecheck's
+    EXPECT_EQ(readAll(dir_ / "empty" / "index.html"), "report");
+}
+
+// A PID that no process has: a child that has exited and been reaped.
+long deadPid() {
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    return child;
+}
+
+TEST_F(AtomicFile, ALaterRunRestoresOrRemovesWhatAKilledSwapLeft) {
+    const auto target = dir_ / "rep";
+    const std::string dead = std::to_string(deadPid());
+    // Killed between the two renames: the report exists only moved aside (the earlier writer's
+    // names had no random suffix), with a half-staged new one beside it.
+    std::filesystem::create_directories(dir_ / (".rep.old-" + dead));
+    std::ofstream(dir_ / (".rep.old-" + dead) / "index.html") << "the earlier report";
+    std::filesystem::create_directories(dir_ / (".rep.tmp-" + dead + "-abcdef"));
+    std::ofstream(dir_ / (".report.tmp-" + dead + "-abcdef.json")) << "half a file";
+    std::ofstream(dir_ / ".rep.tmp-notapid") << "not ours: a name the writer never makes";
+    EXPECT_THROW(replaceAtomically(target, Replaced::Folder,
+                                   [](const std::filesystem::path&) { throw std::runtime_error("interrupted again"); }),
+                 std::runtime_error);
+    EXPECT_EQ(readAll(target / "index.html"), "the earlier report") << "the moved-aside report is put back";
+    EXPECT_FALSE(std::filesystem::exists(dir_ / (".rep.tmp-" + dead + "-abcdef")));
+    EXPECT_TRUE(std::filesystem::exists(dir_ / (".report.tmp-" + dead + "-abcdef.json")))
+        << "another target's staging is left to that target's writer";
+    writeFileAtomically(dir_ / "report.json", "{}");
+    EXPECT_FALSE(std::filesystem::exists(dir_ / (".report.tmp-" + dead + "-abcdef.json")));
+    EXPECT_TRUE(std::filesystem::exists(dir_ / ".rep.tmp-notapid"));
+}
+
+TEST_F(AtomicFile, AnOutputThatIsOrHoldsAnInputIsRefused) {
+    const auto input = dir_ / "shards" / "shard-1.json";
+    std::filesystem::create_directories(input.parent_path());
+    std::ofstream(input) << "{}";
+    EXPECT_NE(refusalOf([&] { checkNotAnInput(dir_ / "shards" / ".." / "shards" / "shard-1.json", {input}); })
+                  .find("it is this run's input"),
+              std::string::npos);
+    EXPECT_NE(refusalOf([&] { checkNotAnInput(dir_ / "shards", {input}); }).find("it holds this run's input"),
+              std::string::npos);
+    EXPECT_EQ(refusalOf([&] { checkNotAnInput(dir_ / "elsewhere", {input}); }), "");
+    std::filesystem::create_directories(dir_ / "shards-2");
+    EXPECT_EQ(refusalOf([&] { checkNotAnInput(dir_ / "shards-2", {input}); }), "") << "a name that only starts alike";
 }
 
 // A reader that keeps opening the file while it is replaced never finds it missing or short:

@@ -147,6 +147,14 @@ void refuseReferenceOutput(const std::filesystem::path& file) {
                          "' (only scripts/regenerate-references writes references)");
 }
 
+// Before any work: an output may not be a reference, one of this run's inputs, or anything but a
+// regular file (io/atomic_file.h's OutputRefused, exit 2).
+void refuseOutput(const std::filesystem::path& file, const std::vector<std::filesystem::path>& inputs) {
+    refuseReferenceOutput(file);
+    shadecheck::checkReplaceable(file, shadecheck::Replaced::File);
+    shadecheck::checkNotAnInput(file, inputs);
+}
+
 // An image replaced atomically (io/atomic_file.h): an interrupted run leaves the previous image
 // whole. `write` writes the image to the path it is given, choosing the format by its extension.
 template <typename Write>
@@ -186,7 +194,7 @@ int main(int argc, char** argv) {
         if (command == "render") {
             parseOptions(args, 3, options);
             if (!options.difference.empty()) throw UsageError("--diff: only for compare");
-            refuseReferenceOutput(args[2]);
+            refuseOutput(args[2], {args[1]});
             const auto start = std::chrono::steady_clock::now();
             const Image image = renderWith(scene, options);
             const auto rendered = std::chrono::steady_clock::now();
@@ -202,8 +210,12 @@ int main(int argc, char** argv) {
         if (command == "compare") {
             parseOptions(args, 3, options);
             if (options.width != 0) throw UsageError("--size: only for render");
-            if (!options.difference.empty()) refuseReferenceOutput(options.difference);
-            if (!options.resultFile.empty()) refuseReferenceOutput(options.resultFile);
+            const std::vector<std::filesystem::path> inputs{args[1], args[2]};
+            if (!options.difference.empty()) refuseOutput(options.difference, inputs);
+            if (!options.resultFile.empty()) refuseOutput(options.resultFile, inputs);
+            if (!options.imagesDir.empty())
+                for (const char* name : {"ours.png", "povray.png", "difference.png"})
+                    refuseOutput(std::filesystem::path(options.imagesDir) / name, inputs);
             Image reference;
             try {
                 reference = readImage(args[2]);
@@ -234,6 +246,9 @@ int main(int argc, char** argv) {
     } catch (const SceneError& e) {
         std::cerr << "shadecheck_scene: " << e.what() << "\n";
         return 2;
+    } catch (const shadecheck::FileWriteError& e) {
+        std::cerr << "shadecheck_scene: " << e.what() << "\n";
+        return shadecheck::exitCodeOf(e);
     } catch (const std::invalid_argument& e) {  // UsageError, ParameterError
         std::cerr << "shadecheck_scene: " << e.what() << "\n";
         return 2;

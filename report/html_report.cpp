@@ -11,6 +11,9 @@
 namespace shadecheck {
 namespace {
 
+// How data.js begins: the page reads the report from this global.
+constexpr std::string_view kDataPrefix = "window.SHADECHECK_REPORT = ";
+
 namespace fs = std::filesystem;
 
 constexpr const char* kVendorFiles[] = {"vega.min.js", "vega-lite.min.js", "vega-embed.min.js"};
@@ -29,7 +32,7 @@ std::string dataScript(const HtmlReportInput& input) {
     nlohmann::json images = nlohmann::json::array();
     for (const auto& img : input.images)
         images.push_back({{"group", img.group}, {"caption", img.caption}, {"file", "images/" + img.file.filename().string()}});
-    return "window.SHADECHECK_REPORT = " + toJsonText(input.report) + ";\nwindow.SHADECHECK_LOBES = " + lobes.dump() +
+    return std::string(kDataPrefix) + toJsonText(input.report) + ";\nwindow.SHADECHECK_LOBES = " + lobes.dump() +
            ";\nwindow.SHADECHECK_IMAGES = " + images.dump() +
            ";\nwindow.SHADECHECK_TRADE = " + (input.tradeJson.empty() ? std::string("null") : input.tradeJson) + ";\n";
 }
@@ -40,13 +43,34 @@ void copyInto(const fs::path& from, const fs::path& to) {
     if (error) throw FileWriteError("cannot copy '" + from.string() + "' to '" + to.string() + "': " + error.message());
 }
 
+// A report folder written before folders carried io's kWrittenByShadecheck marker is recognised by
+// its layout (index.html, report.json, and the data.js this writer starts with its own prefix)
+// and marked, so that it is replaced like any report shadecheck wrote. Anything else stays the
+// user's.
+void adoptEarlierReport(const fs::path& folder) {
+    std::error_code error;
+    if (!fs::is_directory(fs::symlink_status(folder, error)) || fs::exists(folder / kWrittenByShadecheck, error)) return;
+    if (!fs::is_regular_file(folder / "index.html", error) || !fs::is_regular_file(folder / "report.json", error)) return;
+    std::ifstream data(folder / "data.js", std::ios::binary);
+    std::string head(kDataPrefix.size(), '\0');
+    data.read(head.data(), static_cast<std::streamsize>(head.size()));
+    if (!data || head != kDataPrefix) return;
+    std::ofstream(folder / kWrittenByShadecheck).flush();
+}
+
 }  // namespace
+
+void checkHtmlReportReplaceable(const fs::path& outputDir) {
+    adoptEarlierReport(outputDir);
+    checkReplaceable(outputDir, Replaced::Folder);
+}
 
 void writeHtmlReport(const HtmlReportInput& input, const fs::path& outputDir) {
     for (const char* name : kVendorFiles)
         if (!fs::exists(input.assetsDir / "vendor" / name))
             throw FileWriteError("report assets are incomplete: '" + (input.assetsDir / "vendor" / name).string() +
                                  "' is missing (run scripts/install-deps, then rebuild)");
+    adoptEarlierReport(outputDir);
     // Staged whole, then swapped in: there is a moment with no report at the path, never one with
     // a half-written report.
     replaceAtomically(outputDir, Replaced::Folder, [&](const fs::path& staging) {

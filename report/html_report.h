@@ -33,6 +33,10 @@ struct HtmlReportInput {
 // interrupted run never leaves a half-written report over a good one. Throws FileWriteError.
 void writeHtmlReport(const HtmlReportInput& input, const std::filesystem::path& outputDir);
 
+// Throws OutputRefused (io/atomic_file.h) when writeHtmlReport would refuse `outputDir`: a file, a
+// symbolic link, or a folder that is not a report shadecheck wrote. Call it before any work.
+void checkHtmlReportReplaceable(const std::filesystem::path& outputDir);
+
 // Where the report assets are: $SHADECHECK_ASSETS if set, else <exe>/../share/shadecheck/report,
 // else the build tree's copy.
 std::filesystem::path defaultReportAssetsDir();
