@@ -42,6 +42,7 @@
 #include "bench/median.h"
 #include "bench/povray_statistics.h"
 #include "bench/tool_arguments.h"
+#include "io/command_line.h"
 #include "render/image_compare.h"
 #include "render/image_io.h"
 #include "render/povray_export.h"
@@ -120,13 +121,7 @@ double processCpuSeconds() {
     return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
-// Appended, not `"'" + p.string()`: GCC 12's false -Wrestrict on that form.
-std::string quote(const std::filesystem::path& p) {
-    std::string quoted = "'";
-    quoted += p.string();
-    quoted += '\'';
-    return quoted;
-}
+std::string quote(const std::filesystem::path& p) { return shellQuoted(p.string()); }
 
 // Runs a shell command with output to `log`; returns its wall time. Throws InternalError naming the
 // command and the log when it fails.

@@ -10,6 +10,7 @@
 #include "plugin/isolated_process.h"
 #include "plugin/plugin_library.h"
 #include "io/atomic_file.h"
+#include "io/command_line.h"
 #include "report/json_report.h"
 #include "report/reference_values_file.h"
 #include "validators/differential.h"
@@ -20,12 +21,6 @@ namespace shadecheck::cli {
 namespace {
 
 using nlohmann::json;
-
-std::string shellQuoted(const std::string& text) {
-    std::string out = "'";
-    for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
 
 DifferentialConfig configFor(const DifferentialOptions& o, Tier tier, std::uint64_t seed) {
     DifferentialConfig config;
@@ -116,19 +111,25 @@ DifferentialReference loadReference(const DifferentialOptions& o) {
 
 std::string reproduceCommand(const DifferentialOptions& o, const std::string& plugin, const std::string& model,
                              const std::string& preset, std::uint64_t seed, Tier tier) {
-    std::ostringstream s;
-    s << "shadecheck validate";
-    if (!plugin.empty()) s << " --plugin " << plugin;
-    s << " --model " << model;
-    if (!preset.empty()) s << " --preset " << preset;
-    if (!o.reference.empty()) s << " --reference " << o.reference;
-    if (!o.referenceTable.empty()) s << " --reference-table " << o.referenceTable.string();
-    if (!o.referenceValues.empty()) s << " --reference-values " << o.referenceValues.string();
-    if (!o.map.empty()) s << " --map " << shellQuoted(o.map);
-    if (o.tolerance) s << " --diff-tolerance " << *o.tolerance;
-    if (o.evalOnly) s << " --diff-eval-only";
-    s << " --validator differential --seed " << seed << " --tier " << toString(tier);
-    return s.str();
+    CommandLine command("shadecheck");
+    command.arg("validate")
+        .optionIfGiven("--plugin", plugin)
+        .option("--model", model)
+        .optionIfGiven("--preset", preset)
+        .optionIfGiven("--reference", o.reference)
+        .optionIfGiven("--reference-table", o.referenceTable.string())
+        .optionIfGiven("--reference-values", o.referenceValues.string())
+        .optionIfGiven("--map", o.map);
+    if (o.tolerance) {
+        std::ostringstream tolerance;
+        tolerance << *o.tolerance;
+        command.option("--diff-tolerance", tolerance.str());
+    }
+    if (o.evalOnly) command.arg("--diff-eval-only");
+    return command.option("--validator", "differential")
+        .option("--seed", std::to_string(seed))
+        .option("--tier", toString(tier))
+        .text();
 }
 
 ValidationResult compareOne(const ModelEntry& candidate, const DifferentialOptions& o, const std::string& preset,

@@ -39,8 +39,8 @@ ValidationResult crashResult(const PluginRunOptions& o, const std::string& model
     r.message = "the plugin's process " + out.describe();
     std::string stderrTail = out.errorTail(3);
     if (!stderrTail.empty()) r.notes.push_back("plugin stderr: " + stderrTail);
-    r.reproduce = "shadecheck validate --plugin " + o.plugin.string() + " --model " + model + " --preset " + preset +
-                  " --validator " + validator + " --tier " + toString(o.tier);
+    r.reproduce = reproduceCommand(model, preset, validator, o.seed.value_or(caseSeed(validator, model, preset)), o.tier,
+                                   o.plugin.string());
     return r;
 }
 
@@ -131,9 +131,7 @@ int runPluginWorker(int argc, char** argv) {
             std::uint64_t seed = argc == 8 ? std::stoull(argv[7]) : caseSeed(name, entry->info.name, preset->name);
             ValidationResult r =
                 runValidator(*spec, handle, *preset, entry->info.name, tier, seed, preset->name == "typical");
-            r.reproduce = "shadecheck validate --plugin " + std::string(argv[2]) + " --model " + entry->info.name +
-                          " --preset " + preset->name + " --validator " + name + " --seed " + std::to_string(seed) +
-                          " --tier " + toString(tier);
+            r.reproduce = reproduceCommand(entry->info.name, preset->name, name, seed, tier, argv[2]);
             std::cout << resultToJsonLine(r) << "\n" << std::flush;
         }
         return 0;

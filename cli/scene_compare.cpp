@@ -6,6 +6,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "io/command_line.h"
 #include "plugin/isolated_process.h"
 #include "report/json_report.h"
 
@@ -21,7 +22,8 @@ ValidationResult sceneError(const SceneInput& scene, const std::string& message)
     r.preset = "povray";
     r.verdict = Verdict::Error;
     r.message = message;
-    r.reproduce = "shadecheck compare " + scene.scene.string() + " --reference-image " + scene.referenceImage.string();
+    r.reproduce =
+        CommandLine("shadecheck").arg("compare").arg(scene.scene.string()).option("--reference-image", scene.referenceImage.string()).text();
     return r;
 }
 

@@ -1,5 +1,5 @@
 # Files that survive interruption: the atomic write (temporary file + rename) and the signal
-# deferral around it. Uses nothing else of the project, so every writer (render, measured, report,
+# deferral around it; command lines quoted for the shell (header only). Uses nothing else of the project, so every writer (render, measured, report,
 # cli, bench) can use it without breaking the dependency rule.
 add_library(shadecheck_io STATIC
   atomic_file.cpp
@@ -8,5 +8,5 @@ add_library(shadecheck::io ALIAS shadecheck_io)
 target_link_libraries(shadecheck_io PUBLIC shadecheck::options)
 
 if(SHADECHECK_BUILD_TESTS)
-  shadecheck_add_gtest(io_test AREA io SOURCES atomic_file_test.cpp LIBRARIES shadecheck::io)
+  shadecheck_add_gtest(io_test AREA io SOURCES atomic_file_test.cpp command_line_test.cpp LIBRARIES shadecheck::io)
 endif()

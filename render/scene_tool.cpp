@@ -28,6 +28,7 @@
 #include "render/renderer.h"
 #include "render/scene.h"
 #include "io/atomic_file.h"
+#include "io/command_line.h"
 #include "report/json_report.h"
 
 namespace {
@@ -224,7 +225,12 @@ int main(int argc, char** argv) {
             }
             const Image ours = renderWith(scene, options);
             ImageComparison c = compareImages(scene.name, ours, reference, scene.thresholds);
-            c.reproduce = "shadecheck_scene compare " + args[1] + " " + args[2] + " --integrator " + options.integrator;
+            c.reproduce = shadecheck::CommandLine("shadecheck_scene")
+                              .arg("compare")
+                              .arg(args[1])
+                              .arg(args[2])
+                              .option("--integrator", options.integrator)
+                              .text();
             std::cout << formatComparison(c);
             auto png = [](const Image& image) {
                 return [&image](const std::filesystem::path& to) { writePng(image, to); };

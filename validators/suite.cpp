@@ -3,6 +3,7 @@
 #include <exception>
 #include <sstream>
 
+#include "io/command_line.h"
 #include "models/rng.h"
 #include "validators/energy.h"
 #include "validators/finiteness.h"
@@ -48,11 +49,16 @@ std::uint64_t caseSeed(std::string_view validator, std::string_view model, std::
 }
 
 std::string reproduceCommand(std::string_view model, std::string_view preset, std::string_view validator,
-                             std::uint64_t seed, Tier tier) {
-    std::ostringstream s;
-    s << "shadecheck validate --model " << model << " --preset " << preset << " --validator " << validator
-      << " --seed " << seed << " --tier " << toString(tier);
-    return s.str();
+                             std::uint64_t seed, Tier tier, std::string_view plugin) {
+    return CommandLine("shadecheck")
+        .arg("validate")
+        .optionIfGiven("--plugin", plugin)
+        .option("--model", model)
+        .option("--preset", preset)
+        .option("--validator", validator)
+        .option("--seed", std::to_string(seed))
+        .option("--tier", toString(tier))
+        .text();
 }
 
 namespace {

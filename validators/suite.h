@@ -40,9 +40,10 @@ std::vector<SuiteCase> enumerateCases(const std::vector<ModelEntry>& models);
 // hashCombine over hashString of the validator, model and preset names.
 std::uint64_t caseSeed(std::string_view validator, std::string_view model, std::string_view preset);
 
-// The command that reproduces one case alone.
+// The command that reproduces one case alone, shell-quoted; with `plugin`, the case of that
+// plugin's model.
 std::string reproduceCommand(std::string_view model, std::string_view preset, std::string_view validator,
-                             std::uint64_t seed, Tier tier);
+                             std::uint64_t seed, Tier tier, std::string_view plugin = {});
 
 // Runs one validator on one configured model, applying the re-run rule; catches exceptions
 // from the model into an Error verdict. `model` and `preset` name the case in the record.
