@@ -9,6 +9,7 @@
 #include "models/rng.h"
 #include "validators/directions.h"
 #include "validators/relative_error.h"
+#include "validators/sphere_grid.h"
 #include "validators/statistics.h"
 
 namespace shadecheck {
@@ -159,8 +160,8 @@ void comparePdf(const Point& point, const std::vector<DirectionPair>& pairs, dou
 // draws that gave no (finite) sample.
 std::vector<double> sampleHistogram(const ModelHandle& model, const Vec3<double>& wo, std::uint64_t seed,
                                     std::uint64_t samples, int thetaBins) {
-    const int phiBins = 2 * thetaBins;
-    std::vector<double> counts(static_cast<std::size_t>(thetaBins * phiBins) + 2, 0.0);
+    const SphereGrid grid{thetaBins, 2 * thetaBins};
+    std::vector<double> counts(static_cast<std::size_t>(grid.cells()) + 2, 0.0);
     for (std::uint64_t i = 0; i < samples; ++i) {
         CounterRng rng(seed, i);
         Vec2<double> u = rng.uniform2<double>();
@@ -174,26 +175,22 @@ std::vector<double> sampleHistogram(const ModelHandle& model, const Vec3<double>
             counts[counts.size() - 2] += 1.0;
             continue;
         }
-        double theta = std::acos(std::clamp(s->wi.z, -1.0, 1.0));
-        double phi = std::atan2(s->wi.y, s->wi.x);
-        if (phi < 0.0) phi += 2.0 * kPi<double>;
-        int a = std::min(static_cast<int>(theta / kPi<double> * thetaBins), thetaBins - 1);
-        int b = std::min(static_cast<int>(phi / (2.0 * kPi<double>) * phiBins), phiBins - 1);
-        counts[static_cast<std::size_t>(a * phiBins + b)] += 1.0;
+        counts[static_cast<std::size_t>(grid.cellOf(s->wi))] += 1.0;
     }
     return counts;
 }
 
 // Two-sample chi-square for equal sample sizes (Press et al., Numerical Recipes 3rd ed. §14.3.2,
-// eq. 14.3.3 with R = S): Σ (Rᵢ − Sᵢ)²/(Rᵢ + Sᵢ), cells with fewer than 2·5 samples in the two
-// together pooled into one (Cochran's rule on the pooled expectation), dof = cells − 1.
+// eq. 14.3.3 with R = S): Σ (Rᵢ − Sᵢ)²/(Rᵢ + Sᵢ), cells with fewer than 2·kMinExpectedCount
+// samples in the two together (an expectation below kMinExpectedCount in each) pooled into one
+// (Cochran's rule on the pooled expectation), dof = cells − 1.
 ChiSquareResult twoSampleChiSquare(const std::vector<double>& a, const std::vector<double>& b) {
     ChiSquareResult result;
     double pooledA = 0.0, pooledB = 0.0;
     for (std::size_t k = 0; k < a.size(); ++k) {
         double total = a[k] + b[k];
         if (total == 0.0) continue;
-        if (total < 2.0 * 5.0) {
+        if (total < 2.0 * kMinExpectedCount) {
             pooledA += a[k];
             pooledB += b[k];
             ++result.cellsPooled;

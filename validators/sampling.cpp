@@ -10,24 +10,11 @@
 #include "models/rng.h"
 #include "validators/directions.h"
 #include "validators/quadrature.h"
+#include "validators/sphere_grid.h"
 #include "validators/statistics.h"
 
 namespace shadecheck {
 namespace {
-
-struct Grid {
-    int thetaBins = 80;
-    int phiBins = 160;
-    int cells() const { return thetaBins * phiBins; }
-    int cellOf(const Vec3<double>& w) const {
-        double theta = std::acos(std::clamp(w.z, -1.0, 1.0));
-        double phi = std::atan2(w.y, w.x);
-        if (phi < 0.0) phi += 2.0 * kPi<double>;
-        int i = std::min(static_cast<int>(theta / kPi<double> * thetaBins), thetaBins - 1);
-        int j = std::min(static_cast<int>(phi / (2.0 * kPi<double>) * phiBins), phiBins - 1);
-        return i * phiBins + j;
-    }
-};
 
 // The worst disagreement of one kind found among the samples.
 struct Mismatch {
@@ -64,7 +51,7 @@ struct Tally {
 };
 
 Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_t seed,
-                  std::uint64_t samples, const Grid& grid) {
+                  std::uint64_t samples, const SphereGrid& grid) {
     constexpr std::uint64_t kBlocks = 32;
     std::vector<Tally> parts(kBlocks);
     tbb::parallel_for(std::uint64_t(0), kBlocks, [&](std::uint64_t block) {
@@ -152,7 +139,7 @@ struct ExpectedTable {
     bool resolved = true;
 };
 
-ExpectedTable integratePdf(const ModelHandle& model, const Vec3<double>& wo, const Grid& grid,
+ExpectedTable integratePdf(const ModelHandle& model, const Vec3<double>& wo, const SphereGrid& grid,
                            const std::vector<double>& counts, double pdfMax, double absoluteTolerance) {
     ExpectedTable table;
     table.probability.assign(grid.cells(), 0.0);
@@ -203,7 +190,7 @@ struct IncidenceOutcome {
 };
 
 IncidenceOutcome runIncidence(const ModelHandle& model, const Vec3<double>& wo, std::uint64_t seed,
-                              std::uint64_t samples, const Grid& grid, double alpha) {
+                              std::uint64_t samples, const SphereGrid& grid, double alpha) {
     IncidenceOutcome out;
     out.wo = wo;
     out.tally = drawSamples(model, wo, seed, samples, grid);
@@ -259,7 +246,7 @@ std::vector<Vec3<double>> incidences(Tier tier) {
 
 double samplingPValue(const ModelHandle& model, const Vec3<double>& wo, std::uint64_t seed,
                       std::uint64_t samples, int thetaBins) {
-    Grid grid{thetaBins, 2 * thetaBins};
+    SphereGrid grid{thetaBins, 2 * thetaBins};
     return runIncidence(model, wo, seed, samples, grid, kSamplingSignificance).chi.pValue;
 }
 
@@ -274,7 +261,7 @@ ValidationResult validateSampling(const ModelHandle& model, const ValidatorConfi
     // The strict test (typical preset, or the full tier): 80×160 as pbrt-v4, 1e6 samples; the
     // quick tier's other presets: 2e4 samples on 20×40 (about 50 per hemisphere cell, well
     // above the pooling threshold). The full tier's typical preset: 160×320 and 4e6 samples.
-    Grid grid;
+    SphereGrid grid;
     if (!strict) grid = {20, 40};
     if (config.tier == Tier::Full && config.strict) grid = {160, 320};
     double base = strict ? 1e6 : 2e4;

@@ -14,15 +14,13 @@
 #include "models/model_handle.h"
 #include "validators/config.h"
 #include "validators/result.h"
+#include "validators/statistics.h"
 
 namespace shadecheck {
 
 // Family-wise significance over the incidences of one (model, preset): pbrt-v4's and Mitsuba's
 // 0.01, Šidák-corrected per incidence.
 inline constexpr double kSamplingSignificance = 0.01;
-
-// Pooling threshold for expected cell counts (Cochran's rule; pbrt-v4 CHI2_MINFREQ).
-inline constexpr double kMinExpectedCount = 5.0;
 
 // The sample record and eval/pdf compute the same formulas along different paths in double;
 // their rounding differs by a few ulps amplified by the lobe's condition number (≤ 1e8, see

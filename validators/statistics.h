@@ -8,6 +8,10 @@
 
 namespace shadecheck {
 
+// Pooling threshold for expected cell counts of a chi-square test (Cochran's rule; pbrt-v4
+// CHI2_MINFREQ).
+inline constexpr double kMinExpectedCount = 5.0;
+
 // P(a, x) and Q(a, x) = 1 − P(a, x), the regularized lower and upper incomplete gamma functions
 // (Numerical Recipes 3rd ed. §6.2: series for x < a + 1, Lentz continued fraction otherwise).
 double regularizedGammaP(double a, double x);
