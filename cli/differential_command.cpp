@@ -9,6 +9,7 @@
 #include "measured/merl_file.h"
 #include "plugin/isolated_process.h"
 #include "plugin/plugin_library.h"
+#include "cli/crash_result.h"
 #include "io/atomic_file.h"
 #include "io/command_line.h"
 #include "report/json_report.h"
@@ -162,26 +163,6 @@ ValidationResult compareOne(const ModelEntry& candidate, const DifferentialOptio
     return r;
 }
 
-// The verdict for a model whose child process died.
-ValidationResult crashResult(const std::string& model, const std::string& reproduce, Tier tier,
-                             const ChildOutcome& out) {
-    ValidationResult r;
-    r.validator = "differential";
-    r.model = model;
-    r.preset = "sweep";
-    r.verdict = Verdict::Fail;
-    r.figureName = "plugin process";
-    r.figure = out.kind == ChildOutcome::Kind::Signaled ? out.signal : -1;
-    r.thresholdText = "runs to completion";
-    r.worst.what = describeCall(out.lastCall);
-    r.tier = toString(tier);
-    r.message = "the plugin's process " + out.describe();
-    std::string tail = out.errorTail(3);
-    if (!tail.empty()) r.notes.push_back("plugin stderr: " + tail);
-    r.reproduce = reproduce;
-    return r;
-}
-
 json requestJson(const DifferentialOptions& o, const PluginRunOptions& p, const std::string& model, bool write) {
     json j = {{"reference", o.reference},
               {"referenceTable", o.referenceTable.string()},
@@ -256,8 +237,8 @@ std::vector<ValidationResult> runPluginDifferential(const DifferentialOptions& o
             for (const auto& line : got) results.push_back(parseResultJsonLine(line, "plugin worker for " + model));
         } else {
             std::uint64_t s = p.seed.value_or(caseSeed("differential", model, referenceName(options)));
-            results.push_back(crashResult(model, reproduceCommand(options, p.plugin.string(), model, p.preset, s, p.tier),
-                                          p.tier, out));
+            const std::string reproduce = reproduceCommand(options, p.plugin.string(), model, p.preset, s, p.tier);
+            results.push_back(crashResult({"differential", model, "sweep", p.tier, reproduce}, out));
         }
     }
     return results;

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/crash_result.h"
 #include "cli/differential_command.h"
 #include "plugin/isolated_process.h"
 #include "plugin/plugin_library.h"
@@ -12,39 +13,6 @@
 #include "validators/suite.h"
 
 namespace shadecheck::cli {
-namespace {
-
-// The verdict for a validator whose child process died: a failure of the model, with the cause.
-ValidationResult crashResult(const PluginRunOptions& o, const std::string& model, const std::string& preset,
-                             const std::string& validator, const ChildOutcome& out) {
-    ValidationResult r;
-    r.validator = validator;
-    r.model = model;
-    r.preset = preset;
-    r.verdict = Verdict::Fail;
-    r.claimed = true;
-    r.holds = false;
-    r.figureName = "plugin process";
-    r.figure = out.kind == ChildOutcome::Kind::Signaled ? out.signal : -1;
-    r.thresholdText = "runs to completion";
-    r.worst.what = describeCall(out.lastCall);
-    const double* a = out.lastCall.arguments;
-    if (std::string(out.lastCall.function) == "eval" || std::string(out.lastCall.function) == "pdf") {
-        r.worst.wi = {a[0], a[1], a[2]};
-        r.worst.wo = {a[3], a[4], a[5]};
-    } else if (std::string(out.lastCall.function) == "sample") {
-        r.worst.wo = {a[0], a[1], a[2]};
-    }
-    r.tier = toString(o.tier);
-    r.message = "the plugin's process " + out.describe();
-    std::string stderrTail = out.errorTail(3);
-    if (!stderrTail.empty()) r.notes.push_back("plugin stderr: " + stderrTail);
-    r.reproduce = reproduceCommand(model, preset, validator, o.seed.value_or(caseSeed(validator, model, preset)), o.tier,
-                                   o.plugin.string());
-    return r;
-}
-
-}  // namespace
 
 std::vector<PluginModel> describePlugin(const PluginRunOptions& o) {
     ChildOutcome out = runIsolated({o.self.string(), "__plugin-worker", "--describe", o.plugin.string()}, o.timeout);
@@ -86,7 +54,12 @@ std::vector<ValidationResult> validatePlugin(const PluginRunOptions& o) {
                 bool finished = out.kind == ChildOutcome::Kind::Exited && out.exitCode == 0;
                 if (finished || remaining.empty()) break;
                 // The validator it was running when it died fails; the rest run in a new child.
-                results.push_back(crashResult(o, declared.name, preset, remaining.front(), out));
+                results.push_back(crashResult(
+                    {remaining.front(), declared.name, preset, o.tier,
+                     reproduceCommand(declared.name, preset, remaining.front(),
+                                      o.seed.value_or(caseSeed(remaining.front(), declared.name, preset)), o.tier,
+                                      o.plugin.string())},
+                    out));
                 remaining.erase(remaining.begin());
             }
         }
