@@ -60,7 +60,7 @@ target_compile_definitions(shadecheck_bench_scaling PRIVATE SHADECHECK_REFERENCE
 target_link_libraries(shadecheck_bench_timing PUBLIC shadecheck::models)
 
 if(SHADECHECK_BUILD_TESTS)
-  shadecheck_add_gtest(bench_timing_test AREA bench SOURCES power_law_fit_test.cpp povray_statistics_test.cpp
+  shadecheck_add_gtest(bench_timing_test AREA bench SOURCES median_test.cpp power_law_fit_test.cpp povray_statistics_test.cpp
     LIBRARIES shadecheck_bench_timing)
   # Both timed tools refuse an unknown --isa as bad usage (exit 2) naming the option and the value,
   # before any work.

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "bench/median.h"
+
 namespace shadecheck::trade {
 
 struct Timing {
@@ -15,13 +17,11 @@ struct Timing {
     double spread = 0.0;    // (Q3 − Q1) / median
 };
 
-// The median and interquartile spread of repeated timings (quantiles by the nearest rank).
-inline Timing timingOf(std::vector<double> times) {
-    std::sort(times.begin(), times.end());
-    auto quantile = [&](double q) { return times[static_cast<std::size_t>(q * static_cast<double>(times.size() - 1) + 0.5)]; };
+// The median and interquartile spread of repeated timings (bench/median.h's quantile rule).
+inline Timing timingOf(const std::vector<double>& times) {
     Timing t;
-    t.medianNs = quantile(0.5);
-    t.spread = t.medianNs > 0.0 ? (quantile(0.75) - quantile(0.25)) / t.medianNs : 0.0;
+    t.medianNs = bench::median(times);
+    t.spread = t.medianNs > 0.0 ? (bench::quantile(times, 0.75) - bench::quantile(times, 0.25)) / t.medianNs : 0.0;
     return t;
 }
 
