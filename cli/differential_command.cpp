@@ -232,7 +232,7 @@ std::vector<ValidationResult> runPluginDifferential(const DifferentialOptions& o
     for (const auto& model : pluginModels(p)) {
         ChildOutcome out = runWorker(p, requestJson(options, p, model, false));
         bool finished = out.kind == ChildOutcome::Kind::Exited && out.exitCode == 0;
-        std::vector<std::string> got = out.outputLines();
+        std::vector<std::string> got = out.protocolLines();
         if (finished && !got.empty()) {
             for (const auto& line : got) results.push_back(parseResultJsonLine(line, "plugin worker for " + model));
         } else {
@@ -301,7 +301,7 @@ int runDifferentialWorker(int argc, char** argv) {
         }
         for (const auto& m : models) {
             if (m.info.name != model) continue;
-            std::cout << resultToJsonLine(compareOne(m, o, preset, tier, seed, argv[3])) << "\n" << std::flush;
+            writeProtocolLine(resultToJsonLine(compareOne(m, o, preset, tier, seed, argv[3])));
         }
         return 0;
     } catch (const DifferentialInputError& e) {

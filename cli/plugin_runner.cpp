@@ -21,7 +21,7 @@ std::vector<PluginModel> describePlugin(const PluginRunOptions& o) {
         throw PluginError(o.plugin.string() + ": loading the plugin failed: " + why);
     }
     std::vector<PluginModel> models;
-    for (const auto& line : out.outputLines()) {
+    for (const auto& line : out.protocolLines()) {
         auto j = nlohmann::json::parse(line);
         models.push_back({j.at("model").get<std::string>(), j.at("presets").get<std::vector<std::string>>()});
     }
@@ -46,14 +46,15 @@ std::vector<ValidationResult> validatePlugin(const PluginRunOptions& o) {
                 if (o.seed) argv.push_back(std::to_string(*o.seed));
                 ChildOutcome out = runIsolated(argv, o.timeout);
                 std::size_t done = 0;
-                for (const auto& line : out.outputLines()) {
+                for (const auto& line : out.protocolLines()) {
                     results.push_back(parseResultJsonLine(line, "plugin worker for " + declared.name + "/" + preset));
                     ++done;
                 }
                 remaining.erase(remaining.begin(), remaining.begin() + static_cast<std::ptrdiff_t>(done));
-                bool finished = out.kind == ChildOutcome::Kind::Exited && out.exitCode == 0;
-                if (finished || remaining.empty()) break;
-                // The validator it was running when it died fails; the rest run in a new child.
+                if (remaining.empty()) break;
+                // The validator it was running when it died, or when it exited early (a plugin
+                // that calls exit(0) ends the child as surely as a crash), fails; the rest run in a
+                // new child. A result is never lost because the process ended well.
                 results.push_back(crashResult(
                     {remaining.front(), declared.name, preset, o.tier,
                      reproduceCommand(declared.name, preset, remaining.front(),
@@ -77,7 +78,7 @@ int runPluginWorker(int argc, char** argv) {
             for (const auto& m : library->models()) {
                 nlohmann::json presets = nlohmann::json::array();
                 for (const auto& p : m.presets) presets.push_back(p.name);
-                std::cout << nlohmann::json{{"model", m.info.name}, {"presets", presets}}.dump() << "\n";
+                writeProtocolLine(nlohmann::json{{"model", m.info.name}, {"presets", presets}}.dump());
             }
             return 0;
         }
@@ -105,7 +106,7 @@ int runPluginWorker(int argc, char** argv) {
             ValidationResult r =
                 runValidator(*spec, handle, *preset, entry->info.name, tier, seed, preset->name == "typical");
             r.reproduce = reproduceCommand(entry->info.name, preset->name, name, seed, tier, argv[2]);
-            std::cout << resultToJsonLine(r) << "\n" << std::flush;
+            writeProtocolLine(resultToJsonLine(r));
         }
         return 0;
     } catch (const std::exception& e) {

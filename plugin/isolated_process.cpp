@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <stdexcept>
 
 extern char** environ;
 
@@ -19,6 +20,8 @@ namespace shadecheck {
 namespace {
 
 constexpr int kCallRecordFd = 3;
+constexpr int kProtocolFd = 4;
+constexpr const char* kProtocolVariable = "SHADECHECK_PROTOCOL_FD";
 constexpr std::size_t kKeptErrorBytes = 64 * 1024;
 
 struct Fd {
@@ -92,12 +95,33 @@ std::vector<std::string> nonEmptyLines(const std::string& text) {
 
 std::vector<std::string> ChildOutcome::outputLines() const { return nonEmptyLines(output); }
 
+std::vector<std::string> ChildOutcome::protocolLines() const { return nonEmptyLines(protocol); }
+
 std::string ChildOutcome::errorTail(std::size_t count) const {
     const auto lines = nonEmptyLines(errorOutput);
     std::string tail;
     for (std::size_t i = lines.size() > count ? lines.size() - count : 0; i < lines.size(); ++i)
         tail += (tail.empty() ? "" : "\n") + lines[i];
     return tail;
+}
+
+void writeProtocolLine(std::string_view line) {
+    const char* fdText = std::getenv(kProtocolVariable);
+    const int fd = fdText ? std::atoi(fdText) : STDOUT_FILENO;
+    if (!fdText) std::fflush(stdout);
+    std::string text(line);
+    text.push_back('\n');
+    const char* data = text.data();
+    std::size_t left = text.size();
+    while (left > 0) {
+        const ssize_t written = ::write(fd, data, left);
+        if (written < 0) {
+            if (errno == EINTR) continue;
+            throw std::runtime_error(std::string("writing to the parent: ") + std::strerror(errno));
+        }
+        data += written;
+        left -= static_cast<std::size_t>(written);
+    }
 }
 
 PluginCallRecord* sharedCallRecordFromEnvironment() {
@@ -124,25 +148,33 @@ ChildOutcome runIsolated(const std::vector<std::string>& argv, std::chrono::mill
     }
     std::memset(shared, 0, sizeof(PluginCallRecord));
 
-    int outPipe[2], errPipe[2];
-    if (::pipe2(outPipe, O_CLOEXEC) != 0 || ::pipe2(errPipe, O_CLOEXEC) != 0) {
+    int outPipe[2], errPipe[2], protocolPipe[2];
+    if (::pipe2(outPipe, O_CLOEXEC) != 0 || ::pipe2(errPipe, O_CLOEXEC) != 0 || ::pipe2(protocolPipe, O_CLOEXEC) != 0) {
         ::munmap(shared, sizeof(PluginCallRecord));
         outcome.errorOutput = std::string("pipe: ") + std::strerror(errno);
         return outcome;
     }
     Fd outRead(outPipe[0]), outWrite(outPipe[1]), errRead(errPipe[0]), errWrite(errPipe[1]);
+    Fd protocolRead(protocolPipe[0]), protocolWrite(protocolPipe[1]);
 
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, outWrite.fd, STDOUT_FILENO);
     posix_spawn_file_actions_adddup2(&actions, errWrite.fd, STDERR_FILENO);
     posix_spawn_file_actions_adddup2(&actions, record.fd, kCallRecordFd);
+    posix_spawn_file_actions_adddup2(&actions, protocolWrite.fd, kProtocolFd);
+    // Its own process group, so that whatever it forks is killed with it.
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
 
     std::vector<std::string> env;
     std::string asanOptions;
     for (char** e = environ; *e; ++e) {
         if (std::strncmp(*e, "SHADECHECK_CALL_RECORD_FD=", 26) == 0) continue;
+        if (std::strncmp(*e, "SHADECHECK_PROTOCOL_FD=", 23) == 0) continue;
         if (std::strncmp(*e, "ASAN_OPTIONS=", 13) == 0) {
             asanOptions = *e + 13;
             continue;
@@ -150,6 +182,7 @@ ChildOutcome runIsolated(const std::vector<std::string>& argv, std::chrono::mill
         env.emplace_back(*e);
     }
     env.push_back("SHADECHECK_CALL_RECORD_FD=" + std::to_string(kCallRecordFd));
+    env.push_back(std::string(kProtocolVariable) + "=" + std::to_string(kProtocolFd));
     // In a sanitizer build the child would turn a fatal signal into its own report and exit 1;
     // let the signal through so the parent sees what the plugin did. Ignored without ASan.
     env.push_back("ASAN_OPTIONS=" + (asanOptions.empty() ? std::string() : asanOptions + ":") +
@@ -162,48 +195,69 @@ ChildOutcome runIsolated(const std::vector<std::string>& argv, std::chrono::mill
     args.push_back(nullptr);
 
     pid_t pid = 0;
-    int spawned = ::posix_spawn(&pid, args[0], &actions, nullptr, args.data(), envp.data());
+    int spawned = ::posix_spawn(&pid, args[0], &actions, &attributes, args.data(), envp.data());
     posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
     outWrite.reset();
     errWrite.reset();
+    protocolWrite.reset();
     if (spawned != 0) {
         ::munmap(shared, sizeof(PluginCallRecord));
         outcome.errorOutput = argv[0] + ": " + std::strerror(spawned);
         return outcome;
     }
 
-    // Read both pipes until the child closes them or the time runs out.
+    // Read the three pipes until they close or the time runs out. When the child itself has
+    // exited, its process group is killed: what it forked must not outlive it, nor hold the
+    // pipes open.
     auto deadline = start + timeout;
-    bool timedOut = false;
+    bool timedOut = false, exited = false;
+    int status = 0;
     char buffer[65536];
-    while (outRead.fd >= 0 || errRead.fd >= 0) {
+    struct Source {
+        Fd* fd;
+        std::string* sink;
+        bool bounded;
+    };
+    const Source sources[] = {{&outRead, &outcome.output, true},
+                              {&errRead, &outcome.errorOutput, true},
+                              {&protocolRead, &outcome.protocol, false}};
+    while (outRead.fd >= 0 || errRead.fd >= 0 || protocolRead.fd >= 0) {
+        if (!exited && ::waitpid(pid, &status, WNOHANG) == pid) {
+            exited = true;
+            ::kill(-pid, SIGKILL);
+        }
         auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0) {
-            timedOut = true;
+            timedOut = !exited;
             break;
         }
-        pollfd fds[2];
+        pollfd fds[3];
+        const Source* polled[3];
         int n = 0;
-        if (outRead.fd >= 0) fds[n++] = {outRead.fd, POLLIN, 0};
-        if (errRead.fd >= 0) fds[n++] = {errRead.fd, POLLIN, 0};
-        int ready = ::poll(fds, static_cast<nfds_t>(n), static_cast<int>(std::min<long long>(left.count(), 1000)));
+        for (const Source& source : sources)
+            if (source.fd->fd >= 0) {
+                polled[n] = &source;
+                fds[n++] = {source.fd->fd, POLLIN, 0};
+            }
+        int ready = ::poll(fds, static_cast<nfds_t>(n), static_cast<int>(std::min<long long>(left.count(), 100)));
         if (ready < 0 && errno != EINTR) break;
         for (int i = 0; i < n; ++i) {
             if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
             ssize_t got = ::read(fds[i].fd, buffer, sizeof buffer);
-            bool isOut = fds[i].fd == outRead.fd;
             if (got <= 0) {
-                (isOut ? outRead : errRead).reset();
+                polled[i]->fd->reset();
                 continue;
             }
-            std::string& sink = isOut ? outcome.output : outcome.errorOutput;
+            std::string& sink = *polled[i]->sink;
             sink.append(buffer, static_cast<std::size_t>(got));
-            if (!isOut && sink.size() > 2 * kKeptErrorBytes) sink.erase(0, sink.size() - kKeptErrorBytes);
+            if (polled[i]->bounded && sink.size() > 2 * kKeptErrorBytes) sink.erase(0, sink.size() - kKeptErrorBytes);
         }
     }
-    if (timedOut) ::kill(pid, SIGKILL);
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    ::kill(-pid, SIGKILL);  // on a timeout the child too; otherwise anything it left behind
+    if (!exited) {
+        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        }
     }
     std::memcpy(&outcome.lastCall, shared, sizeof(PluginCallRecord));
     outcome.lastCall.function[sizeof outcome.lastCall.function - 1] = '\0';

@@ -1,11 +1,17 @@
 // Each way a user's plugin can fail (crash, abort, hang, stack overflow, NaN everywhere, garbage)
 // gives its cases a failed verdict that names the cause, while the run goes on to its last case
-// and writes every report.
+// and writes every report; and a plugin that exits early, prints or forks loses no verdict and
+// leaves nothing running.
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
+#include <vector>
 #include <string>
 
 #include "plugin/isolated_process.h"
@@ -61,6 +67,93 @@ INSTANTIATE_TEST_SUITE_P(Kinds, PluginFaults,
                                            Fault{"stack_overflow", "killed by SIGSEGV"},
                                            Fault{"nan", "eval = rgb(nan, nan, nan)"}, Fault{"garbage", "eval = rgb("}),
                          [](const ::testing::TestParamInfo<Fault>& p) { return p.param.kind; });
+
+// shadecheck validate on test_plugin_<kind>: every validator, both presets, the JSON report.
+struct PluginRun {
+    ChildOutcome process;
+    Report report;
+};
+
+PluginRun validateEverything(const std::string& kind) {
+    const fs::path dir = fs::temp_directory_path() / ("shadecheck-misbehaving-" + std::to_string(::getpid()) + "-" + kind);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    PluginRun run;
+    run.process = runIsolated({SHADECHECK_EXE, "validate", "--plugin", std::string(TEST_PLUGIN_DIR) + "/test_plugin_" + kind + ".so",
+                               "--json", (dir / "r.json").string()},
+                              300s);
+    if (fs::exists(dir / "r.json")) run.report = readJsonReport(dir / "r.json");
+    fs::remove_all(dir);
+    return run;
+}
+
+std::map<std::string, Verdict> verdicts(const Report& report) {
+    std::map<std::string, Verdict> byCase;
+    for (const auto& r : report.results) byCase[r.model + "/" + r.preset + "/" + r.validator] = r.verdict;
+    return byCase;
+}
+
+// A plugin that calls exit(0) inside eval ends its process as surely as a crash: the validator it
+// was in fails naming that, and every other case still gets its verdict.
+TEST(MisbehavingPlugins, ExitingWithZeroInACallLosesNoVerdict) {
+    const PluginRun good = validateEverything("good");
+    const PluginRun exits = validateEverything("exit0");
+    ASSERT_EQ(good.process.kind, ChildOutcome::Kind::Exited) << good.process.describe();
+    ASSERT_GE(good.report.results.size(), 10u) << good.process.errorOutput;
+    ASSERT_EQ(exits.process.kind, ChildOutcome::Kind::Exited) << exits.process.describe();
+    EXPECT_EQ(exits.process.exitCode, 1) << exits.process.errorOutput;
+    std::map<std::string, Verdict> expected = verdicts(good.report), got = verdicts(exits.report);
+    ASSERT_EQ(got.size(), expected.size()) << "every case of the good plugin has a verdict";
+    int exited = 0;
+    for (const auto& r : exits.report.results) {
+        ASSERT_TRUE(expected.count(r.model + "/" + r.preset + "/" + r.validator)) << r.validator;
+        if (r.message.find("exited with 0") == std::string::npos) continue;
+        EXPECT_EQ(r.verdict, Verdict::Fail) << r.validator;
+        ++exited;
+    }
+    EXPECT_GT(exited, 0) << "the exits are reported as such";
+}
+
+// Standard output is the plugin's to print on; the results travel on a channel of their own.
+TEST(MisbehavingPlugins, APluginThatPrintsIsJudgedAsIfItDidNot) {
+    const PluginRun good = validateEverything("good");
+    const PluginRun prints = validateEverything("printf");
+    ASSERT_EQ(prints.process.kind, ChildOutcome::Kind::Exited) << prints.process.describe();
+    EXPECT_EQ(prints.process.exitCode, good.process.exitCode) << prints.process.errorOutput;
+    EXPECT_EQ(verdicts(prints.report), verdicts(good.report));
+    EXPECT_FALSE(prints.report.results.empty());
+}
+
+bool alive(pid_t pid) {
+    if (::kill(pid, 0) != 0) return false;
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string line;
+    std::getline(stat, line);
+    const auto close = line.rfind(')');
+    return close == std::string::npos || close + 2 >= line.size() || line[close + 2] != 'Z';  // a zombie is gone
+}
+
+// Whatever a plugin forks is killed with the process that ran it.
+TEST(MisbehavingPlugins, NothingAPluginForksOutlivesTheRun) {
+    const fs::path pidFile = fs::temp_directory_path() / ("shadecheck-forked-" + std::to_string(::getpid()));
+    fs::remove(pidFile);
+    ::setenv("TEST_PLUGIN_PID_FILE", pidFile.c_str(), 1);
+    const PluginRun run = validateEverything("forks");
+    ::unsetenv("TEST_PLUGIN_PID_FILE");
+    EXPECT_EQ(run.process.kind, ChildOutcome::Kind::Exited) << run.process.describe();
+    EXPECT_FALSE(run.report.results.empty());
+    std::ifstream pids(pidFile);
+    std::vector<pid_t> forked;
+    for (int pid; pids >> pid;) forked.push_back(pid);
+    fs::remove(pidFile);
+    ASSERT_FALSE(forked.empty()) << "the plugin forked nothing, so the test showed nothing";
+    const auto deadline = std::chrono::steady_clock::now() + 5s;
+    for (pid_t pid : forked) {
+        while (alive(pid) && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(10ms);
+        EXPECT_FALSE(alive(pid)) << "process " << pid << ", forked by the plugin, outlived the run";
+        if (alive(pid)) ::kill(pid, SIGKILL);
+    }
+}
 
 }  // namespace
 }  // namespace shadecheck

@@ -1,14 +1,36 @@
 /* A Lambertian test plugin, built once per TEST_PLUGIN_KIND_* to show each way user code can
  * fail: it crashes, aborts, hangs, overflows its stack, returns NaN or garbage, lacks the entry
- * symbol, or declares the wrong ABI version. The "good" kind is a correct Lambertian BRDF. */
+ * symbol, or declares the wrong ABI version; or misbehaves without being wrong: it exits with
+ * status 0 in the middle of a call, prints to stdout, or forks a process that would outlive it.
+ * The "good" kind is a correct Lambertian BRDF. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include "shadecheck/plugin.h"
 
 typedef struct instance { double kd[3]; } instance;
 
 static void* create(const double* values) {
+#if defined(TEST_PLUGIN_KIND_printf)
+    printf("create(%g, %g, %g)\n", values[0], values[1], values[2]);
+#elif defined(TEST_PLUGIN_KIND_forks)
+    /* A helper process that would sleep for five minutes, its PID written where the test reads it. */
+    pid_t helper = fork();
+    if (helper == 0) {
+        sleep(300);
+        _exit(0);
+    }
+    const char* pidFile = getenv("TEST_PLUGIN_PID_FILE");
+    if (pidFile && helper > 0) {
+        FILE* f = fopen(pidFile, "a");
+        if (f) {
+            fprintf(f, "%d\n", (int)helper);
+            fclose(f);
+        }
+    }
+#endif
     instance* m = (instance*)malloc(sizeof(instance));
     m->kd[0] = values[0];
     m->kd[1] = values[1];
@@ -39,6 +61,10 @@ static sc_rgb eval(const void* p, sc_vec3 wi, sc_vec3 wo) {
         }
 #elif defined(TEST_PLUGIN_KIND_stack_overflow)
     if (wi.z < 0.5) return (sc_rgb){recurse(0), 0, 0};
+#elif defined(TEST_PLUGIN_KIND_exit0)
+    if (wi.z < 0.5) exit(0);
+#elif defined(TEST_PLUGIN_KIND_printf)
+    if (wi.z < 0.5) printf("eval: wi.z = %g\n", wi.z);
 #elif defined(TEST_PLUGIN_KIND_nan)
     return (sc_rgb){NAN, NAN, NAN};
 #elif defined(TEST_PLUGIN_KIND_garbage)
