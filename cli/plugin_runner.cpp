@@ -55,13 +55,21 @@ std::vector<ValidationResult> validatePlugin(const PluginRunOptions& o) {
                 // The validator it was running when it died, or when it exited early (a plugin
                 // that calls exit(0) ends the child as surely as a crash), fails; the rest run in a
                 // new child. A result is never lost because the process ended well.
-                results.push_back(crashResult(
-                    {remaining.front(), declared.name, preset, o.tier,
-                     reproduceCommand(declared.name, preset, remaining.front(),
-                                      o.seed.value_or(caseSeed(remaining.front(), declared.name, preset)), o.tier,
-                                      o.plugin.string())},
-                    out));
-                remaining.erase(remaining.begin());
+                // A hang in create() would hang every validator after it the same way: they all
+                // fail on this one timeout rather than each wait out its own.
+                const bool hungCreating =
+                    out.kind == ChildOutcome::Kind::TimedOut && std::string(out.lastCall.function) == "create";
+                const std::size_t failed = hungCreating ? remaining.size() : 1;
+                for (std::size_t k = 0; k < failed; ++k) {
+                    const std::string& validator = remaining[k];
+                    results.push_back(crashResult(
+                        {validator, declared.name, preset, o.tier,
+                         reproduceCommand(declared.name, preset, validator,
+                                          o.seed.value_or(caseSeed(validator, declared.name, preset)), o.tier,
+                                          o.plugin.string())},
+                        out));
+                }
+                remaining.erase(remaining.begin(), remaining.begin() + static_cast<std::ptrdiff_t>(failed));
             }
         }
     }

@@ -59,11 +59,12 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
         err << "shadecheck validate: " << error << "\n";
         return 2;
     }
-    // A day bounds the conversion to milliseconds; NaN fails both comparisons.
-    constexpr double kMaxPluginTimeoutSeconds = 86400.0;
-    if (!(options.pluginTimeoutSeconds > 0.0 && options.pluginTimeoutSeconds <= kMaxPluginTimeoutSeconds)) {
-        err << "shadecheck validate: --plugin-timeout: " << options.pluginTimeoutSeconds
-            << " is not a number of seconds in (0, " << kMaxPluginTimeoutSeconds << "]\n";
+    // A day bounds the conversion to milliseconds, and one millisecond (the resolution it is kept
+    // at) is the least; NaN fails both comparisons.
+    constexpr double kMinPluginTimeoutSeconds = 0.001, kMaxPluginTimeoutSeconds = 86400.0;
+    if (!(options.pluginTimeoutSeconds >= kMinPluginTimeoutSeconds && options.pluginTimeoutSeconds <= kMaxPluginTimeoutSeconds)) {
+        err << "shadecheck validate: --plugin-timeout: " << options.pluginTimeoutSeconds << " is not a number of seconds in ["
+            << kMinPluginTimeoutSeconds << ", " << kMaxPluginTimeoutSeconds << "]\n";
         return 2;
     }
     // The differential check (--reference, --reference-table, --reference-values) adds one

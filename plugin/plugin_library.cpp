@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <set>
+#include <string>
 
 #include "models/warps.h"
 #include "shadecheck/plugin.h"
@@ -130,9 +132,18 @@ void checkDescription(const std::filesystem::path& path, int index, const sc_mod
             throw PluginError(where + ": parameter '" + std::string(p.name) + "' has an invalid range [" +
                               std::to_string(p.min) + ", " + std::to_string(p.max) + "]");
     }
-    for (int i = 0; i < m.preset_count; ++i)
+    std::set<std::string> presetNames, parameterNames;
+    for (int i = 0; i < m.preset_count; ++i) {
         if (!m.presets[i].name || !m.presets[i].values)
             throw PluginError(where + ": preset " + std::to_string(i) + " has no name or no values");
+        if (!presetNames.insert(m.presets[i].name).second)
+            throw PluginError(where + ": preset " + std::to_string(i) + ": field 'name' = '" + m.presets[i].name +
+                              "' is the name of an earlier preset; names must be unique");
+    }
+    for (int i = 0; i < m.parameter_count; ++i)
+        if (!parameterNames.insert(m.parameters[i].name).second)
+            throw PluginError(where + ": parameter " + std::to_string(i) + ": field 'name' = '" + m.parameters[i].name +
+                              "' is the name of an earlier parameter; names must be unique");
 }
 
 }  // namespace
@@ -157,18 +168,26 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
         throw PluginError(path.string() + ": plugin ABI version " + std::to_string(version) +
                           ", but this shadecheck supports version " + std::to_string(SHADECHECK_PLUGIN_ABI_VERSION));
     }
-    if (plugin->model_count <= 0 || plugin->model_count > 1024 || !plugin->models) {
+    // Read before any dlclose: the description lives in the library's memory.
+    const int modelCount = plugin->model_count;
+    if (modelCount <= 0 || modelCount > 1024 || !plugin->models) {
         ::dlclose(handle);
-        throw PluginError(path.string() + ": field 'model_count' = " + std::to_string(plugin->model_count) +
+        throw PluginError(path.string() + ": field 'model_count' = " + std::to_string(modelCount) +
+                          (modelCount > 0 && modelCount <= 1024 ? " with 'models' NULL" : "") +
                           " (a plugin declares 1 to 1024 models)");
     }
-    for (int i = 0; i < plugin->model_count; ++i) {
-        try {
+    try {
+        std::set<std::string> names;
+        for (int i = 0; i < modelCount; ++i) {
             checkDescription(path, i, plugin->models[i]);
-        } catch (...) {
-            ::dlclose(handle);
-            throw;
+            // Two models of one name: only one could be selected and judged, the other never.
+            if (!names.insert(plugin->models[i].name).second)
+                throw PluginError(path.string() + ": model " + std::to_string(i) + ": field 'name' = '" +
+                                  plugin->models[i].name + "' is the name of an earlier model; names must be unique");
         }
+    } catch (...) {
+        ::dlclose(handle);
+        throw;
     }
     return std::shared_ptr<PluginLibrary>(new PluginLibrary(path, handle, plugin));
 }

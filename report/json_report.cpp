@@ -13,13 +13,14 @@ namespace {
 
 using nlohmann::json;
 
-json vecToJson(const Vec3<double>& v) { return json::array({v.x, v.y, v.z}); }
-
-// JSON has no NaN or infinity; a non-finite figure is written as its name in a string.
+// JSON has no NaN or infinity; a non-finite value is written as its name in a string.
 json number(double v) {
     if (std::isfinite(v)) return v;
     return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
 }
+
+// A direction a plugin sampled may be NaN: written as number() writes it, never as null.
+json vecToJson(const Vec3<double>& v) { return json::array({number(v.x), number(v.y), number(v.z)}); }
 
 json curveToJson(const Curve& c) {
     json out{{"name", c.name}, {"xLabel", c.xLabel}, {"yLabel", c.yLabel}, {"x", json::array()}, {"y", json::array()}};

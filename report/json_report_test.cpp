@@ -56,6 +56,15 @@ TEST(JsonReport, ReportsWithoutTheInstructionSetStayReadable) {
     EXPECT_EQ(back.meta.machine.cpu, "Test CPU");
 }
 
+TEST(JsonReport, NonFiniteDirectionsSurviveTheWorkerLine) {
+    ValidationResult r = testing::sampleReport().results.front();
+    r.worst.wi = {std::nan(""), HUGE_VAL, -HUGE_VAL};
+    const ValidationResult back = parseResultJsonLine(resultToJsonLine(r), "worker");
+    EXPECT_TRUE(std::isnan(back.worst.wi.x));
+    EXPECT_EQ(back.worst.wi.y, HUGE_VAL);
+    EXPECT_EQ(back.worst.wi.z, -HUGE_VAL);
+}
+
 void expectError(const std::string& text, const std::string& fragment) {
     try {
         parseJsonReport(text, "shard-2.json");

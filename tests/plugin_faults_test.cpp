@@ -155,5 +155,29 @@ TEST(MisbehavingPlugins, NothingAPluginForksOutlivesTheRun) {
     }
 }
 
+// A plugin whose create() hangs costs one timeout per model and preset, not one per validator.
+TEST(MisbehavingPlugins, AHangInCreateCostsOneTimeoutPerPreset) {
+    const fs::path dir = fs::temp_directory_path() / ("shadecheck-hang-create-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const auto start = std::chrono::steady_clock::now();
+    const ChildOutcome run = runIsolated({SHADECHECK_EXE, "validate", "--plugin",
+                                          std::string(TEST_PLUGIN_DIR) + "/test_plugin_hang_in_create.so", "--preset",
+                                          "typical", "--plugin-timeout", "0.5", "--json", (dir / "r.json").string()},
+                                         120s);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(run.kind, ChildOutcome::Kind::Exited) << run.describe();
+    EXPECT_EQ(run.exitCode, 1) << run.errorOutput;
+    const Report report = readJsonReport(dir / "r.json");
+    fs::remove_all(dir);
+    EXPECT_EQ(report.results.size(), 7u) << "every validator of the preset has its verdict";
+    for (const auto& r : report.results) {
+        EXPECT_EQ(r.verdict, Verdict::Fail) << r.validator;
+        EXPECT_NE(r.message.find("did not finish within the time limit"), std::string::npos) << r.message;
+        EXPECT_NE(r.worst.what.find("create"), std::string::npos) << r.worst.what;
+    }
+    // One 0.5 s timeout and start-up; seven would take 3.5 s.
+    EXPECT_LT(seconds, 3.0) << "the hang was waited out more than once";
+}
+
 }  // namespace
 }  // namespace shadecheck

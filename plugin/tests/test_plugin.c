@@ -1,7 +1,9 @@
 /* A Lambertian test plugin, built once per TEST_PLUGIN_KIND_* to show each way user code can
  * fail: it crashes, aborts, hangs, overflows its stack, returns NaN or garbage, lacks the entry
  * symbol, or declares the wrong ABI version; or misbehaves without being wrong: it exits with
- * status 0 in the middle of a call, prints to stdout, or forks a process that would outlive it.
+ * status 0 in the middle of a call, prints to stdout, forks a process that would outlive it, or
+ * hangs in create();
+ * or describes itself ambiguously: duplicate model or preset names, a model_count of 0, -1 or 10^6.
  * The "good" kind is a correct Lambertian BRDF. */
 #include <math.h>
 #include <stdio.h>
@@ -13,7 +15,10 @@
 typedef struct instance { double kd[3]; } instance;
 
 static void* create(const double* values) {
-#if defined(TEST_PLUGIN_KIND_printf)
+#if defined(TEST_PLUGIN_KIND_hang_in_create)
+    for (volatile int forever = 1; forever;) {
+    }
+#elif defined(TEST_PLUGIN_KIND_printf)
     printf("create(%g, %g, %g)\n", values[0], values[1], values[2]);
 #elif defined(TEST_PLUGIN_KIND_forks)
     /* A helper process that would sleep for five minutes, its PID written where the test reads it. */
@@ -81,9 +86,23 @@ static const double typicalValues[] = {0.8, 0.5, 0.3};
 static const double whiteValues[] = {1.0, 1.0, 1.0};
 static const sc_preset presets[] = {
     {"typical", typicalValues, 0},
+#if defined(TEST_PLUGIN_KIND_duplicate_preset)
+    {"typical", whiteValues, 1},
+#else
     {"white", whiteValues, 1},
+#endif
 };
 
+#if defined(TEST_PLUGIN_KIND_duplicate_model)
+/* Two models of one name: the second must not go unjudged behind the first. */
+static const sc_model models[] = {
+    {"test-lambert", "Lambertian test plugin", "Lambert 1760", "f = kd / pi", {1, 1, 1, 0}, 1, parameters, 2, presets,
+     create, destroy, eval, NULL, NULL},
+    {"test-lambert", "the same name again", "Lambert 1760", "f = kd", {1, 1, 1, 0}, 1, parameters, 2, presets, create,
+     destroy, eval, NULL, NULL},
+};
+#define TEST_MODEL_COUNT 2
+#else
 static const sc_model models[] = {{
     "test-lambert",
     "Lambertian test plugin",
@@ -100,11 +119,22 @@ static const sc_model models[] = {{
     NULL,
     NULL,
 }};
+#endif
+
+#if defined(TEST_PLUGIN_KIND_count_zero)
+#define TEST_MODEL_COUNT 0
+#elif defined(TEST_PLUGIN_KIND_count_negative)
+#define TEST_MODEL_COUNT -1
+#elif defined(TEST_PLUGIN_KIND_count_huge)
+#define TEST_MODEL_COUNT 1000000
+#elif !defined(TEST_MODEL_COUNT)
+#define TEST_MODEL_COUNT 1
+#endif
 
 #if defined(TEST_PLUGIN_KIND_wrong_abi)
 static const sc_plugin plugin = {99, 1, models};
 #else
-static const sc_plugin plugin = {SHADECHECK_PLUGIN_ABI_VERSION, 1, models};
+static const sc_plugin plugin = {SHADECHECK_PLUGIN_ABI_VERSION, TEST_MODEL_COUNT, models};
 #endif
 
 #if !defined(TEST_PLUGIN_KIND_no_symbol)
