@@ -14,7 +14,8 @@ target_compile_definitions(shadecheck PRIVATE
   SHADECHECK_BENCH_DIR="${PROJECT_BINARY_DIR}/bench")
 
 if(SHADECHECK_BUILD_TESTS)
-  shadecheck_add_gtest(cli_test AREA cli SOURCES cli_test.cpp LIBRARIES shadecheck::plugin shadecheck::report)
+  shadecheck_add_gtest(cli_test AREA cli SOURCES cli_test.cpp LIBRARIES shadecheck::plugin shadecheck::report
+    nlohmann_json::nlohmann_json)
   add_dependencies(cli_test shadecheck test_plugin_good)
   shadecheck_add_gtest(differential_cli_test AREA cli SOURCES differential_cli_test.cpp
     LIBRARIES shadecheck::plugin shadecheck::reference_values)

@@ -5,10 +5,13 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/cli_test_support.h"
 #include "plugin/isolated_process.h"
@@ -158,18 +161,60 @@ TEST_F(Cli, FourShardsGiveExactlyTheVerdictsOfOneRun) {
     EXPECT_NE(twice.errorOutput.find("was already given by"), std::string::npos) << twice.errorOutput;
     // A shard from another commit: the suites may differ, so the merge refuses.
     std::ifstream in(shardFile(3));
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string other = text.str();
-    auto at = other.find("\"commit\": \"");
-    ASSERT_NE(at, std::string::npos);
-    other.insert(at + 11, "x");
-    std::ofstream(dir_ / "other.json") << other;
+    nlohmann::json other = nlohmann::json::parse(in);
+    ASSERT_TRUE(other["build"]["commit"].is_string());
+    other["build"]["commit"] = other["build"]["commit"].get<std::string>() + "x";
+    std::ofstream(dir_ / "other.json") << other.dump(1);
     ChildOutcome mixed = runShadecheck({"report", "--merge", shardFile(0), shardFile(1), shardFile(2),
                                      (dir_ / "other.json").string(), "--out", (dir_ / "m4").string()});
     EXPECT_EQ(mixed.exitCode, 2);
     EXPECT_NE(mixed.errorOutput.find("commit"), std::string::npos) << mixed.errorOutput;
     EXPECT_FALSE(fs::exists(dir_ / "m4")) << "nothing is written from a refused merge";
+
+    // Shards edited after the run, each kept self-consistent where that is possible, do not merge.
+    auto edited = [&](const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+        std::ifstream original(shardFile(1));
+        nlohmann::json shard = nlohmann::json::parse(original);
+        edit(shard);
+        const fs::path file = dir_ / (name + ".json");
+        std::ofstream(file) << shard.dump(1);
+        return runShadecheck({"report", "--merge", shardFile(0), file.string(), shardFile(2), shardFile(3), "--out",
+                              (dir_ / ("merged-" + name)).string()});
+    };
+    auto expectRefused = [&](const ChildOutcome& run, const std::string& why) {
+        EXPECT_EQ(run.exitCode, 2) << run.errorOutput;
+        EXPECT_NE(run.errorOutput.find(why), std::string::npos) << run.errorOutput;
+    };
+    expectRefused(edited("verdict",
+                         [](nlohmann::json& j) {
+                             j["results"][0]["verdict"] = "XFAIL";  // a claimed property, holds: only PASS follows
+                             j["summary"]["pass"] = j["summary"]["pass"].get<int>() - 1;
+                             j["summary"]["expectedFailure"] = j["summary"]["expectedFailure"].get<int>() + 1;
+                         }),
+                  "does not follow from claimed = true, holds = true");
+    expectRefused(edited("summary", [](nlohmann::json& j) { j["summary"]["fail"] = 8; }),
+                  "/summary/fail: says 8, but the results hold 0");
+    expectRefused(edited("removed",
+                         [](nlohmann::json& j) {
+                             j["results"].erase(0);
+                             j["summary"]["total"] = j["summary"]["total"].get<int>() - 1;
+                             j["summary"]["pass"] = j["summary"]["pass"].get<int>() - 1;
+                         }),
+                  "(a shard was emptied or results were removed)");
+    expectRefused(edited("emptied",
+                         [](nlohmann::json& j) {
+                             j["results"] = nlohmann::json::array();
+                             for (auto& [key, value] : j["summary"].items()) value = 0;
+                         }),
+                  "(a shard was emptied or results were removed)");
+    expectRefused(edited("other-selection",
+                         [](nlohmann::json& j) { j["enumeration"]["digest"] = "0123456789abcdef"; }),
+                  "enumeration '0123456789abcdef' differs");
+    expectRefused(edited("unrecorded", [](nlohmann::json& j) { j.erase("enumeration"); }),
+                  "does not record the enumeration it belongs to");
+    // One record replaced by a case of another model: the counts agree, the cases do not.
+    expectRefused(edited("replaced", [](nlohmann::json& j) { j["results"][0]["model"] = "lambert"; }),
+                  "but not the ones of the run they belong to");
 }
 
 }  // namespace

@@ -11,12 +11,6 @@
 #include "report/json_report.h"
 
 namespace shadecheck::cli {
-namespace {
-
-std::string caseKey(const ValidationResult& r) { return r.model + "/" + r.preset + "/" + r.validator; }
-
-}  // namespace
-
 Report mergeReports(const std::vector<std::filesystem::path>& files) {
     if (files.empty()) throw MergeError("no shard reports given");
     std::vector<Report> shards;
@@ -40,6 +34,10 @@ Report mergeReports(const std::vector<std::filesystem::path>& files) {
         differs("shadecheck version", first.build.version, m.build.version);
         differs("tier", first.tier, m.tier);
         differs("seed", std::to_string(first.seed), std::to_string(m.seed));
+        if (m.enumerationCases == 0 || m.enumerationDigest.empty())
+            throw MergeError(file + ": the shard does not record the enumeration it belongs to (written by an earlier "
+                                    "shadecheck?), so the merge cannot show that it covers the run");
+        differs("enumeration", first.enumerationDigest, m.enumerationDigest);
         std::string error;
         std::optional<Shard> shard = parseShard(m.shard, error);
         if (!shard) throw MergeError(file + ": shard field: " + error);
@@ -49,7 +47,12 @@ Report mergeReports(const std::vector<std::filesystem::path>& files) {
                              files[0].string() + " is one of " + std::to_string(count));
         auto [it, fresh] = shardFiles.emplace(shard->index, file);
         if (!fresh) throw MergeError(file + ": shard " + m.shard + " was already given by " + it->second);
-        for (const auto& r : shards[i].results) {
+        for (std::size_t k = 0; k < shards[i].results.size(); ++k) {
+            const ValidationResult& r = shards[i].results[k];
+            if (!verdictFollowsFromTheRecord(r))
+                throw MergeError(file + ": /results/" + std::to_string(k) + " (" + caseKey(r) + "): verdict " +
+                                 toString(r.verdict) + " does not follow from claimed = " + (r.claimed ? "true" : "false") +
+                                 ", holds = " + (r.holds ? "true" : "false") + " (the shard was edited, or is damaged)");
             auto [c, added] = caseFiles.emplace(caseKey(r), file);
             if (!added) throw MergeError(file + ": case " + caseKey(r) + " is also in " + c->second);
             merged.results.push_back(r);
@@ -60,6 +63,20 @@ Report mergeReports(const std::vector<std::filesystem::path>& files) {
     for (int k = 0; k < count; ++k)
         if (!shardFiles.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k + 1) + "/" + std::to_string(count);
     if (!missing.empty()) throw MergeError("shard " + missing + " is missing: the merged report would not cover the suite");
+    // Every case of the enumeration, and nothing else: an emptied shard, one with results
+    // removed or replaced, or shards of another selection do not merge.
+    std::vector<std::string> keys;
+    // The differential check's results ride with shard 1 outside the enumeration.
+    for (const auto& r : merged.results)
+        if (r.validator != "differential") keys.push_back(caseKey(r));
+    const Enumeration covered = shadecheck::enumerationOf(keys);
+    if (covered.cases != first.enumerationCases)
+        throw MergeError("the shards hold " + std::to_string(covered.cases) + " cases, but the run they belong to has " +
+                         std::to_string(first.enumerationCases) + " (a shard was emptied or results were removed)");
+    if (covered.digest != first.enumerationDigest)
+        throw MergeError("the shards hold " + std::to_string(covered.cases) +
+                         " cases, but not the ones of the run they belong to (results were replaced, or the shards "
+                         "come from different selections)");
     merged.meta.shard = "merged " + std::to_string(count) + " shards";
     return merged;
 }

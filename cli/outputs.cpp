@@ -11,7 +11,7 @@
 namespace shadecheck::cli {
 
 Report makeReport(std::vector<ValidationResult> results, Tier tier, std::uint64_t seed, const Shard& shard,
-                  double wallSeconds) {
+                  double wallSeconds, const Enumeration& enumeration) {
     Report report;
     report.meta.tier = toString(tier);
     report.meta.seed = seed;
@@ -20,8 +20,16 @@ Report makeReport(std::vector<ValidationResult> results, Tier tier, std::uint64_
     report.meta.wallSeconds = wallSeconds;
     report.meta.build = buildInfo();
     report.meta.machine = machineInfo();
+    report.meta.enumerationCases = enumeration.cases;
+    report.meta.enumerationDigest = enumeration.digest;
     report.results = std::move(results);
     return report;
+}
+
+Enumeration enumerationOfCases(const std::vector<SuiteCase>& cases, const std::vector<std::string>& more) {
+    std::vector<std::string> keys = more;
+    for (const SuiteCase& c : cases) keys.push_back(c.name());
+    return shadecheck::enumerationOf(std::move(keys));
 }
 
 std::vector<ModelLobes> lobesFor(const std::vector<ValidationResult>& results) {

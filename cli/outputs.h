@@ -13,6 +13,7 @@
 #include "report/html_report.h"
 #include "report/report.h"
 #include "validators/config.h"
+#include "validators/suite.h"
 
 namespace shadecheck::cli {
 
@@ -20,8 +21,12 @@ struct OutputOptions {
     std::filesystem::path json{}, junit{}, markdown{}, html{};  // empty: not written
 };
 
+// `enumeration`: the whole (unsharded) run's cases, which a merge of shards must cover.
 Report makeReport(std::vector<ValidationResult> results, Tier tier, std::uint64_t seed, const Shard& shard,
-                  double wallSeconds);
+                  double wallSeconds, const Enumeration& enumeration = {});
+
+// The enumeration of built-in cases, plus the keys in `more` (scene comparisons).
+Enumeration enumerationOfCases(const std::vector<SuiteCase>& cases, const std::vector<std::string>& more = {});
 
 // Lobe slices of each built-in model that has results, at its typical preset.
 std::vector<ModelLobes> lobesFor(const std::vector<ValidationResult>& results);

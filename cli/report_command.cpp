@@ -49,12 +49,14 @@ int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err
     std::vector<ValidationResult> results = runCases(mine, tier, options.seed, err, progressWanted());
 
     std::vector<ReportImage> images;
+    std::vector<std::string> sceneKeys;
     fs::path parent = options.out.parent_path().empty() ? fs::path(".") : options.out.parent_path();
     fs::path work = parent / (".shadecheck-work-" + std::to_string(::getpid()));
     if (options.scenes) {
         fs::path references = options.references.empty() ? defaultReferencesDir() : options.references;
         fs::path tool = options.sceneTool.empty() ? defaultSceneTool() : options.sceneTool;
         std::vector<SceneInput> scenes = referenceScenes(references);
+        for (const SceneInput& s : scenes) sceneKeys.push_back(sceneCaseKey(s));
         // Scenes continue the case numbering after the validator cases, so shards split them too.
         std::vector<SceneInput> myScenes;
         for (std::size_t k = 0; k < scenes.size(); ++k)
@@ -66,7 +68,7 @@ int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err
         }
     }
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    Report report = makeReport(std::move(results), tier, options.seed.value_or(0), *shard, wall);
+    Report report = makeReport(std::move(results), tier, options.seed.value_or(0), *shard, wall, enumerationOfCases(all, sceneKeys));
     try {
         // The HTML folder (with report.json) is swapped in whole; then junit.xml and summary.md.
         writeOutputs(report, {{}, {}, {}, options.out}, images, tradeJson);

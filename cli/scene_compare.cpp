@@ -15,11 +15,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-ValidationResult sceneError(const SceneInput& scene, const std::string& message) {
-    ValidationResult r;
+// A scene's comparison is named by its folder, whatever its scene.json calls it.
+void nameAfter(const SceneInput& scene, ValidationResult& r) {
     r.validator = "povray-reference";
     r.model = "scene:" + scene.name;
     r.preset = "povray";
+}
+
+ValidationResult sceneError(const SceneInput& scene, const std::string& message) {
+    ValidationResult r;
+    nameAfter(scene, r);
     r.verdict = Verdict::Error;
     r.message = message;
     r.reproduce =
@@ -28,6 +33,12 @@ ValidationResult sceneError(const SceneInput& scene, const std::string& message)
 }
 
 }  // namespace
+
+std::string sceneCaseKey(const SceneInput& scene) {
+    ValidationResult r;
+    nameAfter(scene, r);
+    return caseKey(r);
+}
 
 std::vector<SceneInput> referenceScenes(const fs::path& root) {
     std::vector<SceneInput> scenes;
@@ -70,6 +81,7 @@ SceneRun compareScene(const SceneInput& scene, const fs::path& tool, const fs::p
     std::string line;
     std::getline(in, line);
     run.result = parseResultJsonLine(line, result.string());
+    nameAfter(scene, run.result);
     for (const char* kind : {"ours", "povray", "difference"}) {
         fs::path unique = work / (run.name + "-" + kind + ".png");
         std::error_code ignored;

@@ -29,6 +29,10 @@ struct SceneInput {
 // The folders under `root` holding both scene.json and povray.exr, sorted by name.
 std::vector<SceneInput> referenceScenes(const std::filesystem::path& root);
 
+// The case key of a scene's comparison ("scene:NAME/povray/povray-reference"), as the report and
+// a merge's enumeration name it.
+std::string sceneCaseKey(const SceneInput& scene);
+
 // A scene named on the command line: a folder holding scene.json and povray.exr, or a scene.json
 // file with povray.exr beside it. nullopt with a message naming the path and what is missing.
 std::optional<SceneInput> sceneFromPath(const std::filesystem::path& path, std::string& error);

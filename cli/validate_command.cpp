@@ -87,8 +87,14 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
         if (auto refused = refusedOutputs({.json = differential.writeReferenceValues}, inputs, err, "shadecheck validate"))
             return *refused;
     }
+    if (!options.plugin.empty() && shard->count > 1) {
+        err << "shadecheck validate: --shard " << shard->text() << " with --plugin: a plugin's cases are not sharded "
+            << "(each shard would run all of them); run the plugin unsharded\n";
+        return 2;
+    }
     const auto start = std::chrono::steady_clock::now();
     std::vector<ValidationResult> results;
+    Enumeration enumeration;
     PluginRunOptions p;
     if (!options.plugin.empty()) {
         p.plugin = std::filesystem::absolute(options.plugin);
@@ -128,6 +134,7 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
             return 2;
         }
         results = runCases(shardCases(*cases, *shard), tier, options.seed, err, progressWanted());
+        enumeration = enumerationOfCases(*cases);
     }
     // The differential results belong to the first shard.
     if (differential.comparing() && shard->owns(0)) {
@@ -153,7 +160,7 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
         << " unexpected passes\n";
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto unwritten =
-        runStep(err, [&] { writeOutputs(makeReport(results, tier, options.seed.value_or(0), *shard, wall), options.outputs); });
+        runStep(err, [&] { writeOutputs(makeReport(results, tier, options.seed.value_or(0), *shard, wall, enumeration), options.outputs); });
     if (unwritten) return *unwritten;
     return exitCodeFor(results);
 }

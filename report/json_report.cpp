@@ -248,6 +248,7 @@ std::string toJsonText(const Report& report) {
              {"wallSeconds", m.wallSeconds},
              {"build", buildJson(m.build)},
              {"machine", machineJson(m.machine)},
+             {"enumeration", {{"cases", m.enumerationCases}, {"digest", m.enumerationDigest}}},
              {"summary",
               {{"total", counts.total()},
                {"pass", counts.pass},
@@ -285,12 +286,33 @@ Report parseJsonReport(std::string_view text, const std::string& sourceName) {
     m.machine.cpu = in.string(machine, root / "machine", "cpu");
     m.machine.hardwareThreads = static_cast<unsigned>(in.unsignedInt(machine, root / "machine", "hardwareThreads"));
     m.machine.os = in.string(machine, root / "machine", "os");
+    if (j.contains("enumeration")) {  // reports of earlier versions lack it
+        const json& enumeration = in.field(j, root, "enumeration");
+        m.enumerationCases = in.unsignedInt(enumeration, root / "enumeration", "cases");
+        m.enumerationDigest = in.string(enumeration, root / "enumeration", "digest");
+    }
     // Reports written before the ISA was recorded lack both fields; they stay readable.
     if (machine.contains("isa")) m.machine.isa = in.string(machine, root / "machine", "isa");
     if (machine.contains("nativeIsa")) m.machine.nativeIsa = in.string(machine, root / "machine", "nativeIsa");
     const json& results = in.array(j, root, "results");
     for (std::size_t i = 0; i < results.size(); ++i)
         report.results.push_back(resultFromJson(in, results[i], root / "results" / i));
+    // The summary must count the records: a report edited in one place and not the other is not
+    // read as either.
+    const json& summary = in.field(j, root, "summary");
+    const VerdictCounts counts = countVerdicts(report.results);
+    const std::pair<const char*, int> expected[] = {{"total", counts.total()},
+                                                            {"pass", counts.pass},
+                                                            {"fail", counts.fail},
+                                                            {"expectedFailure", counts.expectedFailure},
+                                                            {"unexpectedPass", counts.unexpectedPass},
+                                                            {"error", counts.error}};
+    for (const auto& [key, count] : expected) {
+        const std::uint64_t stated = in.unsignedInt(summary, root / "summary", key);
+        if (stated != static_cast<std::uint64_t>(count))
+            in.fail(root / "summary" / key, "says " + std::to_string(stated) + ", but the results hold " +
+                                                std::to_string(count) + " (the report was edited, or is damaged)");
+    }
     return report;
 }
 

@@ -1,6 +1,8 @@
 #include "report/report.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 
 namespace shadecheck {
@@ -17,6 +19,22 @@ VerdictCounts countVerdicts(const std::vector<ValidationResult>& results) {
         }
     }
     return c;
+}
+
+std::string caseKey(const ValidationResult& r) { return r.model + "/" + r.preset + "/" + r.validator; }
+
+Enumeration enumerationOf(std::vector<std::string> keys) {
+    std::sort(keys.begin(), keys.end());
+    std::uint64_t hash = 14695981039346656037ull;  // FNV-1a 64 offset basis
+    for (const std::string& key : keys) {
+        for (char c : key + "\n") {
+            hash ^= static_cast<unsigned char>(c);
+            hash *= 1099511628211ull;  // FNV-1a 64 prime
+        }
+    }
+    char digits[17];
+    std::snprintf(digits, sizeof digits, "%016llx", static_cast<unsigned long long>(hash));
+    return {keys.size(), digits};
 }
 
 std::string utcTimestamp() {

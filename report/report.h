@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,21 @@ struct ReportMetadata {
     double wallSeconds = 0.0;
     BuildInfo build;
     MachineInfo machine;
+    // The whole run this shard is part of, so a merge can prove it has every case: how many cases
+    // the unsharded selection holds and a digest of their keys (enumerationOf). Zero and empty
+    // when the run does not record it.
+    std::uint64_t enumerationCases = 0;
+    std::string enumerationDigest;
 };
+
+// "model/preset/validator": one case's key in an enumeration.
+std::string caseKey(const ValidationResult& r);
+
+struct Enumeration {
+    std::uint64_t cases = 0;
+    std::string digest;  // FNV-1a 64 of the sorted keys, one per line, as 16 hex digits
+};
+Enumeration enumerationOf(std::vector<std::string> keys);
 
 struct Report {
     ReportMetadata meta;

@@ -88,6 +88,14 @@ struct ValidationResult {
 // Sets the verdict from `claimed` and `holds`.
 inline void decide(ValidationResult& r) { r.verdict = verdictFor(r.claimed, r.holds); }
 
+// Whether a record's verdict is the one its claimed and holds give (an ERROR may carry any): what
+// a merge checks, so a FAIL edited into a PASS is caught. One exception, the isotropy validator's:
+// a model that claims anisotropy (claims no isotropy) and shows it passes.
+inline bool verdictFollowsFromTheRecord(const ValidationResult& r) {
+    if (r.verdict == Verdict::Error || r.verdict == verdictFor(r.claimed, r.holds)) return true;
+    return r.validator == "isotropy" && !r.claimed && !r.holds && r.verdict == Verdict::Pass;
+}
+
 // One line: verdict, validator, model/preset, figure against threshold, worst case.
 std::string summaryLine(const ValidationResult& r);
 
