@@ -24,10 +24,6 @@ add_library(shadecheck_render_io STATIC image_io.cpp)
 add_library(shadecheck::render_io ALIAS shadecheck_render_io)
 target_link_libraries(shadecheck_render_io PUBLIC shadecheck::render PRIVATE PkgConfig::OIIO)
 
-# The reference tool: export a scene to POV-Ray SDL, render it, compare with a reference.
-add_executable(shadecheck_scene scene_tool.cpp)
-target_link_libraries(shadecheck_scene PRIVATE shadecheck::render_io shadecheck::report shadecheck::options)
-
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(render_test AREA render
     SOURCES
