@@ -15,7 +15,7 @@ ValidationResult validateEnergy(const ModelHandle& model, const ValidatorConfig&
     r.claimed = model.info().claims.energyConserving;
     r.figureName = "max directional albedo (lower confidence bound decides)";
     r.threshold = 1.0 + kEnergyTolerance;
-    r.thresholdText = "lower bound <= 1.001";
+    r.thresholdText = thresholdText("lower bound <=", r.threshold);
 
     const std::vector<double> thetas = albedoSweepDegrees(config.tier);
     std::vector<double> phis = {0.0};

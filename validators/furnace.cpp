@@ -65,7 +65,10 @@ ValidationResult validateFurnace(const ModelHandle& model, const ValidatorConfig
     if (config.lossless) {
         r.figureName = "max |albedo - 1| over theta_o (lossless preset)";
         r.figure = worstDeviation;
-        r.thresholdText = "within the confidence bound (Sidak-corrected 0.01) + 1e-9";
+        std::ostringstream text;
+        text << "within the confidence bound (Sidak-corrected " << kFurnaceSignificance << ") + "
+             << kFurnaceRoundingSlack;
+        r.thresholdText = text.str();
         r.threshold = kFurnaceSignificance;
         r.holds = holds;
         r.statisticalFailure = finite && !holds;

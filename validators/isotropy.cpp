@@ -25,7 +25,8 @@ ValidationResult validateIsotropy(const ModelHandle& model, const ValidatorConfi
     r.claimed = claimsIsotropy;
     r.figureName = "worst relative change of f under a rotation about the normal";
     r.threshold = kIsotropyTolerance;
-    r.thresholdText = claimsIsotropy ? "<= 1e-06" : "> 1e-06 (anisotropy must be shown)";
+    r.thresholdText = claimsIsotropy ? thresholdText("<=", kIsotropyTolerance)
+                                     : thresholdText(">", kIsotropyTolerance, " (anisotropy must be shown)");
 
     const auto pairs = validationPairs(config.seed, config.tier == Tier::Full ? 50000 : 2000, false);
     const double angles[] = {1e-3, 0.5 * kPi<double>, kPi<double>, 2.1};

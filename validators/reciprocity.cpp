@@ -15,7 +15,7 @@ ValidationResult validateReciprocity(const ModelHandle& model, const ValidatorCo
     r.claimed = model.info().claims.reciprocal;
     r.figureName = "worst relative error |f(wi,wo) - f(wo,wi)| / max";
     r.threshold = kReciprocityTolerance;
-    r.thresholdText = "<= 1e-06";
+    r.thresholdText = thresholdText("<=", kReciprocityTolerance);
     const int randomPairs = config.tier == Tier::Full ? 100000 : 4000;
     const auto pairs = validationPairs(config.seed, static_cast<int>(randomPairs * config.sampleScale), false);
     r.samples = pairs.size();

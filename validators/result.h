@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "models/vec.h"
@@ -86,6 +88,14 @@ struct ValidationResult {
 };
 
 // Sets the verdict from `claimed` and `holds`.
+// A threshold's text ("<= 1e-06"), made from the constant it states so the two cannot drift:
+// `relation`, then the value as a stream prints it, then `after`.
+inline std::string thresholdText(std::string_view relation, double value, std::string_view after = "") {
+    std::ostringstream text;
+    text << relation << " " << value << after;
+    return text.str();
+}
+
 inline void decide(ValidationResult& r) { r.verdict = verdictFor(r.claimed, r.holds); }
 
 // Whether a record's verdict is the one its claimed and holds give (an ERROR may carry any): what

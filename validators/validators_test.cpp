@@ -102,6 +102,16 @@ TEST(Validators, CasesAreDeterministic) {
     EXPECT_EQ(a.reproduce, reproduceCommand("phong-normalized", "typical", "sampling", a.seed, Tier::Quick));
 }
 
+// The threshold's text states the constant the verdict used (they are made from one value).
+TEST(Validators, ThresholdTextsStateTheThresholdUsed) {
+    for (const char* validator : {"reciprocity", "energy", "isotropy"}) {
+        const ValidationResult r = runNamed("lambert", "typical", validator);
+        std::ostringstream value;
+        value << r.threshold;
+        EXPECT_NE(r.thresholdText.find(value.str()), std::string::npos) << validator << ": " << r.thresholdText;
+    }
+}
+
 TEST(Validators, AnisotropicClaimMustBeShown) {
     const ModelEntry* ward = findModel("ward");
     if (ward == nullptr || ward->info.claims.isotropic) GTEST_SKIP() << "no built-in model claims anisotropy";
