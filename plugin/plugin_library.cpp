@@ -114,9 +114,20 @@ ParameterSet unflatten(const std::vector<ParameterSpec>& schema, const double* f
     return values;
 }
 
+// A name goes into report lines, file names and reproduce commands: no control characters (a
+// newline would forge a line of the report, an escape sequence repaint the terminal).
+void checkName(const std::string& where, const char* field, const char* name) {
+    for (const char* c = name; *c; ++c)
+        if (static_cast<unsigned char>(*c) < 0x20 || *c == 0x7f)
+            throw PluginError(where + ": field '" + field + "' holds the control character " +
+                              std::to_string(static_cast<unsigned char>(*c)) + " at byte " + std::to_string(c - name) +
+                              "; names are printable text");
+}
+
 void checkDescription(const std::filesystem::path& path, int index, const sc_model& m) {
     std::string where = path.string() + ": model " + std::to_string(index);
     if (!m.name || !*m.name) throw PluginError(where + ": field 'name' is empty");
+    checkName(where, "name", m.name);
     where += " ('" + std::string(m.name) + "')";
     if (!m.eval) throw PluginError(where + ": field 'eval' is NULL (eval is required)");
     if (!m.create) throw PluginError(where + ": field 'create' is NULL");
@@ -128,6 +139,7 @@ void checkDescription(const std::filesystem::path& path, int index, const sc_mod
     for (int i = 0; i < m.parameter_count; ++i) {
         const sc_parameter& p = m.parameters[i];
         if (!p.name || !*p.name) throw PluginError(where + ": parameter " + std::to_string(i) + " has no name");
+        checkName(where + ": parameter " + std::to_string(i), "name", p.name);
         if (!(p.min <= p.max) || !std::isfinite(p.min) || !std::isfinite(p.max))
             throw PluginError(where + ": parameter '" + std::string(p.name) + "' has an invalid range [" +
                               std::to_string(p.min) + ", " + std::to_string(p.max) + "]");
@@ -136,6 +148,7 @@ void checkDescription(const std::filesystem::path& path, int index, const sc_mod
     for (int i = 0; i < m.preset_count; ++i) {
         if (!m.presets[i].name || !m.presets[i].values)
             throw PluginError(where + ": preset " + std::to_string(i) + " has no name or no values");
+        checkName(where + ": preset " + std::to_string(i), "name", m.presets[i].name);
         if (!presetNames.insert(m.presets[i].name).second)
             throw PluginError(where + ": preset " + std::to_string(i) + ": field 'name' = '" + m.presets[i].name +
                               "' is the name of an earlier preset; names must be unique");

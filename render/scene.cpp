@@ -108,6 +108,17 @@ std::string string(const Node& node) {
     return node.value.get<std::string>();
 }
 
+// A scene's name names its report case, its image files and its reproduce line: printable text.
+std::string name(const Node& node) {
+    const std::string text = string(node);
+    if (text.empty()) node.fail("expected a name, got the empty string");
+    for (std::size_t k = 0; k < text.size(); ++k)
+        if (static_cast<unsigned char>(text[k]) < 0x20 || text[k] == 0x7f)
+            node.fail("the control character " + std::to_string(static_cast<unsigned char>(text[k])) + " at byte " +
+                      std::to_string(k) + "; a name is printable text");
+    return text;
+}
+
 Vec3d vec3(const Node& node) {
     if (!node.value.is_array() || node.value.size() != 3)
         node.fail("expected an array of three numbers, got " + shortDump(node.value));
@@ -437,7 +448,7 @@ Scene parseRoot(const Node& root, const std::filesystem::path& baseDir) {
     requireObject(root, {"name", "description", "image", "camera", "global_settings", "lights",
                          "objects", "comparison"});
     Scene s;
-    if (root.has("name")) s.name = string(root.at("name"));
+    if (root.has("name")) s.name = name(root.at("name"));
     if (root.has("description")) string(root.at("description"));
     requireKey(root, "image");
     Node image = root.at("image");

@@ -3,7 +3,8 @@
  * symbol, or declares the wrong ABI version; or misbehaves without being wrong: it exits with
  * status 0 in the middle of a call, prints to stdout, forks a process that would outlive it, or
  * hangs in create();
- * or describes itself ambiguously: duplicate model or preset names, a model_count of 0, -1 or 10^6.
+ * or describes itself ambiguously: duplicate model or preset names, a name with a control character,
+ * a model_count of 0, -1 or 10^6.
  * The "good" kind is a correct Lambertian BRDF. */
 #include <math.h>
 #include <stdio.h>
@@ -88,6 +89,8 @@ static const sc_preset presets[] = {
     {"typical", typicalValues, 0},
 #if defined(TEST_PLUGIN_KIND_duplicate_preset)
     {"typical", whiteValues, 1},
+#elif defined(TEST_PLUGIN_KIND_control_name)
+    {"white\nPASS  forged line", whiteValues, 1},
 #else
     {"white", whiteValues, 1},
 #endif
