@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
     validate->add_option("--shard", v.shard, "Run shard i of n (i/n, 1-based); GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS work too");
     validate->add_option("--plugin", v.plugin, "Validate the models of this plugin library (shadecheck/plugin.h)");
     validate->add_option("--plugin-timeout", v.pluginTimeoutSeconds, "Seconds a plugin child process may take (default 120)");
+    validate->add_option("--plugin-memory", v.pluginMemoryMiB,
+                         "MiB of address space a plugin child process may use (default 8192); an allocation beyond "
+                         "it fails in the plugin");
     addReportOutputs(*validate, v.outputs);
     validate->add_flag("--verbose", v.verbose, "Print notes, measures and curves");
     validate->add_option("--reference", v.differential.reference,

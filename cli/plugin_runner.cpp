@@ -1,6 +1,9 @@
 #include "cli/plugin_runner.h"
 
+#include <sys/resource.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -78,7 +81,29 @@ std::vector<ValidationResult> validatePlugin(const PluginRunOptions& o) {
 
 // argv: __plugin-worker --describe LIB
 //       __plugin-worker LIB MODEL PRESET VALIDATOR[,VALIDATOR...] TIER [SEED]
+namespace {
+
+constexpr const char* kPluginMemoryVariable = "SHADECHECK_PLUGIN_MEMORY";
+
+// In the worker, before the plugin is loaded. Not under AddressSanitizer, whose shadow memory
+// needs terabytes of address space: sanitizer builds run plugins without the limit.
+void limitOwnMemory() {
+#if !defined(__SANITIZE_ADDRESS__)
+    const char* text = std::getenv(kPluginMemoryVariable);
+    if (!text) return;
+    const rlim_t bytes = std::strtoull(text, nullptr, 10);
+    if (bytes == 0) return;
+    const rlimit limit{bytes, bytes};
+    ::setrlimit(RLIMIT_AS, &limit);
+#endif
+}
+
+}  // namespace
+
+void setPluginMemoryLimit(std::uint64_t bytes) { ::setenv(kPluginMemoryVariable, std::to_string(bytes).c_str(), 1); }
+
 int runPluginWorker(int argc, char** argv) {
+    limitOwnMemory();
     try {
         if (argc >= 3 && std::string(argv[2]) == "--differential") return runDifferentialWorker(argc, argv);
         if (argc == 4 && std::string(argv[2]) == "--describe") {

@@ -42,4 +42,9 @@ std::vector<ValidationResult> validatePlugin(const PluginRunOptions& options);
 // The hidden `shadecheck __plugin-worker` entry point run in the child.
 int runPluginWorker(int argc, char** argv);
 
+// The address space each plugin worker started from here may use (SHADECHECK_PLUGIN_MEMORY, in
+// bytes): the worker limits itself (RLIMIT_AS) before it loads the plugin, so a plugin that
+// allocates without bound gets a failed allocation rather than the machine's memory.
+void setPluginMemoryLimit(std::uint64_t bytes);
+
 }  // namespace shadecheck::cli

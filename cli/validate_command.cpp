@@ -1,6 +1,7 @@
 #include "cli/validate_command.h"
 
 #include <chrono>
+#include <iomanip>
 #include <optional>
 #include <ostream>
 #include <vector>
@@ -67,6 +68,14 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
             << kMinPluginTimeoutSeconds << ", " << kMaxPluginTimeoutSeconds << "]\n";
         return 2;
     }
+    constexpr double kMinPluginMemoryMiB = 64, kMaxPluginMemoryMiB = 1048576;  // 64 MiB to 1 TiB
+    if (!(options.pluginMemoryMiB >= kMinPluginMemoryMiB && options.pluginMemoryMiB <= kMaxPluginMemoryMiB)) {
+        err << "shadecheck validate: --plugin-memory: " << options.pluginMemoryMiB << " is not a number of MiB in ["
+            << kMinPluginMemoryMiB << ", " << std::fixed << std::setprecision(0) << kMaxPluginMemoryMiB << "]\n";
+        return 2;
+    }
+    // The plugin workers inherit the limit through the environment and apply it to themselves.
+    setPluginMemoryLimit(static_cast<std::uint64_t>(options.pluginMemoryMiB * 1024.0 * 1024.0));
     // The differential check (--reference, --reference-table, --reference-values) adds one
     // result per candidate model; `--validator differential` runs it alone.
     const DifferentialOptions& differential = options.differential;

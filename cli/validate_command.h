@@ -22,6 +22,7 @@ struct ValidateOptions {
     std::string shard;                  // "i/n"; empty: GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS or all
     std::filesystem::path plugin;       // a plugin library instead of the built-in models
     double pluginTimeoutSeconds = 120;  // per child process
+    double pluginMemoryMiB = 8192;      // address space per child process
     bool verbose = false;               // print notes, measures and curves too
     OutputOptions outputs;
     DifferentialOptions differential;   // --reference, --map, ...: the differential check

@@ -36,7 +36,7 @@ if(SHADECHECK_BUILD_TESTS)
     LIBRARIES shadecheck::plugin shadecheck::report)
   add_dependencies(plugin_faults_test shadecheck test_plugin_segfault test_plugin_abort test_plugin_hang
     test_plugin_stack_overflow test_plugin_nan test_plugin_garbage test_plugin_good test_plugin_exit0 test_plugin_printf
-    test_plugin_forks test_plugin_hang_in_create)
+    test_plugin_forks test_plugin_hang_in_create test_plugin_allocates)
   target_compile_definitions(plugin_faults_test PRIVATE SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"
     TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugin")
 

@@ -179,5 +179,25 @@ TEST(MisbehavingPlugins, AHangInCreateCostsOneTimeoutPerPreset) {
     EXPECT_LT(seconds, 3.0) << "the hang was waited out more than once";
 }
 
+// --plugin-memory bounds each worker's address space: a plugin that allocates beyond it gets a
+// failed allocation (this one then aborts), and within it the same plugin runs.
+TEST(MisbehavingPlugins, AllocationsBeyondThePluginMemoryLimitFail) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "sanitizer builds run plugins without the limit (AddressSanitizer needs the address space)";
+#endif
+    auto run = [](const char* mebibytes) {
+        return runIsolated({SHADECHECK_EXE, "validate", "--plugin", std::string(TEST_PLUGIN_DIR) + "/test_plugin_allocates.so",
+                            "--preset", "typical", "--validator", "finiteness", "--plugin-memory", mebibytes},
+                           120s);
+    };
+    const ChildOutcome limited = run("256");
+    ASSERT_EQ(limited.kind, ChildOutcome::Kind::Exited) << limited.describe();
+    EXPECT_EQ(limited.exitCode, 1) << limited.output << limited.errorOutput;
+    EXPECT_NE(limited.output.find("killed by SIGABRT"), std::string::npos) << limited.output;
+    const ChildOutcome enough = run("4096");
+    ASSERT_EQ(enough.kind, ChildOutcome::Kind::Exited) << enough.describe();
+    EXPECT_EQ(enough.exitCode, 0) << enough.output << enough.errorOutput;
+}
+
 }  // namespace
 }  // namespace shadecheck

@@ -2,7 +2,7 @@
  * fail: it crashes, aborts, hangs, overflows its stack, returns NaN or garbage, lacks the entry
  * symbol, or declares the wrong ABI version; or misbehaves without being wrong: it exits with
  * status 0 in the middle of a call, prints to stdout, forks a process that would outlive it, or
- * hangs in create();
+ * hangs in create(), or allocates a gibibyte there;
  * or describes itself ambiguously: duplicate model or preset names, a name with a control character,
  * a model_count of 0, -1 or 10^6.
  * The "good" kind is a correct Lambertian BRDF. */
@@ -16,7 +16,17 @@
 typedef struct instance { double kd[3]; } instance;
 
 static void* create(const double* values) {
-#if defined(TEST_PLUGIN_KIND_hang_in_create)
+#if defined(TEST_PLUGIN_KIND_allocates)
+    /* A gibibyte, touched: granted without a memory limit; refused under a smaller one, which
+     * this plugin reports by aborting. */
+    {
+        const size_t bytes = (size_t)1 << 30;
+        char* block = (char*)malloc(bytes);
+        if (!block) abort();
+        for (size_t k = 0; k < bytes; k += 4096) block[k] = 1;
+        free(block);
+    }
+#elif defined(TEST_PLUGIN_KIND_hang_in_create)
     for (volatile int forever = 1; forever;) {
     }
 #elif defined(TEST_PLUGIN_KIND_printf)
