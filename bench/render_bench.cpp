@@ -43,6 +43,7 @@
 #include "bench/povray_statistics.h"
 #include "bench/tool_arguments.h"
 #include "io/command_line.h"
+#include "io/exit_status.h"
 #include "render/image_compare.h"
 #include "render/image_io.h"
 #include "render/povray_export.h"
@@ -354,14 +355,7 @@ int main(int argc, char** argv) {
     try {
         if (!args.empty() && args[0] == "--child-render") return childRender(args);
         return run(parseArguments(args));
-    } catch (const UsageError& e) {
-        std::cerr << "shadecheck_bench_render: " << e.what() << "\n";
-        return 2;
-    } catch (const SceneError& e) {
-        std::cerr << "shadecheck_bench_render: " << e.what() << "\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "shadecheck_bench_render: internal error: " << e.what() << "\n";
-        return 3;
+    } catch (...) {
+        return reportFailure("shadecheck_bench_render", std::cerr);
     }
 }

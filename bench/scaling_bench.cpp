@@ -32,6 +32,7 @@
 #include "bench/median.h"
 #include "bench/power_law_fit.h"
 #include "bench/tool_arguments.h"
+#include "io/exit_status.h"
 #include "models/blinn_phong.h"
 #include "models/rng.h"
 #include "models/warps.h"
@@ -264,14 +265,7 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
     try {
         return run(parseArguments(std::vector<std::string>(argv + 1, argv + argc)));
-    } catch (const UsageError& e) {
-        std::cerr << "shadecheck_bench_scaling: " << e.what() << "\n";
-        return 2;
-    } catch (const SceneError& e) {
-        std::cerr << "shadecheck_bench_scaling: " << e.what() << "\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "shadecheck_bench_scaling: internal error: " << e.what() << "\n";
-        return 3;
+    } catch (...) {
+        return reportFailure("shadecheck_bench_scaling", std::cerr);
     }
 }

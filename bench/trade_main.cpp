@@ -11,6 +11,7 @@
 #include "bench/trade.h"
 #include "bench/trade_json.h"
 #include "io/atomic_file.h"
+#include "io/exit_status.h"
 #include "report/build_info.h"
 #include "report/report.h"
 
@@ -61,14 +62,7 @@ int main(int argc, char** argv) {
         trade::printTable(run, std::cout);
         if (!json.empty()) writeFileAtomically(json, trade::toJsonText(run));
         return 0;
-    } catch (const std::invalid_argument& e) {
-        std::cerr << "shadecheck_trade: " << e.what() << "\n";
-        return 2;
-    } catch (const FileWriteError& e) {
-        std::cerr << "shadecheck_trade: " << e.what() << "\n";
-        return exitCodeOf(e);
-    } catch (const std::exception& e) {
-        std::cerr << "shadecheck_trade: internal error: " << e.what() << "\n";
-        return 3;
+    } catch (...) {
+        return reportFailure("shadecheck_trade", std::cerr);
     }
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/plugin_runner.h"
+#include "io/exit_status.h"
 #include "validators/config.h"
 #include "validators/pinned_values.h"
 #include "validators/result.h"
@@ -34,7 +35,7 @@ struct DifferentialOptions {
 
 // Bad input: an unknown reference, a map that does not parse or leaves the reference's range, a
 // malformed file. The message names the option, the file or the value; the command exits 2.
-class DifferentialInputError : public std::runtime_error {
+class DifferentialInputError : public std::runtime_error, public BadInput {
 public:
     using std::runtime_error::runtime_error;
 };

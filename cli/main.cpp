@@ -18,6 +18,7 @@
 #include "cli/report_command.h"
 #include "cli/scene_commands.h"
 #include "cli/validate_command.h"
+#include "io/exit_status.h"
 #include "models/isa.h"
 
 namespace {
@@ -187,8 +188,7 @@ int main(int argc, char** argv) {
         if (compare->parsed()) return shadecheck::cli::runCompare(compareOptions, std::cout, std::cerr);
         if (!mergeFiles.empty()) return shadecheck::cli::runMerge(mergeFiles, r.out, std::cout, std::cerr);
         return shadecheck::cli::runReport(r, std::cout, std::cerr);
-    } catch (const std::exception& e) {
-        std::cerr << "shadecheck: internal error: " << e.what() << "\n";
-        return 3;
+    } catch (...) {
+        return shadecheck::reportFailure("shadecheck", std::cerr);
     }
 }

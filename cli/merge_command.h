@@ -8,11 +8,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/exit_status.h"
 #include "report/report.h"
 
 namespace shadecheck::cli {
 
-class MergeError : public std::runtime_error {
+class MergeError : public std::runtime_error, public BadInput {
 public:
     using std::runtime_error::runtime_error;
 };

@@ -3,10 +3,12 @@
 # cli, bench) can use it without breaking the dependency rule.
 add_library(shadecheck_io STATIC
   atomic_file.cpp
-  deferred_termination.cpp)
+  deferred_termination.cpp
+  exit_status.cpp)
 add_library(shadecheck::io ALIAS shadecheck_io)
 target_link_libraries(shadecheck_io PUBLIC shadecheck::options)
 
 if(SHADECHECK_BUILD_TESTS)
-  shadecheck_add_gtest(io_test AREA io SOURCES atomic_file_test.cpp command_line_test.cpp LIBRARIES shadecheck::io)
+  shadecheck_add_gtest(io_test AREA io SOURCES atomic_file_test.cpp command_line_test.cpp exit_status_test.cpp
+    LIBRARIES shadecheck::io)
 endif()

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "io/exit_status.h"
+
 namespace shadecheck {
 
 class FileWriteError : public std::runtime_error {
@@ -20,7 +22,7 @@ public:
 // An output shadecheck will not replace, whatever the user asked: a symbolic link, a device, FIFO
 // or socket, a file where a folder goes (or the reverse), a folder shadecheck did not write, or
 // one of the run's own inputs. Bad usage: exit code 2 (exitCodeOf).
-class OutputRefused : public FileWriteError {
+class OutputRefused : public FileWriteError, public BadInput {
 public:
     using FileWriteError::FileWriteError;
 };

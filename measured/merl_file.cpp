@@ -115,11 +115,8 @@ void writeMerlFile(const std::filesystem::path& path, const MerlBrdf& table) {
     for (int k = 0; k < 3; ++k) toLittleEndian<std::int32_t>(dims[k], bytes.data() + 4 * k);
     for (std::size_t k = 0; k < table.stored().size(); ++k)
         toLittleEndian<double>(table.stored()[k], bytes.data() + kHeaderBytes + 8 * k);
-    try {
-        writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-    } catch (const FileWriteError& e) {
-        throw MerlFileError(std::string("MERL file: ") + e.what());
-    }
+    // A failed write stays a FileWriteError (exit 3): MerlFileError is for bad input.
+    writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace shadecheck

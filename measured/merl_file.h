@@ -8,13 +8,14 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "io/exit_status.h"
 #include "measured/merl_brdf.h"
 
 namespace shadecheck {
 
 // A malformed or unreadable file. The message names the file, the byte offset and what was
 // expected there.
-class MerlFileError : public std::runtime_error {
+class MerlFileError : public std::runtime_error, public BadInput {
 public:
     using std::runtime_error::runtime_error;
 };
@@ -29,7 +30,7 @@ inline constexpr std::uint64_t kMerlMaxBins = 16ull * 90 * 90 * 180;
 MerlBrdf readMerlFile(const std::filesystem::path& path);
 
 // Through a temporary file and a rename (io/atomic_file.h): an interrupted write leaves the
-// previous file whole. Throws MerlFileError naming the file and the system error.
+// previous file whole. Throws FileWriteError naming the file and the system error.
 void writeMerlFile(const std::filesystem::path& path, const MerlBrdf& table);
 
 }  // namespace shadecheck

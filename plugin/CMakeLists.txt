@@ -8,7 +8,7 @@ target_include_directories(shadecheck_plugin_abi INTERFACE
 
 add_library(shadecheck_plugin STATIC plugin_library.cpp isolated_process.cpp)
 add_library(shadecheck::plugin ALIAS shadecheck_plugin)
-target_link_libraries(shadecheck_plugin PUBLIC shadecheck::models shadecheck::plugin_abi PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(shadecheck_plugin PUBLIC shadecheck::models shadecheck::io shadecheck::plugin_abi PRIVATE ${CMAKE_DL_LIBS})
 
 if(SHADECHECK_BUILD_TESTS)
   # Test plugins: one correct, and one for each way a user's code can fail.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/exit_status.h"
 #include "models/model_handle.h"
 #include "models/registry.h"
 
@@ -18,7 +19,7 @@ namespace shadecheck {
 
 // Bad plugin: missing file or symbol, wrong ABI version, malformed description. The message
 // names the library, and the symbol or field.
-class PluginError : public std::runtime_error {
+class PluginError : public std::runtime_error, public BadInput {
 public:
     using std::runtime_error::runtime_error;
 };

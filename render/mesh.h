@@ -11,13 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "io/exit_status.h"
 #include "models/vec.h"
 
 namespace shadecheck::render {
 
 // A malformed or unreadable mesh file. The message is "file:line: problem" and says what was
 // expected there.
-class MeshError : public std::runtime_error {
+class MeshError : public std::runtime_error, public BadInput {
 public:
     using std::runtime_error::runtime_error;
 };

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/exit_status.h"
 #include "models/parameters.h"
 #include "models/rgb.h"
 #include "models/vec.h"
@@ -21,7 +22,7 @@ using Vec3d = Vec3<double>;
 using Rgbd = Rgb<double>;
 
 // Bad scene input. The message names the file, the JSON path and the problem.
-class SceneError : public std::runtime_error {
+class SceneError : public std::runtime_error, public BadInput {
 public:
     using std::runtime_error::runtime_error;
 };

@@ -7,11 +7,12 @@
 #include <string>
 #include <string_view>
 
+#include "io/exit_status.h"
 #include "report/report.h"
 
 namespace shadecheck {
 
-class ReportFormatError : public std::runtime_error {
+class ReportFormatError : public std::runtime_error, public BadInput {
 public:
     using std::runtime_error::runtime_error;
 };

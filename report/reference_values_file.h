@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/exit_status.h"
 #include "validators/pinned_values.h"
 
 namespace shadecheck {
@@ -16,7 +17,7 @@ inline constexpr const char* kReferenceValuesFormat = "shadecheck-reference-valu
 inline constexpr int kReferenceValuesVersion = 1;
 
 // A malformed file: "pinned.json: $.records[3].wi: expected 3 numbers, got \"up\"".
-class ReferenceValuesError : public std::runtime_error {
+class ReferenceValuesError : public std::runtime_error, public BadInput {
 public:
     using std::runtime_error::runtime_error;
 };

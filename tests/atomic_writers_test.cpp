@@ -87,7 +87,7 @@ TEST_F(AtomicWriters, MerlWriterThatCannotFinishNamesThePathAndKeepsWhatWasThere
     try {
         writeMerlFile(dir_ / "table.binary", smallTable());
         ADD_FAILURE() << "wrote over a folder";
-    } catch (const MerlFileError& e) {
+    } catch (const FileWriteError& e) {  // refused: a folder is not a file to replace
         EXPECT_NE(std::string(e.what()).find((dir_ / "table.binary").string()), std::string::npos) << e.what();
     }
     EXPECT_TRUE(fs::is_directory(dir_ / "table.binary" / "inside"));

@@ -29,6 +29,7 @@
 #include "render/scene.h"
 #include "io/atomic_file.h"
 #include "io/command_line.h"
+#include "io/exit_status.h"
 #include "report/json_report.h"
 
 namespace {
@@ -249,17 +250,7 @@ int main(int argc, char** argv) {
             return c.verdict == CompareVerdict::Pass ? 0 : 1;
         }
         return usage();
-    } catch (const SceneError& e) {
-        std::cerr << "shadecheck_scene: " << e.what() << "\n";
-        return 2;
-    } catch (const shadecheck::FileWriteError& e) {
-        std::cerr << "shadecheck_scene: " << e.what() << "\n";
-        return shadecheck::exitCodeOf(e);
-    } catch (const std::invalid_argument& e) {  // UsageError, ParameterError
-        std::cerr << "shadecheck_scene: " << e.what() << "\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "shadecheck_scene: internal error: " << e.what() << "\n";
-        return 3;
+    } catch (...) {
+        return shadecheck::reportFailure("shadecheck_scene", std::cerr);
     }
 }
