@@ -50,6 +50,7 @@ std::vector<ValidationResult> validatePlugin(const PluginRunOptions& o) {
                 ChildOutcome out = runIsolated(argv, o.timeout);
                 std::size_t done = 0;
                 for (const auto& line : out.protocolLines()) {
+                    if (done == remaining.size()) break;  // one line per validator asked for, no more
                     results.push_back(parseResultJsonLine(line, "plugin worker for " + declared.name + "/" + preset));
                     ++done;
                 }
@@ -57,9 +58,9 @@ std::vector<ValidationResult> validatePlugin(const PluginRunOptions& o) {
                 if (remaining.empty()) break;
                 // The validator it was running when it died, or when it exited early (a plugin
                 // that calls exit(0) ends the child as surely as a crash), fails; the rest run in a
-                // new child. A result is never lost because the process ended well.
-                // A hang in create() would hang every validator after it the same way: they all
-                // fail on this one timeout rather than each wait out its own.
+                // new child. A result is never lost because the process ended well. A hang in
+                // create() would hang every validator after it the same way: they all fail on this
+                // one timeout rather than each wait out its own.
                 const bool hungCreating =
                     out.kind == ChildOutcome::Kind::TimedOut && std::string(out.lastCall.function) == "create";
                 const std::size_t failed = hungCreating ? remaining.size() : 1;
