@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/json_duplicate_keys.h"
 #include "models/povray_finish.h"
 #include "models/registry.h"
 
@@ -489,6 +490,8 @@ Scene parseScene(const std::string& text, const std::string& file, const std::fi
     } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number like 1e999
         throw SceneError(file + ": not valid JSON: " + e.what());
     }
+    if (const auto duplicate = firstDuplicateKey(text))
+        throw SceneError(file + ": " + *duplicate + ": the key is given twice in one object (only one could be read)");
     return parseRoot(Node{json, "", file}, baseDir);
 }
 

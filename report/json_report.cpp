@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/json_duplicate_keys.h"
 #include "report/build_info_json.h"
 
 namespace shadecheck {
@@ -86,7 +87,10 @@ json parseOrFail(std::string_view text, const std::string& sourceName) {
     if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
         throw ReportFormatError(sourceName + ": not valid JSON: the file is empty (expected a shadecheck report object)");
     try {
-        return json::parse(text);
+        json parsed = json::parse(text);
+        if (const auto duplicate = firstDuplicateKey(text))
+            throw ReportFormatError(sourceName + ": " + *duplicate + ": the key is given twice in one object (only one could be read)");
+        return parsed;
     } catch (const json::parse_error& e) {
         // e.what() is "[json.exception.parse_error.101] parse error at line L, column C: ...";
         // drop the library's tag, keep the line, column and expectation. e.byte counts from 1.

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "io/json_duplicate_keys.h"
 
 namespace shadecheck {
 namespace {
@@ -62,6 +63,8 @@ std::vector<PinnedValue> readReferenceValues(const std::filesystem::path& path) 
     } catch (const json::parse_error& e) {
         throw ReferenceValuesError(path.string() + ": not JSON: " + e.what());
     }
+    if (const auto duplicate = firstDuplicateKey(text.str()))
+        throw ReferenceValuesError(path.string() + ": " + *duplicate + ": the key is given twice in one object (only one could be read)");
     if (!document.is_object()) reader.fail("$", "expected an object", &document);
     const json& format = reader.member(document, "$", "format");
     if (format != kReferenceValuesFormat)

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/json_duplicate_keys.h"
+
 namespace shadecheck {
 
 std::string checkTradeDocument(const std::string& text, const std::string& sourceName) {
@@ -15,6 +17,8 @@ std::string checkTradeDocument(const std::string& text, const std::string& sourc
     } catch (const nlohmann::json::parse_error& e) {
         throw std::invalid_argument(sourceName + ": not JSON: " + e.what());
     }
+    if (const auto duplicate = firstDuplicateKey(text))
+        throw std::invalid_argument(sourceName + ": " + *duplicate + ": the key is given twice in one object (only one could be read)");
     // `shadecheck bench --trade --json` writes a bench document with the trade under /trade.
     std::string prefix;
     if (j.is_object() && j.contains("schema") && j["schema"] == kBenchSchemaName) {
