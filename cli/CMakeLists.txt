@@ -1,7 +1,7 @@
 # The shadecheck command: subcommands that wire the parts, with no logic of their own.
 find_package(CLI11 CONFIG REQUIRED)
 
-add_executable(shadecheck main.cpp bench_command.cpp crash_result.cpp differential_command.cpp install_layout.cpp isa_option.cpp list_command.cpp merge_command.cpp outputs.cpp plugin_runner.cpp
+add_executable(shadecheck main.cpp bench_command.cpp crash_result.cpp differential_command.cpp install_layout.cpp isa_option.cpp list_command.cpp merge_command.cpp outputs.cpp plugin_runner.cpp seed_option.cpp
   report_command.cpp run_cases.cpp scene_commands.cpp scene_compare.cpp shard.cpp validate_command.cpp)
 target_link_libraries(shadecheck PRIVATE shadecheck::models shadecheck::validators shadecheck::report
   shadecheck::plugin shadecheck::measured CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json shadecheck::options)

@@ -17,6 +17,7 @@
 #include "cli/plugin_runner.h"
 #include "cli/report_command.h"
 #include "cli/scene_commands.h"
+#include "cli/seed_option.h"
 #include "cli/validate_command.h"
 #include "io/exit_status.h"
 #include "models/isa.h"
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
     validate->add_option("--preset", v.selection.preset, "Only this preset (default: all)");
     validate->add_option("--validator", v.selection.validator, "Only this validator (default: all)");
     validate->add_option("--tag", v.selection.tag, "Only models with this tag (e.g. microfacet, diffuse, lecture)");
-    validate->add_option("--seed", v.seed, "Seed (default: derived from validator, model, preset)");
+    shadecheck::cli::addSeedOption(*validate, v.seed, "Seed (default: derived from validator, model, preset)");
     validate->add_option("--tier", v.tier, "quick (default) or full");
     validate->add_option("--shard", v.shard, "Run shard i of n (i/n, 1-based); GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS work too");
     validate->add_option("--plugin", v.plugin, "Validate the models of this plugin library (shadecheck/plugin.h)");
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
                   "Example: shadecheck report --out shadecheck-report --tier quick");
     report->add_option("--out", r.out, "Report folder (default shadecheck-report)");
     report->add_option("--tier", r.tier, "quick (default) or full");
-    report->add_option("--seed", r.seed, "Seed (default: derived per case)");
+    shadecheck::cli::addSeedOption(*report, r.seed, "Seed (default: derived per case)");
     report->add_option("--shard", r.shard, "Run shard i of n (i/n, 1-based)");
     report->add_flag("!--no-scenes", r.scenes, "Skip the reference scene comparisons");
     report->add_option("--references", r.references, "Folder of reference scenes (default: the source tree's references/)");
