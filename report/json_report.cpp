@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/json_duplicate_keys.h"
+#include "io/read_file.h"
 #include "report/build_info_json.h"
 
 namespace shadecheck {
@@ -328,12 +329,13 @@ ValidationResult parseResultJsonLine(std::string_view line, const std::string& s
 }
 
 Report readJsonReport(const std::filesystem::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file || std::filesystem::is_directory(path))
-        throw ReportFormatError(path.string() + ": cannot open the report file");
-    std::ostringstream text;
-    text << file.rdbuf();
-    return parseJsonReport(text.str(), path.string());
+    std::string text;
+    try {
+        text = readFileWhole(path, kMaxReportFileBytes);
+    } catch (const InputFileError& e) {
+        throw ReportFormatError(std::string(e.what()) + " (expected a report file)");
+    }
+    return parseJsonReport(text, path.string());
 }
 
 }  // namespace shadecheck

@@ -2,6 +2,7 @@
 // merging shards, with errors that name the file and the JSON path.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -21,6 +22,9 @@ std::string toJsonText(const Report& report);
 
 // `sourceName` (usually the file name) prefixes every error message.
 Report parseJsonReport(std::string_view text, const std::string& sourceName);
+
+// Reports this large are refused unread: the main job's full tier writes about 10 MiB.
+inline constexpr std::uintmax_t kMaxReportFileBytes = 1ull << 30;
 
 Report readJsonReport(const std::filesystem::path& path);
 

@@ -8,6 +8,7 @@
 
 #include "io/atomic_file.h"
 #include "io/json_duplicate_keys.h"
+#include "io/read_file.h"
 
 namespace shadecheck {
 namespace {
@@ -53,18 +54,21 @@ json vec(const Vec3<double>& w) { return json::array({w.x, w.y, w.z}); }
 
 std::vector<PinnedValue> readReferenceValues(const std::filesystem::path& path) {
     Reader reader{path.string()};
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ReferenceValuesError(path.string() + ": cannot be read");
-    std::stringstream text;
-    text << in.rdbuf();
+    std::string text;
+    try {
+        text = readFileWhole(path, 256ull << 20);  // 64 pins per setting are a few hundred KiB
+    } catch (const InputFileError& e) {
+        throw ReferenceValuesError(e.what());
+    }
     json document;
     try {
-        document = json::parse(text.str());
+        document = json::parse(text);
     } catch (const json::parse_error& e) {
         throw ReferenceValuesError(path.string() + ": not JSON: " + e.what());
     }
-    if (const auto duplicate = firstDuplicateKey(text.str()))
-        throw ReferenceValuesError(path.string() + ": " + *duplicate + ": the key is given twice in one object (only one could be read)");
+    if (const auto duplicate = firstDuplicateKey(text))
+        throw ReferenceValuesError(path.string() + ": " + *duplicate +
+                                   ": the key is given twice in one object (only one could be read)");
     if (!document.is_object()) reader.fail("$", "expected an object", &document);
     const json& format = reader.member(document, "$", "format");
     if (format != kReferenceValuesFormat)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/json_duplicate_keys.h"
+#include "io/read_file.h"
 
 namespace shadecheck {
 
@@ -58,11 +59,13 @@ std::string checkTradeDocument(const std::string& text, const std::string& sourc
 }
 
 std::string readTradeDocument(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    if (!in) throw std::invalid_argument(file.string() + ": cannot be read");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return checkTradeDocument(text.str(), file.string());
+    std::string text;
+    try {
+        text = readFileWhole(file, 256ull << 20);  // a trade run of every axis is a few MiB
+    } catch (const InputFileError& e) {
+        throw std::invalid_argument(e.what());
+    }
+    return checkTradeDocument(text, file.string());
 }
 
 }  // namespace shadecheck
