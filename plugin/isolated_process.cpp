@@ -209,7 +209,8 @@ ChildOutcome runIsolated(const std::vector<std::string>& argv, std::chrono::mill
 
     // Read the three pipes until they close or the time runs out. When the child itself has
     // exited, its process group is killed: what it forked must not outlive it, nor hold the
-    // pipes open.
+    // pipes open. The child is reaped only after that (WNOWAIT), so its PID, which names the
+    // group, cannot meanwhile be given to another process.
     auto deadline = start + timeout;
     bool timedOut = false, exited = false;
     int status = 0;
@@ -223,7 +224,9 @@ ChildOutcome runIsolated(const std::vector<std::string>& argv, std::chrono::mill
                               {&errRead, &outcome.errorOutput, true},
                               {&protocolRead, &outcome.protocol, false}};
     while (outRead.fd >= 0 || errRead.fd >= 0 || protocolRead.fd >= 0) {
-        if (!exited && ::waitpid(pid, &status, WNOHANG) == pid) {
+        siginfo_t info{};
+        if (!exited && ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+            info.si_pid == pid) {
             exited = true;
             ::kill(-pid, SIGKILL);
         }
@@ -255,9 +258,7 @@ ChildOutcome runIsolated(const std::vector<std::string>& argv, std::chrono::mill
         }
     }
     ::kill(-pid, SIGKILL);  // on a timeout the child too; otherwise anything it left behind
-    if (!exited) {
-        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-        }
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
     std::memcpy(&outcome.lastCall, shared, sizeof(PluginCallRecord));
     outcome.lastCall.function[sizeof outcome.lastCall.function - 1] = '\0';
