@@ -159,24 +159,27 @@ TEST(MisbehavingPlugins, NothingAPluginForksOutlivesTheRun) {
 TEST(MisbehavingPlugins, AHangInCreateCostsOneTimeoutPerPreset) {
     const fs::path dir = fs::temp_directory_path() / ("shadecheck-hang-create-" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    const auto start = std::chrono::steady_clock::now();
+    ::setenv("TEST_PLUGIN_CREATE_LOG", (dir / "creates").c_str(), 1);
     const ChildOutcome run = runIsolated({SHADECHECK_EXE, "validate", "--plugin",
                                           std::string(TEST_PLUGIN_DIR) + "/test_plugin_hang_in_create.so", "--preset",
                                           "typical", "--plugin-timeout", "0.5", "--json", (dir / "r.json").string()},
                                          120s);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ::unsetenv("TEST_PLUGIN_CREATE_LOG");
     ASSERT_EQ(run.kind, ChildOutcome::Kind::Exited) << run.describe();
     EXPECT_EQ(run.exitCode, 1) << run.errorOutput;
     const Report report = readJsonReport(dir / "r.json");
+    std::ifstream log(dir / "creates");
+    int creates = 0;
+    for (std::string line; std::getline(log, line);) ++creates;
     fs::remove_all(dir);
+    // One child entered create() and hung; seven would mean each validator waited out its own.
+    EXPECT_EQ(creates, 1) << "the hang was waited out more than once";
     EXPECT_EQ(report.results.size(), 7u) << "every validator of the preset has its verdict";
     for (const auto& r : report.results) {
         EXPECT_EQ(r.verdict, Verdict::Fail) << r.validator;
         EXPECT_NE(r.message.find("did not finish within the time limit"), std::string::npos) << r.message;
         EXPECT_NE(r.worst.what.find("create"), std::string::npos) << r.worst.what;
     }
-    // One 0.5 s timeout and start-up; seven would take 3.5 s.
-    EXPECT_LT(seconds, 3.0) << "the hang was waited out more than once";
 }
 
 // --plugin-memory bounds each worker's address space: a plugin that allocates beyond it gets a

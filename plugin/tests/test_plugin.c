@@ -27,6 +27,15 @@ static void* create(const double* values) {
         free(block);
     }
 #elif defined(TEST_PLUGIN_KIND_hang_in_create)
+    /* One line per call, where the test reads how often create() was entered. */
+    const char* calls = getenv("TEST_PLUGIN_CREATE_LOG");
+    if (calls) {
+        FILE* f = fopen(calls, "a");
+        if (f) {
+            fputs("create\n", f);
+            fclose(f);
+        }
+    }
     for (volatile int forever = 1; forever;) {
     }
 #elif defined(TEST_PLUGIN_KIND_printf)
