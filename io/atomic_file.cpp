@@ -15,6 +15,7 @@
 #include <string>
 
 #include "io/deferred_termination.h"
+#include "io/write_all.h"
 
 namespace fs = std::filesystem;
 
@@ -157,18 +158,9 @@ void swapFolder(const fs::path& staging, const fs::path& target) {
 void writeWhole(const fs::path& path, std::string_view contents, const fs::path& target, bool create = false) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC | (create ? O_CREAT : 0), 0666);
     if (fd < 0) fail(target, "opening the temporary file", errno);
-    const char* data = contents.data();
-    std::size_t left = contents.size();
-    while (left > 0) {
-        const ssize_t written = ::write(fd, data, left);
-        if (written < 0) {
-            if (errno == EINTR) continue;
-            const int error = errno;
-            ::close(fd);
-            fail(target, "writing", error);
-        }
-        data += written;
-        left -= static_cast<std::size_t>(written);
+    if (const int error = writeAll(fd, contents); error != 0) {
+        ::close(fd);
+        fail(target, "writing", error);
     }
     if (::close(fd) != 0) fail(target, "writing", errno);
 }

@@ -13,4 +13,7 @@ namespace shadecheck {
 // object, or nullopt when there is none (or the text is not valid JSON: the parse reports that).
 std::optional<std::string> firstDuplicateKey(std::string_view text);
 
+// What every reader says after the pointer of a duplicate key.
+inline constexpr const char* kDuplicateKeyProblem = ": the key is given twice in one object (only one could be read)";
+
 }  // namespace shadecheck

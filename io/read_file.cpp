@@ -10,7 +10,7 @@ namespace shadecheck {
 std::string readFileWhole(const fs::path& path, std::uintmax_t maxBytes) {
     std::error_code error;
     const fs::file_status st = fs::status(path, error);  // follows symbolic links: reading one is fine
-    if (!fs::exists(st)) throw InputFileError(path.string() + ": no such file");
+    if (!fs::exists(st)) throw InputFileError(path, "no such file");
     if (!fs::is_regular_file(st)) {
         const char* what = fs::is_directory(st)   ? "a folder"
                            : fs::is_fifo(st)      ? "a FIFO"
@@ -18,18 +18,17 @@ std::string readFileWhole(const fs::path& path, std::uintmax_t maxBytes) {
                            : fs::is_block_file(st)     ? "a block device"
                            : fs::is_socket(st)         ? "a socket"
                                                        : "not a regular file";
-        throw InputFileError(path.string() + ": it is " + what + ", not a regular file");
+        throw InputFileError(path, std::string("it is ") + what + ", not a regular file");
     }
     const std::uintmax_t bytes = fs::file_size(path, error);
-    if (error) throw InputFileError(path.string() + ": cannot be read: " + error.message());
+    if (error) throw InputFileError(path, "cannot be read: " + error.message());
     if (bytes > maxBytes)
-        throw InputFileError(path.string() + ": " + std::to_string(bytes) + " bytes, more than the limit of " +
-                             std::to_string(maxBytes));
+        throw InputFileError(path, std::to_string(bytes) + " bytes, more than the limit of " + std::to_string(maxBytes));
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputFileError(path.string() + ": cannot be read");
+    if (!in) throw InputFileError(path, "cannot be read");
     std::ostringstream text;
     text << in.rdbuf();
-    if (in.bad()) throw InputFileError(path.string() + ": cannot be read");
+    if (in.bad()) throw InputFileError(path, "cannot be read");
     return text.str();
 }
 

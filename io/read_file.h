@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "io/exit_status.h"
 
@@ -13,7 +14,13 @@ namespace shadecheck {
 
 class InputFileError : public std::runtime_error, public BadInput {
 public:
-    using std::runtime_error::runtime_error;
+    InputFileError(const std::filesystem::path& path, std::string problem)
+        : std::runtime_error(path.string() + ": " + problem), problem_(std::move(problem)) {}
+    // The reason without the path: "it is a FIFO, not a regular file".
+    const std::string& problem() const { return problem_; }
+
+private:
+    std::string problem_;
 };
 
 // The bytes of `path`. Throws InputFileError naming the path and the reason (missing, not a

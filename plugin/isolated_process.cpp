@@ -14,6 +14,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/write_all.h"
+
 extern char** environ;
 
 namespace shadecheck {
@@ -111,17 +113,8 @@ void writeProtocolLine(std::string_view line) {
     if (!fdText) std::fflush(stdout);
     std::string text(line);
     text.push_back('\n');
-    const char* data = text.data();
-    std::size_t left = text.size();
-    while (left > 0) {
-        const ssize_t written = ::write(fd, data, left);
-        if (written < 0) {
-            if (errno == EINTR) continue;
-            throw std::runtime_error(std::string("writing to the parent: ") + std::strerror(errno));
-        }
-        data += written;
-        left -= static_cast<std::size_t>(written);
-    }
+    if (const int error = writeAll(fd, text); error != 0)
+        throw std::runtime_error(std::string("writing to the parent: ") + std::strerror(error));
 }
 
 PluginCallRecord* sharedCallRecordFromEnvironment() {

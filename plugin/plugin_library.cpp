@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "io/printable_text.h"
 #include "models/warps.h"
 #include "shadecheck/plugin.h"
 
@@ -114,14 +115,12 @@ ParameterSet unflatten(const std::vector<ParameterSpec>& schema, const double* f
     return values;
 }
 
-// A name goes into report lines, file names and reproduce commands: no control characters (a
-// newline would forge a line of the report, an escape sequence repaint the terminal).
+// A name goes into report lines, file names and reproduce commands (io/printable_text.h).
 void checkName(const std::string& where, const char* field, const char* name) {
-    for (const char* c = name; *c; ++c)
-        if (static_cast<unsigned char>(*c) < 0x20 || *c == 0x7f)
-            throw PluginError(where + ": field '" + field + "' holds the control character " +
-                              std::to_string(static_cast<unsigned char>(*c)) + " at byte " + std::to_string(c - name) +
-                              "; names are printable text");
+    if (const auto at = firstControlCharacter(name))
+        throw PluginError(where + ": field '" + field + "' holds the control character " +
+                          std::to_string(static_cast<unsigned char>(name[*at])) + " at byte " + std::to_string(*at) +
+                          "; names are printable text");
 }
 
 void checkDescription(const std::filesystem::path& path, int index, const sc_model& m) {

@@ -1,7 +1,6 @@
 #include "render/scene.h"
 
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <sstream>
@@ -10,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "io/json_duplicate_keys.h"
+#include "io/printable_text.h"
+#include "io/read_file.h"
 #include "models/povray_finish.h"
 #include "models/registry.h"
 
@@ -109,14 +110,14 @@ std::string string(const Node& node) {
     return node.value.get<std::string>();
 }
 
-// A scene's name names its report case, its image files and its reproduce line: printable text.
+// A scene's name names its report case, its image files and its reproduce line: printable text
+// (io/printable_text.h).
 std::string name(const Node& node) {
     const std::string text = string(node);
     if (text.empty()) node.fail("expected a name, got the empty string");
-    for (std::size_t k = 0; k < text.size(); ++k)
-        if (static_cast<unsigned char>(text[k]) < 0x20 || text[k] == 0x7f)
-            node.fail("the control character " + std::to_string(static_cast<unsigned char>(text[k])) + " at byte " +
-                      std::to_string(k) + "; a name is printable text");
+    if (const auto at = firstControlCharacter(text))
+        node.fail("the control character " + std::to_string(static_cast<unsigned char>(text[*at])) + " at byte " +
+                  std::to_string(*at) + "; a name is printable text");
     return text;
 }
 
@@ -491,22 +492,18 @@ Scene parseScene(const std::string& text, const std::string& file, const std::fi
         throw SceneError(file + ": not valid JSON: " + e.what());
     }
     if (const auto duplicate = firstDuplicateKey(text))
-        throw SceneError(file + ": " + *duplicate + ": the key is given twice in one object (only one could be read)");
+        throw SceneError(file + ": " + *duplicate + kDuplicateKeyProblem);
     return parseRoot(Node{json, "", file}, baseDir);
 }
 
 Scene loadScene(const std::filesystem::path& file) {
-    std::error_code error;
-    const std::uintmax_t bytes = std::filesystem::file_size(file, error);
-    if (error) throw SceneError(file.string() + ": cannot read the scene file: " + error.message());
-    if (bytes > kMaxSceneFileBytes)
-        throw SceneError(file.string() + ": the scene file has " + std::to_string(bytes) + " bytes, more than the limit of " +
-                         std::to_string(kMaxSceneFileBytes));
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw SceneError(file.string() + ": cannot open the scene file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    Scene scene = parseScene(text.str(), file.string(), file.parent_path());
+    std::string text;
+    try {
+        text = readFileWhole(file, kMaxSceneFileBytes);
+    } catch (const InputFileError& e) {
+        throw SceneError(file.string() + ": cannot read the scene file: " + e.problem());
+    }
+    Scene scene = parseScene(text, file.string(), file.parent_path());
     scene.file = file;
     if (scene.name.empty()) scene.name = file.parent_path().filename().string();
     return scene;

@@ -90,7 +90,7 @@ json parseOrFail(std::string_view text, const std::string& sourceName) {
     try {
         json parsed = json::parse(text);
         if (const auto duplicate = firstDuplicateKey(text))
-            throw ReportFormatError(sourceName + ": " + *duplicate + ": the key is given twice in one object (only one could be read)");
+            throw ReportFormatError(sourceName + ": " + *duplicate + kDuplicateKeyProblem);
         return parsed;
     } catch (const json::parse_error& e) {
         // e.what() is "[json.exception.parse_error.101] parse error at line L, column C: ...";

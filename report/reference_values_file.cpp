@@ -68,7 +68,7 @@ std::vector<PinnedValue> readReferenceValues(const std::filesystem::path& path) 
     }
     if (const auto duplicate = firstDuplicateKey(text))
         throw ReferenceValuesError(path.string() + ": " + *duplicate +
-                                   ": the key is given twice in one object (only one could be read)");
+                                   kDuplicateKeyProblem);
     if (!document.is_object()) reader.fail("$", "expected an object", &document);
     const json& format = reader.member(document, "$", "format");
     if (format != kReferenceValuesFormat)

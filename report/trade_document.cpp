@@ -19,7 +19,7 @@ std::string checkTradeDocument(const std::string& text, const std::string& sourc
         throw std::invalid_argument(sourceName + ": not JSON: " + e.what());
     }
     if (const auto duplicate = firstDuplicateKey(text))
-        throw std::invalid_argument(sourceName + ": " + *duplicate + ": the key is given twice in one object (only one could be read)");
+        throw std::invalid_argument(sourceName + ": " + *duplicate + kDuplicateKeyProblem);
     // `shadecheck bench --trade --json` writes a bench document with the trade under /trade.
     std::string prefix;
     if (j.is_object() && j.contains("schema") && j["schema"] == kBenchSchemaName) {
