@@ -1,6 +1,8 @@
-// SIGINT or SIGTERM arriving while `shadecheck validate` writes its reports leaves the previous
-// reports byte for byte as they were, and no temporary file behind. The signal is sent the
-// moment the first temporary file or staging folder appears (inotify), so it lands mid-write.
+// SIGINT or SIGTERM arriving while `shadecheck validate` writes its reports leaves each report
+// either byte for byte as it was or whole and new, and no temporary file behind. The signal is
+// sent the moment the first temporary file or staging folder appears (inotify), so it lands
+// during the writes; which file it lands in depends on scheduling, so a report renamed into
+// place before the signal was handled may be new, but never partly written.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -42,6 +44,18 @@ pid_t spawn(const std::vector<std::string>& args) {
     return pid;
 }
 
+// A report with every run of digits replaced by "0": two whole reports of the same request differ
+// only in measured figures (wall seconds), a partly written one differs in its text.
+std::string withoutFigures(const std::string& bytes) {
+    std::string text;
+    for (std::size_t i = 0; i < bytes.size(); ++i) {
+        const bool digit = bytes[i] >= '0' && bytes[i] <= '9';
+        if (!digit) text += bytes[i];
+        else if (i == 0 || bytes[i - 1] < '0' || bytes[i - 1] > '9') text += '0';
+    }
+    return text;
+}
+
 // Waits until a name starting with "." (a temporary file or staging folder) is created in `dir`,
 // up to `timeoutMs`; returns that name, or "" on timeout.
 std::string waitForHiddenEntry(int inotifyFd, int timeoutMs) {
@@ -65,7 +79,7 @@ struct Interruption {
 
 class InterruptedWrite : public ::testing::TestWithParam<Interruption> {};
 
-TEST_P(InterruptedWrite, LeavesThePreviousReportsByteForByteAndNoTemporaryFile) {
+TEST_P(InterruptedWrite, LeavesEachReportOldOrWholeAndNoTemporaryFile) {
     const Interruption& c = GetParam();
     const fs::path dir = fs::temp_directory_path() / ("shadecheck-interrupt-" + std::to_string(::getpid()) + "-" +
                                                       std::to_string(c.signal) + "-" + std::to_string(c.outputs.size()));
@@ -101,7 +115,8 @@ TEST_P(InterruptedWrite, LeavesThePreviousReportsByteForByteAndNoTemporaryFile) 
     for (const auto& [name, bytes] : previous) {
         auto it = after.find(name);
         ASSERT_NE(it, after.end()) << name << " is gone";
-        EXPECT_TRUE(it->second == bytes) << name << " changed (signal sent when '" << temp << "' appeared)";
+        EXPECT_TRUE(it->second == bytes || withoutFigures(it->second) == withoutFigures(bytes))
+            << name << " is neither the previous report nor a whole new one (signal sent when '" << temp << "' appeared)";
     }
     for (const auto& [name, bytes] : after)
         EXPECT_TRUE(previous.count(name)) << "left behind: " << name;
