@@ -1,17 +1,11 @@
-# The shadecheck command: subcommands that wire the parts, with no logic of their own.
+# The shadecheck command: argument parsing only; each subcommand calls its job in runner/.
 find_package(CLI11 CONFIG REQUIRED)
 
-add_executable(shadecheck main.cpp bench_command.cpp crash_result.cpp differential_command.cpp install_layout.cpp isa_option.cpp list_command.cpp merge_command.cpp outputs.cpp plugin_runner.cpp seed_option.cpp
-  report_command.cpp run_cases.cpp scene_commands.cpp scene_compare.cpp shard.cpp validate_command.cpp)
-target_link_libraries(shadecheck PRIVATE shadecheck::models shadecheck::validators shadecheck::report
-  shadecheck::plugin shadecheck::measured CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json shadecheck::options)
+add_executable(shadecheck main.cpp isa_option.cpp seed_option.cpp)
+target_link_libraries(shadecheck PRIVATE shadecheck::runner CLI11::CLI11 TBB::tbb shadecheck::options)
 # The main job compares the reference scenes through shadecheck_scene, a separate process
 # (OpenImageIO costs every process that links it 0.7 s of start-up).
 add_dependencies(shadecheck shadecheck_scene)
-target_compile_definitions(shadecheck PRIVATE
-  SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references"
-  SHADECHECK_SCENE_TOOL="$<TARGET_FILE:shadecheck_scene>"
-  SHADECHECK_BENCH_DIR="${PROJECT_BINARY_DIR}/bench")
 
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(cli_test AREA cli SOURCES cli_test.cpp LIBRARIES shadecheck::plugin shadecheck::report

@@ -10,17 +10,17 @@
 #include <iostream>
 #include <string>
 
-#include "cli/bench_command.h"
 #include "cli/isa_option.h"
-#include "cli/list_command.h"
-#include "cli/merge_command.h"
-#include "cli/plugin_runner.h"
-#include "cli/report_command.h"
-#include "cli/scene_commands.h"
 #include "cli/seed_option.h"
-#include "cli/validate_command.h"
 #include "io/exit_status.h"
 #include "models/isa.h"
+#include "runner/bench.h"
+#include "runner/list.h"
+#include "runner/main_job.h"
+#include "runner/merge.h"
+#include "runner/plugin_runner.h"
+#include "runner/scene_jobs.h"
+#include "runner/validate.h"
 
 namespace {
 
@@ -31,7 +31,7 @@ std::filesystem::path selfPath(const char* argv0) {
 }
 
 // --json, --junit, --markdown and --html: where a subcommand writes its reports.
-void addReportOutputs(CLI::App& command, shadecheck::cli::OutputOptions& outputs) {
+void addReportOutputs(CLI::App& command, shadecheck::runner::OutputOptions& outputs) {
     command.add_option("--json", outputs.json, "Write the JSON report here");
     command.add_option("--junit", outputs.junit, "Write JUnit XML here");
     command.add_option("--markdown", outputs.markdown, "Write a Markdown summary here");
@@ -41,7 +41,7 @@ void addReportOutputs(CLI::App& command, shadecheck::cli::OutputOptions& outputs
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc >= 2 && std::string(argv[1]) == "__plugin-worker") return shadecheck::cli::runPluginWorker(argc, argv);
+    if (argc >= 2 && std::string(argv[1]) == "__plugin-worker") return shadecheck::runner::runPluginWorker(argc, argv);
 
     CLI::App app{"shadecheck: a physically-verified shading test suite and benchmark harness.\n"
                  "With no subcommand: validate every built-in model, compare every reference scene, and write\n"
@@ -51,14 +51,14 @@ int main(int argc, char** argv) {
     int jobs = 0;  // 0: one per core
     std::string isa;  // empty: SHADECHECK_ISA, else native
 
-    shadecheck::cli::ListOptions listOptions;
+    shadecheck::runner::ListOptions listOptions;
     CLI::App* list = app.add_subcommand(
         "list", "List every built-in model with its claims and presets, evaluating each preset.\n"
                 "Example: shadecheck list --model phong-normalized");
     list->add_option("--model", listOptions.model, "Only this model");
     list->add_flag("!--no-eval", listOptions.evaluate, "Only list, do not evaluate the presets");
 
-    shadecheck::cli::ValidateOptions v;
+    shadecheck::runner::ValidateOptions v;
     CLI::App* validate = app.add_subcommand(
         "validate", "Run the property validators on built-in models or a plugin's, and write reports.\n"
                     "Examples: shadecheck validate --model phong-lecture --preset typical --validator reciprocity\n"
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
 
     validate->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(CLI::PositiveNumber);
 
-    shadecheck::cli::RenderOptions renderOptions;
+    shadecheck::runner::RenderOptions renderOptions;
     CLI::App* render = app.add_subcommand(
         "render", "Render a scene (docs/scene-format.md) with shadecheck's Embree renderer.\n"
                   "Example: shadecheck render references/04_phong/scene.json phong.png --size 256 256");
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
     render->add_option("--scene-tool", renderOptions.sceneTool, "The shadecheck_scene executable (default: the built one)");
     shadecheck::cli::addIsaOption(*render, isa);
 
-    shadecheck::cli::CompareOptions compareOptions;
+    shadecheck::runner::CompareOptions compareOptions;
     CLI::App* compare = app.add_subcommand(
         "compare", "Render reference scenes with the povray integrator and compare them with POV-Ray's renders.\n"
                    "Examples: shadecheck compare                                   # every reference scene\n"
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
     compare->add_option("--jobs", jobs, "Scenes compared at once (default: one per core)")->check(CLI::PositiveNumber);
     shadecheck::cli::addIsaOption(*compare, isa);
 
-    shadecheck::cli::BenchOptions benchOptions;
+    shadecheck::runner::BenchOptions benchOptions;
     CLI::App* bench = app.add_subcommand(
         "bench", "Run the Google Benchmark suites (JSON output), or with --trade the speed/accuracy trade runner:\n"
                  "error and time of every variant per axis, and the Pareto front.\n"
@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
     bench->add_option("--json", benchOptions.json, "Write the combined results here");
     shadecheck::cli::addIsaOption(*bench, isa);
 
-    shadecheck::cli::ReportOptions r;
+    shadecheck::runner::ReportOptions r;
     CLI::App* report = app.add_subcommand(
         "report", "The main job: validate every built-in model, compare every reference scene with POV-Ray,\n"
                   "write the HTML report with report.json, junit.xml and summary.md.\n"
@@ -182,13 +182,13 @@ int main(int argc, char** argv) {
     std::optional<tbb::global_control> threads;
     if (jobs > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs));
     try {
-        if (list->parsed()) return shadecheck::cli::runList(listOptions, std::cout);
-        if (bench->parsed()) return shadecheck::cli::runBench(benchOptions, std::cout, std::cerr);
-        if (validate->parsed()) return shadecheck::cli::runValidate(v, selfPath(argv[0]), std::cout, std::cerr);
-        if (render->parsed()) return shadecheck::cli::runRender(renderOptions, std::cerr);
-        if (compare->parsed()) return shadecheck::cli::runCompare(compareOptions, std::cout, std::cerr);
-        if (!mergeFiles.empty()) return shadecheck::cli::runMerge(mergeFiles, r.out, std::cout, std::cerr);
-        return shadecheck::cli::runReport(r, std::cout, std::cerr);
+        if (list->parsed()) return shadecheck::runner::runList(listOptions, std::cout);
+        if (bench->parsed()) return shadecheck::runner::runBench(benchOptions, std::cout, std::cerr);
+        if (validate->parsed()) return shadecheck::runner::runValidate(v, selfPath(argv[0]), std::cout, std::cerr);
+        if (render->parsed()) return shadecheck::runner::runRender(renderOptions, std::cerr);
+        if (compare->parsed()) return shadecheck::runner::runCompare(compareOptions, std::cout, std::cerr);
+        if (!mergeFiles.empty()) return shadecheck::runner::runMerge(mergeFiles, r.out, std::cout, std::cerr);
+        return shadecheck::runner::runReport(r, std::cout, std::cerr);
     } catch (...) {
         return shadecheck::reportFailure("shadecheck", std::cerr);
     }

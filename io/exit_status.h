@@ -3,6 +3,7 @@
 // blocks in each main.
 #pragma once
 
+#include <optional>
 #include <ostream>
 #include <string_view>
 
@@ -17,8 +18,20 @@ public:
 };
 
 // In a catch block: prints the error being handled as "TOOL: message" ("TOOL: internal error:
-// message" when it is not bad input, nor an output the system could not write) and returns the
-// exit code for it: 2 for bad input, 3 otherwise.
+// message" when it is not bad input, nor an output the system could not write; no "TOOL: " when
+// `tool` is empty) and returns the exit code for it: 2 for bad input, 3 otherwise.
 int reportFailure(std::string_view tool, std::ostream& err);
+
+// Runs one step of a job: nullopt when it returned, else the exit code reportFailure gives for
+// what it threw (after printing the message).
+template <typename Step>
+std::optional<int> exitCodeIfItThrows(std::string_view tool, std::ostream& err, Step&& step) {
+    try {
+        step();
+        return std::nullopt;
+    } catch (...) {
+        return reportFailure(tool, err);
+    }
+}
 
 }  // namespace shadecheck

@@ -5,7 +5,7 @@
 #include <iosfwd>
 #include <string>
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct ListOptions {
     std::string model;     // empty: all models
@@ -14,4 +14,4 @@ struct ListOptions {
 
 int runList(const ListOptions& options, std::ostream& out);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -1,6 +1,6 @@
-#include "cli/crash_result.h"
+#include "runner/crash_result.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 ValidationResult crashResult(const CrashedCase& c, const ChildOutcome& out) {
     ValidationResult r;
@@ -30,4 +30,4 @@ ValidationResult crashResult(const CrashedCase& c, const ChildOutcome& out) {
     return r;
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -1,4 +1,4 @@
-#include "cli/scene_compare.h"
+#include "runner/scene_compare.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,7 +10,7 @@
 #include "plugin/isolated_process.h"
 #include "report/json_report.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 namespace {
 
 namespace fs = std::filesystem;
@@ -99,4 +99,4 @@ std::vector<SceneRun> compareScenes(const std::vector<SceneInput>& scenes, const
     return runs;
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -9,11 +9,11 @@
 #include <optional>
 #include <string>
 
-#include "cli/differential_command.h"
-#include "cli/outputs.h"
-#include "cli/run_cases.h"
+#include "runner/differential.h"
+#include "runner/outputs.h"
+#include "runner/run_cases.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct ValidateOptions {
     Selection selection;
@@ -33,4 +33,4 @@ struct ValidateOptions {
 int runValidate(const ValidateOptions& options, const std::filesystem::path& self, std::ostream& out,
                 std::ostream& err);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -11,7 +11,7 @@
 #include "io/exit_status.h"
 #include "report/report.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 class MergeError : public std::runtime_error, public BadInput {
 public:
@@ -25,4 +25,4 @@ Report mergeReports(const std::vector<std::filesystem::path>& files);
 int runMerge(const std::vector<std::filesystem::path>& files, const std::filesystem::path& out, std::ostream& cout,
              std::ostream& err);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -1,14 +1,14 @@
-#include "cli/outputs.h"
+#include "runner/outputs.h"
 
 #include <set>
 
-#include "models/registry.h"
 #include "io/atomic_file.h"
+#include "models/registry.h"
 #include "report/json_report.h"
 #include "report/junit_report.h"
 #include "report/markdown_report.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 Report makeReport(std::vector<ValidationResult> results, Tier tier, std::uint64_t seed, const Shard& shard,
                   double wallSeconds, const Enumeration& enumeration) {
@@ -101,4 +101,4 @@ int exitCodeFor(const std::vector<ValidationResult>& results) {
     return error ? 3 : 0;
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -1,9 +1,9 @@
-#include "cli/shard.h"
+#include "runner/shard.h"
 
 #include <charconv>
 #include <cstdlib>
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 namespace {
 
 std::optional<int> parseInt(std::string_view text) {
@@ -41,4 +41,4 @@ std::optional<Shard> resolveShard(const std::string& option, std::string& error)
     return Shard{*i, *n};
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

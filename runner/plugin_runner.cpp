@@ -1,4 +1,4 @@
-#include "cli/plugin_runner.h"
+#include "runner/plugin_runner.h"
 
 #include <sys/resource.h>
 
@@ -8,14 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/crash_result.h"
-#include "cli/differential_command.h"
 #include "plugin/isolated_process.h"
 #include "plugin/plugin_library.h"
 #include "report/json_report.h"
+#include "runner/crash_result.h"
+#include "runner/differential.h"
 #include "validators/suite.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 std::vector<PluginModel> describePlugin(const PluginRunOptions& o) {
     ChildOutcome out = runIsolated({o.self.string(), "__plugin-worker", "--describe", o.plugin.string()}, o.timeout);
@@ -149,4 +149,4 @@ int runPluginWorker(int argc, char** argv) {
     }
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -1,4 +1,4 @@
-#include "cli/list_command.h"
+#include "runner/list.h"
 
 #include <cstdio>
 #include <ostream>
@@ -6,7 +6,7 @@
 #include "models/registry.h"
 #include "models/rng.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 namespace {
 
 std::string claimsText(const Claims& c) {
@@ -80,4 +80,4 @@ int runList(const ListOptions& options, std::ostream& out) {
     return 0;
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/outputs.h"
+#include "runner/outputs.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct RenderOptions {
     std::filesystem::path scene;   // scene.json
@@ -35,4 +35,4 @@ int runRender(const RenderOptions& options, std::ostream& err);
 // One line per scene; exit code as `validate` (0 all pass, 1 one failed, 2 bad input, 3 error).
 int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& err);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

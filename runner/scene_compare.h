@@ -11,7 +11,7 @@
 #include "report/html_report.h"
 #include "validators/result.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct SceneRun {
     std::string name;
@@ -46,4 +46,4 @@ SceneRun compareScene(const SceneInput& scene, const std::filesystem::path& tool
 std::vector<SceneRun> compareScenes(const std::vector<SceneInput>& scenes, const std::filesystem::path& tool,
                                     const std::filesystem::path& work);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -1,16 +1,16 @@
-#include "cli/merge_command.h"
+#include "runner/merge.h"
 
 #include <algorithm>
 #include <map>
 #include <optional>
 #include <ostream>
 
-#include "cli/outputs.h"
-#include "cli/shard.h"
 #include "io/atomic_file.h"
 #include "report/json_report.h"
+#include "runner/outputs.h"
+#include "runner/shard.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 Report mergeReports(const std::vector<std::filesystem::path>& files) {
     if (files.empty()) throw MergeError("no shard reports given");
     std::vector<Report> shards;
@@ -84,27 +84,18 @@ Report mergeReports(const std::vector<std::filesystem::path>& files) {
 int runMerge(const std::vector<std::filesystem::path>& files, const std::filesystem::path& out, std::ostream& cout,
              std::ostream& err) {
     if (auto refused = refusedOutputs({.html = out}, files, err, "shadecheck report --merge")) return *refused;
+    constexpr std::string_view kCommand = "shadecheck report --merge";
     Report merged;
-    try {
-        merged = mergeReports(files);
-    } catch (const MergeError& e) {
-        err << "shadecheck report --merge: " << e.what() << "\n";
-        return 2;
-    } catch (const ReportFormatError& e) {
-        err << "shadecheck report --merge: " << e.what() << "\n";
-        return 2;
-    }
-    try {
+    if (const auto refused = exitCodeIfItThrows(kCommand, err, [&] { merged = mergeReports(files); })) return *refused;
+    const auto unwritten = exitCodeIfItThrows(kCommand, err, [&] {
         writeOutputs(merged, {{}, {}, {}, out});
         writeOutputs(merged, {{}, out / "junit.xml", out / "summary.md", {}});
-    } catch (const FileWriteError& e) {
-        err << "shadecheck report --merge: " << e.what() << "\n";
-        return exitCodeOf(e);
-    }
+    });
+    if (unwritten) return *unwritten;
     VerdictCounts c = countVerdicts(merged.results);
     cout << "merged " << files.size() << " shards: " << c.total() << " results, " << c.fail << " failures, " << c.error
          << " errors\nreport: " << (out / "index.html").string() << "\n";
     return exitCodeFor(merged.results);
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "cli/shard.h"
 #include "report/html_report.h"
 #include "report/report.h"
+#include "runner/shard.h"
 #include "validators/config.h"
 #include "validators/suite.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct OutputOptions {
     std::filesystem::path json{}, junit{}, markdown{}, html{};  // empty: not written
@@ -51,4 +51,4 @@ void writeOutputs(const Report& report, const OutputOptions& options, const std:
 // 0 when every verdict is acceptable, 1 when one failed, 3 when one is an error of the run.
 int exitCodeFor(const std::vector<ValidationResult>& results);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

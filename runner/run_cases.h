@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/shard.h"
+#include "runner/shard.h"
 #include "validators/suite.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct Selection {
     std::string model;      // empty: all
@@ -36,4 +36,4 @@ std::vector<ValidationResult> runCases(const std::vector<SuiteCase>& cases, Tier
 // Whether standard error is a terminal and CI is not set.
 bool progressWanted();
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

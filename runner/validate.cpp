@@ -1,18 +1,19 @@
-#include "cli/validate_command.h"
+#include "runner/validate.h"
 
 #include <chrono>
 #include <iomanip>
+#include <string_view>
 #include <optional>
 #include <ostream>
 #include <vector>
 
-#include "cli/differential_command.h"
-#include "cli/plugin_runner.h"
-#include "plugin/plugin_library.h"
-#include "io/atomic_file.h"
+#include "runner/differential.h"
+#include "runner/plugin_runner.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 namespace {
+
+constexpr std::string_view kCommand = "shadecheck validate";
 
 void printDetails(const ValidationResult& r, std::ostream& out) {
     for (const auto& note : r.notes) out << "    note: " << note << "\n";
@@ -22,26 +23,6 @@ void printDetails(const ValidationResult& r, std::ostream& out) {
         out << "    curve " << c.name << " (" << c.xLabel << " -> " << c.yLabel << "):";
         for (std::size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) out << " " << c.x[i] << ":" << c.y[i];
         out << "\n";
-    }
-}
-
-// Runs one step of validate: a refused input (bad differential options, a plugin that cannot be
-// loaded) gives exit code 2 and an output that cannot be written 3, each with its message;
-// nullopt when the step succeeded.
-template <typename Step>
-std::optional<int> runStep(std::ostream& err, Step&& step) {
-    try {
-        step();
-        return std::nullopt;
-    } catch (const DifferentialInputError& e) {
-        err << "shadecheck validate: " << e.what() << "\n";
-        return 2;
-    } catch (const PluginError& e) {
-        err << "shadecheck validate: " << e.what() << "\n";
-        return 2;
-    } catch (const FileWriteError& e) {
-        err << "shadecheck validate: " << e.what() << "\n";
-        return exitCodeOf(e);
     }
 }
 
@@ -80,12 +61,7 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
     // result per candidate model; `--validator differential` runs it alone.
     const DifferentialOptions& differential = options.differential;
     const bool differentialOnly = options.selection.validator == "differential";
-    try {
-        checkDifferentialOptions(differential);
-    } catch (const DifferentialInputError& e) {
-        err << "shadecheck validate: " << e.what() << "\n";
-        return 2;
-    }
+    if (const auto refused = exitCodeIfItThrows(kCommand, err, [&] { checkDifferentialOptions(differential); })) return *refused;
     if (differentialOnly && !differential.comparing()) {
         err << "shadecheck validate: --validator differential needs --reference, --reference-table or --reference-values\n";
         return 2;
@@ -116,7 +92,7 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
         p.self = self;
     }
     if (!differential.writeReferenceValues.empty()) {
-        const auto refused = runStep(err, [&] {
+        const auto refused = exitCodeIfItThrows(kCommand, err, [&] {
             if (options.plugin.empty())
                 writeBuiltinReferenceValues(differential, options.selection.model, options.selection.preset, tier, options.seed);
             else
@@ -131,7 +107,7 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
             err << "shadecheck validate: --tag selects built-in models; a plugin's models carry no tags (use --model)\n";
             return 2;
         }
-        if (const auto refused = runStep(err, [&] { results = validatePlugin(p); })) return *refused;
+        if (const auto refused = exitCodeIfItThrows(kCommand, err, [&] { results = validatePlugin(p); })) return *refused;
         if (results.empty()) {
             err << "shadecheck validate: the selection names no model, preset or validator of " << p.plugin.string() << "\n";
             return 2;
@@ -147,7 +123,7 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
     }
     // The differential results belong to the first shard.
     if (differential.comparing() && shard->owns(0)) {
-        const auto refused = runStep(err, [&] {
+        const auto refused = exitCodeIfItThrows(kCommand, err, [&] {
             std::vector<ValidationResult> more =
                 options.plugin.empty()
                     ? runBuiltinDifferential(differential, options.selection.model, options.selection.preset, tier, options.seed)
@@ -169,9 +145,9 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
         << " unexpected passes\n";
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto unwritten =
-        runStep(err, [&] { writeOutputs(makeReport(results, tier, options.seed.value_or(0), *shard, wall, enumeration), options.outputs); });
+        exitCodeIfItThrows(kCommand, err, [&] { writeOutputs(makeReport(results, tier, options.seed.value_or(0), *shard, wall, enumeration), options.outputs); });
     if (unwritten) return *unwritten;
     return exitCodeFor(results);
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

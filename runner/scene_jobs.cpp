@@ -1,4 +1,4 @@
-#include "cli/scene_commands.h"
+#include "runner/scene_jobs.h"
 
 #include <unistd.h>
 
@@ -8,12 +8,12 @@
 #include <iostream>
 #include <ostream>
 
-#include "cli/install_layout.h"
-#include "cli/scene_compare.h"
-#include "plugin/isolated_process.h"
 #include "io/atomic_file.h"
+#include "plugin/isolated_process.h"
+#include "runner/install_layout.h"
+#include "runner/scene_compare.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 namespace {
 
 namespace fs = std::filesystem;
@@ -94,16 +94,12 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
         images.insert(images.end(), run.images.begin(), run.images.end());
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    int status = exitCodeFor(results);
-    try {
-        writeOutputs(makeReport(results, Tier::Quick, 0, Shard{}, wall), options.outputs, images);
-    } catch (const FileWriteError& e) {
-        err << "shadecheck compare: " << e.what() << "\n";
-        status = exitCodeOf(e);
-    }
+    const auto unwritten = exitCodeIfItThrows(
+        "shadecheck compare", err, [&] { writeOutputs(makeReport(results, Tier::Quick, 0, Shard{}, wall), options.outputs, images); });
+    const int status = unwritten.value_or(exitCodeFor(results));
     std::error_code ignored;
     fs::remove_all(work, ignored);
     return status;
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

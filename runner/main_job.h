@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct ReportOptions {
     std::filesystem::path out = "shadecheck-report";
@@ -24,4 +24,4 @@ struct ReportOptions {
 
 int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

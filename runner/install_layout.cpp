@@ -1,6 +1,6 @@
-#include "cli/install_layout.h"
+#include "runner/install_layout.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 namespace fs = std::filesystem;
 
@@ -22,4 +22,4 @@ fs::path defaultSceneTool() {
     return SHADECHECK_SCENE_TOOL;
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

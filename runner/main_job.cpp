@@ -1,4 +1,4 @@
-#include "cli/report_command.h"
+#include "runner/main_job.h"
 
 #include <unistd.h>
 
@@ -6,14 +6,14 @@
 #include <chrono>
 #include <ostream>
 
-#include "cli/install_layout.h"
-#include "cli/outputs.h"
-#include "cli/run_cases.h"
-#include "cli/scene_compare.h"
 #include "io/atomic_file.h"
 #include "report/trade_document.h"
+#include "runner/install_layout.h"
+#include "runner/outputs.h"
+#include "runner/run_cases.h"
+#include "runner/scene_compare.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 namespace fs = std::filesystem;
 
@@ -31,12 +31,9 @@ int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err
     }
     std::string tradeJson;
     if (!options.trade.empty()) {
-        try {
-            tradeJson = readTradeDocument(options.trade);
-        } catch (const std::invalid_argument& e) {
-            err << "shadecheck report: --trade: " << e.what() << "\n";
-            return 2;
-        }
+        const auto refused =
+            exitCodeIfItThrows("shadecheck report: --trade", err, [&] { tradeJson = readTradeDocument(options.trade); });
+        if (refused) return *refused;
     }
     const std::vector<fs::path> inputs{options.trade, options.references.empty() ? defaultReferencesDir() : options.references};
     if (auto refused = refusedOutputs({.html = options.out}, inputs, err, "shadecheck report")) return *refused;
@@ -69,16 +66,13 @@ int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err
     }
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     Report report = makeReport(std::move(results), tier, options.seed.value_or(0), *shard, wall, enumerationOfCases(all, sceneKeys));
-    try {
+    const auto unwritten = exitCodeIfItThrows("shadecheck report", err, [&] {
         // The HTML folder (with report.json) is swapped in whole; then junit.xml and summary.md.
         writeOutputs(report, {{}, {}, {}, options.out}, images, tradeJson);
         writeOutputs(report, {{}, options.out / "junit.xml", options.out / "summary.md", {}});
-    } catch (const FileWriteError& e) {
-        fs::remove_all(work);
-        err << "shadecheck report: " << e.what() << "\n";
-        return exitCodeOf(e);
-    }
+    });
     fs::remove_all(work);
+    if (unwritten) return *unwritten;
     VerdictCounts c = countVerdicts(report.results);
     out << c.total() << " results: " << c.pass << " pass, " << c.expectedFailure << " expected failures, "
         << c.unexpectedPass << " unexpected passes, " << c.fail << " failures, " << c.error << " errors\n"
@@ -86,4 +80,4 @@ int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err
     return exitCodeFor(report.results);
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

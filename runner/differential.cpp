@@ -1,4 +1,4 @@
-#include "cli/differential_command.h"
+#include "runner/differential.h"
 
 #include <cmath>
 #include <iostream>
@@ -6,19 +6,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/atomic_file.h"
+#include "io/command_line.h"
 #include "measured/merl_file.h"
 #include "plugin/isolated_process.h"
 #include "plugin/plugin_library.h"
-#include "cli/crash_result.h"
-#include "io/atomic_file.h"
-#include "io/command_line.h"
 #include "report/json_report.h"
 #include "report/reference_values_file.h"
+#include "runner/crash_result.h"
 #include "validators/differential.h"
 #include "validators/pinned_values.h"
 #include "validators/suite.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 namespace {
 
 using nlohmann::json;
@@ -304,19 +304,9 @@ int runDifferentialWorker(int argc, char** argv) {
             writeProtocolLine(resultToJsonLine(compareOne(m, o, preset, tier, seed, argv[3])));
         }
         return 0;
-    } catch (const DifferentialInputError& e) {
-        std::cerr << e.what() << "\n";
-        return 2;
-    } catch (const PluginError& e) {
-        std::cerr << e.what() << "\n";
-        return 2;
-    } catch (const FileWriteError& e) {
-        std::cerr << e.what() << "\n";
-        return exitCodeOf(e);
-    } catch (const std::exception& e) {
-        std::cerr << "internal error: " << e.what() << "\n";
-        return 3;
+    } catch (...) {
+        return reportFailure({}, std::cerr);  // the parent prefixes the worker's message
     }
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -13,7 +13,7 @@
 #include "validators/config.h"
 #include "validators/result.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct PluginRunOptions {
     std::filesystem::path plugin;
@@ -47,4 +47,4 @@ int runPluginWorker(int argc, char** argv);
 // allocates without bound gets a failed allocation rather than the machine's memory.
 void setPluginMemoryLimit(std::uint64_t bytes);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -1,6 +1,6 @@
-#include "cli/bench_command.h"
+#include "runner/bench.h"
 
-#include "cli/outputs.h"
+#include "runner/outputs.h"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -15,15 +15,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/install_layout.h"
 #include "io/atomic_file.h"
 #include "report/build_info_json.h"
 #include "report/report.h"
 #include "report/trade_document.h"
+#include "runner/install_layout.h"
 
 extern char** environ;
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 namespace {
 
 namespace fs = std::filesystem;
@@ -156,15 +156,12 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             {"machine", machineJson(machineInfo())},
             {"suites", results},
             {"trade", trade}};
-        try {
-            writeFileAtomically(options.json, combined.dump(2) + "\n");
-        } catch (const FileWriteError& e) {
-            err << "shadecheck bench: " << e.what() << "\n";
-            return exitCodeOf(e);
-        }
+        const auto unwritten =
+            exitCodeIfItThrows("shadecheck bench", err, [&] { writeFileAtomically(options.json, combined.dump(2) + "\n"); });
+        if (unwritten) return *unwritten;
         out << "results: " << options.json.string() << "\n";
     }
     return failures == 0 ? 0 : 3;
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

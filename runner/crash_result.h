@@ -8,7 +8,7 @@
 #include "validators/config.h"
 #include "validators/result.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct CrashedCase {
     std::string validator, model, preset;
@@ -18,4 +18,4 @@ struct CrashedCase {
 
 ValidationResult crashResult(const CrashedCase& c, const ChildOutcome& out);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

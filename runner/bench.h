@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct BenchOptions {
     std::string filter;                 // passed to the suites as --benchmark_filter, to the trade as --filter
@@ -30,4 +30,4 @@ std::vector<std::string> defaultSuites();
 // 0 success, 2 bad usage or a missing executable, 3 a suite or the trade runner failed.
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

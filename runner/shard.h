@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct Shard {
     int index = 0;  // 0-based
@@ -23,4 +23,4 @@ std::optional<Shard> parseShard(std::string_view text, std::string& error);
 // --shard when given, else the GoogleTest variables, else the whole suite.
 std::optional<Shard> resolveShard(const std::string& option, std::string& error);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "cli/plugin_runner.h"
 #include "io/exit_status.h"
+#include "runner/plugin_runner.h"
 #include "validators/config.h"
 #include "validators/pinned_values.h"
 #include "validators/result.h"
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 struct DifferentialOptions {
     std::string reference;                     // a built-in model name
@@ -63,4 +63,4 @@ void writePluginReferenceValues(const DifferentialOptions& options, const Plugin
 // The child's side: `shadecheck __plugin-worker --differential LIB REQUEST-JSON`.
 int runDifferentialWorker(int argc, char** argv);
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -1,4 +1,4 @@
-#include "cli/run_cases.h"
+#include "runner/run_cases.h"
 
 #include <unistd.h>
 
@@ -13,7 +13,7 @@
 
 #include <tbb/parallel_for.h>
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 namespace {
 
 std::string names(const std::vector<std::string>& list) {
@@ -111,4 +111,4 @@ std::vector<ValidationResult> runCases(const std::vector<SuiteCase>& cases, Tier
     return results;
 }
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-namespace shadecheck::cli {
+namespace shadecheck::runner {
 
 // The folder of the running executable (empty if /proc/self/exe cannot be read).
 std::filesystem::path executableDir();
@@ -15,4 +15,4 @@ std::filesystem::path defaultReferencesDir();
 // shadecheck_scene beside the running executable when installed, else the built one.
 std::filesystem::path defaultSceneTool();
 
-}  // namespace shadecheck::cli
+}  // namespace shadecheck::runner
