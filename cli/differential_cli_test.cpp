@@ -121,14 +121,14 @@ TEST_F(DifferentialCli, MalformedReferenceValuesNameTheFileAndThePath) {
     ChildOutcome out = runShadecheck({"validate", "--model", "lambert", "--reference-values", bad.string(), "--validator",
                                    "differential"});
     EXPECT_EQ(out.exitCode, 2);
-    EXPECT_NE(out.errorOutput.find(bad.string() + ": $.records[1].wi[1]: expected a number, got \"up\""),
+    EXPECT_NE(out.errorOutput.find(bad.string() + ": /records/1/wi/1: expected a number, got \"up\""),
               std::string::npos) << out.errorOutput;
     std::ofstream(bad, std::ios::trunc) << R"({"format": "shadecheck-reference-values", "version": 1, "records": [
         {"model": "lambert", "parameters": {"kd": 2}, "wi": [0, 0, 1], "wo": [0, 0, 1], "value": [1, 1, 1]}]})";
     ChildOutcome range = runShadecheck({"validate", "--model", "lambert", "--reference-values", bad.string(), "--validator",
                                      "differential"});
     EXPECT_EQ(range.exitCode, 2);
-    EXPECT_NE(range.errorOutput.find("$.records[0]: parameter 'kd' channel r = 2 is outside its range"),
+    EXPECT_NE(range.errorOutput.find("/records/0: parameter 'kd' channel r = 2 is outside its range"),
               std::string::npos) << range.errorOutput;
 }
 

@@ -1,19 +1,14 @@
 #include "io/json_duplicate_keys.h"
 
-#include <nlohmann/json.hpp>
-
 #include <set>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "io/json_reader.h"
+
 namespace shadecheck {
 namespace {
-
-// JSON Pointer escaping (RFC 6901 §3): '~' as "~0", '/' as "~1".
-std::string pointerToken(const std::string& key) {
-    std::string token;
-    for (char c : key) token += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
-    return token;
-}
 
 // A SAX pass that keeps, per open object, the keys seen, and per open array, the index reached.
 class DuplicateFinder : public nlohmann::json_sax<nlohmann::json> {
@@ -34,7 +29,7 @@ public:
     }
     bool key(string_t& key) override {
         Frame& frame = frames_.back();
-        frame.token = pointerToken(key);
+        frame.token = jsonPointerToken(key);
         if (!frame.keys.insert(key).second) {
             duplicate = path();
             return false;  // stop: the first one is enough

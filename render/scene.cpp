@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/json_duplicate_keys.h"
+#include "io/json_reader.h"
 #include "io/printable_text.h"
 #include "io/read_file.h"
 #include "models/povray_finish.h"
@@ -18,58 +18,7 @@ namespace shadecheck::render {
 namespace {
 
 using Json = nlohmann::json;
-
-// One JSON value and its JSON-pointer path, for error messages.
-struct Node {
-    const Json& value;
-    std::string path;
-    const std::string& file;
-
-    [[noreturn]] void fail(const std::string& problem) const {
-        throw SceneError(file + ": " + (path.empty() ? "/" : path) + ": " + problem);
-    }
-    Node at(const std::string& key) const { return {value.at(key), path + "/" + key, file}; }
-    Node at(std::size_t index) const { return {value.at(index), path + "/" + std::to_string(index), file}; }
-    bool has(const std::string& key) const { return value.contains(key); }
-};
-
-// A value as it appears in a message, cut short. An array or object is dumped only when its
-// items are scalars: dump() recurses, and a deeply nested value must not exhaust the stack.
-std::string shortDump(const Json& value) {
-    if (value.is_structured()) {
-        for (const auto& item : value)
-            if (item.is_structured())
-                return value.is_array() ? "an array of " + std::to_string(value.size()) + " items"
-                                        : "an object of " + std::to_string(value.size()) + " keys";
-    }
-    std::string text = value.dump();
-    return text.size() > 40 ? text.substr(0, 37) + "..." : text;
-}
-
-void requireObject(const Node& node, std::initializer_list<const char*> allowed) {
-    if (!node.value.is_object()) node.fail("expected an object, got " + shortDump(node.value));
-    for (const auto& item : node.value.items()) {
-        bool known = false;
-        for (const char* key : allowed) known = known || item.key() == key;
-        if (!known) {
-            std::string list;
-            for (const char* key : allowed) list += (list.empty() ? "" : ", ") + std::string(key);
-            Node{item.value(), node.path + "/" + item.key(), node.file}
-                .fail("unknown key '" + item.key() + "' (allowed here: " + list + ")");
-        }
-    }
-}
-
-void requireKey(const Node& node, const char* key) {
-    if (!node.has(key)) node.fail(std::string("missing required key '") + key + "'");
-}
-
-double number(const Node& node) {
-    if (!node.value.is_number()) node.fail("expected a number, got " + shortDump(node.value));
-    double v = node.value.get<double>();
-    if (!std::isfinite(v)) node.fail("value is not finite");
-    return v;
-}
+using Node = JsonNode;
 
 std::string formatValue(double v) {
     std::ostringstream s;
@@ -77,43 +26,10 @@ std::string formatValue(double v) {
     return s.str();
 }
 
-// A number in [lo, hi] (open at an end when the flag says so).
-double numberIn(const Node& node, double lo, double hi, bool loOpen = false, bool hiOpen = false) {
-    double v = number(node);
-    bool below = loOpen ? !(v > lo) : !(v >= lo);
-    bool above = hiOpen ? !(v < hi) : !(v <= hi);
-    if (below || above)
-        node.fail("value " + formatValue(v) + " out of range " + (loOpen ? "(" : "[") +
-                  formatValue(lo) + ", " + formatValue(hi) + (hiOpen ? ")" : "]"));
-    return v;
-}
-
-int integerIn(const Node& node, int lo, int hi) {
-    if (!node.value.is_number_integer()) node.fail("expected an integer, got " + shortDump(node.value));
-    if (node.value.is_number_unsigned() && node.value.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
-        node.fail("value " + std::to_string(node.value.get<std::uint64_t>()) + " out of range [" +
-                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    long long v = node.value.get<long long>();
-    if (v < lo || v > hi)
-        node.fail("value " + std::to_string(v) + " out of range [" + std::to_string(lo) + ", " +
-                  std::to_string(hi) + "]");
-    return static_cast<int>(v);
-}
-
-bool boolean(const Node& node) {
-    if (!node.value.is_boolean()) node.fail("expected true or false, got " + shortDump(node.value));
-    return node.value.get<bool>();
-}
-
-std::string string(const Node& node) {
-    if (!node.value.is_string()) node.fail("expected a string, got " + shortDump(node.value));
-    return node.value.get<std::string>();
-}
-
 // A scene's name names its report case, its image files and its reproduce line: printable text
 // (io/printable_text.h).
 std::string name(const Node& node) {
-    const std::string text = string(node);
+    const std::string text = node.string();
     if (text.empty()) node.fail("expected a name, got the empty string");
     if (const auto at = firstControlCharacter(text))
         node.fail("the control character " + std::to_string(static_cast<unsigned char>(text[*at])) + " at byte " +
@@ -122,9 +38,9 @@ std::string name(const Node& node) {
 }
 
 Vec3d vec3(const Node& node) {
-    if (!node.value.is_array() || node.value.size() != 3)
-        node.fail("expected an array of three numbers, got " + shortDump(node.value));
-    return {number(node.at(0)), number(node.at(1)), number(node.at(2))};
+    if (!node.value().is_array() || node.value().size() != 3)
+        node.fail("expected an array of three numbers, got " + JsonNode::shortDump(node.value()));
+    return {node.at(0).number(), node.at(1).number(), node.at(2).number()};
 }
 
 Vec3d nonZeroVec3(const Node& node) {
@@ -135,26 +51,26 @@ Vec3d nonZeroVec3(const Node& node) {
 
 // A colour: one number (grey) or [r, g, b]; every channel finite and ≥ 0.
 Rgbd color(const Node& node) {
-    if (node.value.is_number()) {
-        double v = numberIn(node, 0.0, HUGE_VAL);
+    if (node.value().is_number()) {
+        double v = node.numberIn(0.0, HUGE_VAL);
         return Rgbd(v);
     }
-    if (!node.value.is_array() || node.value.size() != 3)
-        node.fail("expected a number or [r, g, b], got " + shortDump(node.value));
-    return {numberIn(node.at(0), 0.0, HUGE_VAL), numberIn(node.at(1), 0.0, HUGE_VAL),
-            numberIn(node.at(2), 0.0, HUGE_VAL)};
+    if (!node.value().is_array() || node.value().size() != 3)
+        node.fail("expected a number or [r, g, b], got " + JsonNode::shortDump(node.value()));
+    return {node.at(0).numberIn(0.0, HUGE_VAL), node.at(1).numberIn(0.0, HUGE_VAL),
+            node.at(2).numberIn(0.0, HUGE_VAL)};
 }
 
 template <typename T, typename F>
 void optional(const Node& node, const char* key, T& target, F&& read) {
-    if (node.has(key)) target = read(node.at(key));
+    if (node.has(key)) target = std::invoke(read, node.at(key));
 }
 
 CameraSpec parseCamera(const Node& node, double aspect) {
-    requireObject(node, {"type", "location", "look_at", "right", "up", "direction", "sky", "angle"});
+    node.requireObject({"type", "location", "look_at", "right", "up", "direction", "sky", "angle"});
     CameraSpec c;
     if (node.has("type")) {
-        std::string type = string(node.at("type"));
+        std::string type = node.at("type").string();
         if (type == "perspective") c.type = CameraType::Perspective;
         else if (type == "orthographic") c.type = CameraType::Orthographic;
         else node.at("type").fail("unknown camera type '" + type + "' (perspective, orthographic)");
@@ -165,18 +81,18 @@ CameraSpec parseCamera(const Node& node, double aspect) {
     if (node.has("up")) c.up = nonZeroVec3(node.at("up"));
     if (node.has("direction")) c.direction = nonZeroVec3(node.at("direction"));
     if (node.has("sky")) c.sky = nonZeroVec3(node.at("sky"));
-    if (node.has("angle")) c.angle = numberIn(node.at("angle"), 0.0, 180.0, true, true);
+    if (node.has("angle")) c.angle = node.at("angle").numberIn(0.0, 180.0, true, true);
     if (c.lookAt && !(length(*c.lookAt - c.location) > 1e-10))
         node.at("look_at").fail("look_at equals location");
     return c;
 }
 
 Light parseLight(const Node& node) {
-    requireObject(node, {"type", "position", "color", "point_at", "radius", "falloff", "tightness",
+    node.requireObject({"type", "position", "color", "point_at", "radius", "falloff", "tightness",
                          "fade_distance", "fade_power", "shadowless"});
     Light l;
-    requireKey(node, "position");
-    std::string type = node.has("type") ? string(node.at("type")) : "point";
+    node.requireKey("position");
+    std::string type = node.has("type") ? node.at("type").string() : "point";
     if (type == "point") l.type = LightType::Point;
     else if (type == "parallel") l.type = LightType::Parallel;
     else if (type == "spot") l.type = LightType::Spot;
@@ -187,7 +103,7 @@ Light parseLight(const Node& node) {
         for (const char* key : {"point_at", "radius", "falloff", "tightness"})
             if (node.has(key)) node.at(key).fail(std::string("'") + key + "' applies only to parallel and spot lights");
     } else {
-        requireKey(node, "point_at");
+        node.requireKey("point_at");
         l.pointAt = vec3(node.at("point_at"));
         if (!(length(l.pointAt - l.position) > 1e-10)) node.at("point_at").fail("point_at equals position");
     }
@@ -195,44 +111,44 @@ Light parseLight(const Node& node) {
         for (const char* key : {"radius", "falloff", "tightness"})
             if (node.has(key)) node.at(key).fail(std::string("'") + key + "' applies only to spot lights");
     }
-    if (node.has("radius")) l.radius = numberIn(node.at("radius"), 0.0, 90.0);
-    if (node.has("falloff")) l.falloff = numberIn(node.at("falloff"), 0.0, 90.0);
-    if (node.has("tightness")) l.tightness = numberIn(node.at("tightness"), 0.0, 1e4);
+    if (node.has("radius")) l.radius = node.at("radius").numberIn(0.0, 90.0);
+    if (node.has("falloff")) l.falloff = node.at("falloff").numberIn(0.0, 90.0);
+    if (node.has("tightness")) l.tightness = node.at("tightness").numberIn(0.0, 1e4);
     if (l.type == LightType::Spot && l.falloff < l.radius)
         node.fail("spot falloff " + formatValue(l.falloff) + " is smaller than radius " + formatValue(l.radius));
-    if (node.has("fade_distance")) l.fadeDistance = numberIn(node.at("fade_distance"), 0.0, HUGE_VAL, true);
-    if (node.has("fade_power")) l.fadePower = numberIn(node.at("fade_power"), 0.0, 1e3);
-    optional(node, "shadowless", l.shadowless, boolean);
+    if (node.has("fade_distance")) l.fadeDistance = node.at("fade_distance").numberIn(0.0, HUGE_VAL, true);
+    if (node.has("fade_power")) l.fadePower = node.at("fade_power").numberIn(0.0, 1e3);
+    optional(node, "shadowless", l.shadowless, &Node::boolean);
     return l;
 }
 
 Reflection parseReflection(const Node& node) {
     Reflection r;
-    if (node.value.is_number() || node.value.is_array()) {
+    if (node.value().is_number() || node.value().is_array()) {
         r.min = r.max = color(node);
         return r;
     }
-    requireObject(node, {"color", "min", "max", "fresnel", "falloff", "exponent", "metallic"});
+    node.requireObject({"color", "min", "max", "fresnel", "falloff", "exponent", "metallic"});
     if (node.has("color") && (node.has("min") || node.has("max")))
         node.at("color").fail("give either 'color' or 'min'/'max', not both");
-    optional(node, "fresnel", r.fresnel, boolean);
+    optional(node, "fresnel", r.fresnel, &Node::boolean);
     if (node.has("color")) {
         r.max = color(node.at("color"));
         // POV-Ray: reflection{c fresnel} sets min to 0, reflection{c} sets min = max = c (§4.1).
         r.min = r.fresnel ? Rgbd(0.0) : r.max;
     } else {
-        requireKey(node, "max");
+        node.requireKey("max");
         r.max = color(node.at("max"));
         if (node.has("min")) r.min = color(node.at("min"));
     }
-    if (node.has("falloff")) r.falloff = numberIn(node.at("falloff"), 0.0, 1e3);
-    if (node.has("exponent")) r.exponent = numberIn(node.at("exponent"), 0.0, 1e3, true);
-    if (node.has("metallic")) r.metallic = numberIn(node.at("metallic"), 0.0, 1.0);
+    if (node.has("falloff")) r.falloff = node.at("falloff").numberIn(0.0, 1e3);
+    if (node.has("exponent")) r.exponent = node.at("exponent").numberIn(0.0, 1e3, true);
+    if (node.has("metallic")) r.metallic = node.at("metallic").numberIn(0.0, 1.0);
     return r;
 }
 
 Finish parseFinish(const Node& node) {
-    requireObject(node, {"ambient", "emission", "diffuse", "diffuse_albedo", "brilliance", "phong",
+    node.requireObject({"ambient", "emission", "diffuse", "diffuse_albedo", "brilliance", "phong",
                          "phong_albedo", "phong_size", "specular", "specular_albedo", "roughness",
                          "metallic", "reflection"});
     for (const char* key : {"diffuse", "phong", "specular"}) {
@@ -243,30 +159,30 @@ Finish parseFinish(const Node& node) {
     Finish f;
     optional(node, "ambient", f.ambient, color);
     optional(node, "emission", f.emission, color);
-    if (node.has("brilliance")) f.brilliance = numberIn(node.at("brilliance"), 0.0, 1e3);
-    if (node.has("phong_size")) f.phongSize = numberIn(node.at("phong_size"), 0.0, 1e6);
-    if (node.has("roughness")) f.roughness = numberIn(node.at("roughness"), 0.0, 1.0, true);
-    if (node.has("diffuse")) f.diffuse = numberIn(node.at("diffuse"), 0.0, 1e3);
-    if (node.has("phong")) f.phong = numberIn(node.at("phong"), 0.0, 1e3);
-    if (node.has("specular")) f.specular = numberIn(node.at("specular"), 0.0, 1e3);
+    if (node.has("brilliance")) f.brilliance = node.at("brilliance").numberIn(0.0, 1e3);
+    if (node.has("phong_size")) f.phongSize = node.at("phong_size").numberIn(0.0, 1e6);
+    if (node.has("roughness")) f.roughness = node.at("roughness").numberIn(0.0, 1.0, true);
+    if (node.has("diffuse")) f.diffuse = node.at("diffuse").numberIn(0.0, 1e3);
+    if (node.has("phong")) f.phong = node.at("phong").numberIn(0.0, 1e3);
+    if (node.has("specular")) f.specular = node.at("specular").numberIn(0.0, 1e3);
     // POV-Ray 3.7's albedo forms (§2.5), applied with this block's brilliance, phong_size and
     // roughness.
     if (node.has("diffuse_albedo"))
-        f.diffuse = povrayDiffuseFromAlbedo(numberIn(node.at("diffuse_albedo"), 0.0, 1e3), f.brilliance);
-    if (node.has("phong_albedo")) f.phong = povrayPhongFromAlbedo(numberIn(node.at("phong_albedo"), 0.0, 1e3), f.phongSize);
+        f.diffuse = povrayDiffuseFromAlbedo(node.at("diffuse_albedo").numberIn(0.0, 1e3), f.brilliance);
+    if (node.has("phong_albedo")) f.phong = povrayPhongFromAlbedo(node.at("phong_albedo").numberIn(0.0, 1e3), f.phongSize);
     if (node.has("specular_albedo"))
-        f.specular = povraySpecularFromAlbedo(numberIn(node.at("specular_albedo"), 0.0, 1e3),
+        f.specular = povraySpecularFromAlbedo(node.at("specular_albedo").numberIn(0.0, 1e3),
                                               povraySpecularExponent(f.roughness));
-    if (node.has("metallic")) f.metallic = numberIn(node.at("metallic"), 0.0, 1.0);
+    if (node.has("metallic")) f.metallic = node.at("metallic").numberIn(0.0, 1.0);
     optional(node, "reflection", f.reflection, parseReflection);
     return f;
 }
 
 MaterialSpec parseMaterial(const Node& node) {
-    requireObject(node, {"model", "parameters"});
-    requireKey(node, "model");
+    node.requireObject({"model", "parameters"});
+    node.requireKey("model");
     MaterialSpec m;
-    m.model = string(node.at("model"));
+    m.model = node.at("model").string();
     const ModelEntry* entry = findModel(m.model);
     if (!entry) {
         std::string names;
@@ -276,9 +192,9 @@ MaterialSpec parseMaterial(const Node& node) {
     m.parameters = ParameterSet::defaults(entry->schema);
     if (node.has("parameters")) {
         Node params = node.at("parameters");
-        if (!params.value.is_object()) params.fail("expected an object of parameter values");
-        for (const auto& item : params.value.items()) {
-            Node p{item.value(), params.path + "/" + item.key(), node.file};
+        if (!params.value().is_object()) params.fail("expected an object of parameter values");
+        for (const auto& item : params.value().items()) {
+            const Node p = params.at(item.key());
             const ParameterSpec* spec = nullptr;
             for (const auto& s : entry->schema) spec = s.name == item.key() ? &s : spec;
             if (!spec) {
@@ -288,14 +204,14 @@ MaterialSpec parseMaterial(const Node& node) {
             }
             double lo = spec->min, hi = spec->max;
             if (spec->kind == ParameterKind::Scalar) {
-                m.parameters.set(spec->name, numberIn(p, lo, hi));
-            } else if (p.value.is_number()) {
-                m.parameters.set(spec->name, Rgbd(numberIn(p, lo, hi)));
+                m.parameters.set(spec->name, p.numberIn(lo, hi));
+            } else if (p.value().is_number()) {
+                m.parameters.set(spec->name, Rgbd(p.numberIn(lo, hi)));
             } else {
-                if (!p.value.is_array() || p.value.size() != 3)
-                    p.fail("expected a number or [r, g, b], got " + shortDump(p.value));
-                m.parameters.set(spec->name, Rgbd(numberIn(p.at(0), lo, hi), numberIn(p.at(1), lo, hi),
-                                                  numberIn(p.at(2), lo, hi)));
+                if (!p.value().is_array() || p.value().size() != 3)
+                    p.fail("expected a number or [r, g, b], got " + JsonNode::shortDump(p.value()));
+                m.parameters.set(spec->name, Rgbd(p.at(0).numberIn(lo, hi), p.at(1).numberIn(lo, hi),
+                                                  p.at(2).numberIn(lo, hi)));
             }
         }
     }
@@ -308,20 +224,20 @@ MaterialSpec parseMaterial(const Node& node) {
 }
 
 std::shared_ptr<const Mesh> parseMesh(const Node& node, const std::filesystem::path& baseDir) {
-    bool smooth = node.has("smooth") && boolean(node.at("smooth"));
+    bool smooth = node.has("smooth") && node.at("smooth").boolean();
     int sources = int(node.has("file")) + int(node.has("generator")) + int(node.has("vertices"));
     if (sources != 1) node.fail("a mesh needs exactly one of 'file', 'generator' or 'vertices'");
     Mesh mesh;
     if (node.has("file")) {
         Node fileNode = node.at("file");
-        std::filesystem::path path = baseDir / string(fileNode);
+        std::filesystem::path path = baseDir / fileNode.string();
         if (!std::filesystem::exists(path)) fileNode.fail("mesh file '" + path.string() + "' does not exist");
         std::string ext = path.extension().string();
         try {
             if (ext == ".obj") mesh = readObj(path, smooth);
             else if (ext == ".ply") mesh = readPly(path, smooth);
             else fileNode.fail("unknown mesh file type '" + ext + "' (.obj, .ply)");
-        } catch (const SceneError&) {
+        } catch (const JsonInputError&) {
             throw;
         } catch (const MeshError& e) {
             fileNode.fail(e.what());
@@ -330,37 +246,37 @@ std::shared_ptr<const Mesh> parseMesh(const Node& node, const std::filesystem::p
         }
     } else if (node.has("generator")) {
         Node g = node.at("generator");
-        requireObject(g, {"type", "center", "radius", "subdivisions"});
-        requireKey(g, "type");
-        if (string(g.at("type")) != "cube_sphere")
-            g.at("type").fail("unknown generator '" + string(g.at("type")) + "' (cube_sphere)");
+        g.requireObject({"type", "center", "radius", "subdivisions"});
+        g.requireKey("type");
+        if (g.at("type").string() != "cube_sphere")
+            g.at("type").fail("unknown generator '" + g.at("type").string() + "' (cube_sphere)");
         CubeSphereGenerator cs;
         optional(g, "center", cs.center, vec3);
-        if (g.has("radius")) cs.radius = numberIn(g.at("radius"), 0.0, 1e6, true);
-        if (g.has("subdivisions")) cs.subdivisions = integerIn(g.at("subdivisions"), 1, 1000);
+        if (g.has("radius")) cs.radius = g.at("radius").numberIn(0.0, 1e6, true);
+        if (g.has("subdivisions")) cs.subdivisions = static_cast<int>(g.at("subdivisions").integerIn(1, 1000));
         mesh = generateCubeSphere(cs, smooth);
     } else {
         Node vertices = node.at("vertices");
-        if (!vertices.value.is_array() || vertices.value.empty()) vertices.fail("expected an array of [x, y, z]");
-        for (std::size_t k = 0; k < vertices.value.size(); ++k)
+        if (!vertices.value().is_array() || vertices.value().empty()) vertices.fail("expected an array of [x, y, z]");
+        for (std::size_t k = 0; k < vertices.value().size(); ++k)
             mesh.vertices.push_back(vecCast<float>(vec3(vertices.at(k))));
-        requireKey(node, "triangles");
+        node.requireKey("triangles");
         Node triangles = node.at("triangles");
-        if (!triangles.value.is_array() || triangles.value.empty()) triangles.fail("expected an array of [i, j, k]");
+        if (!triangles.value().is_array() || triangles.value().empty()) triangles.fail("expected an array of [i, j, k]");
         const int last = static_cast<int>(mesh.vertices.size()) - 1;
-        for (std::size_t k = 0; k < triangles.value.size(); ++k) {
+        for (std::size_t k = 0; k < triangles.value().size(); ++k) {
             Node t = triangles.at(k);
-            if (!t.value.is_array() || t.value.size() != 3) t.fail("expected three vertex indices");
-            mesh.triangles.push_back({static_cast<std::uint32_t>(integerIn(t.at(0), 0, last)),
-                                      static_cast<std::uint32_t>(integerIn(t.at(1), 0, last)),
-                                      static_cast<std::uint32_t>(integerIn(t.at(2), 0, last))});
+            if (!t.value().is_array() || t.value().size() != 3) t.fail("expected three vertex indices");
+            mesh.triangles.push_back({static_cast<std::uint32_t>(t.at(0).integerIn(0, last)),
+                                      static_cast<std::uint32_t>(t.at(1).integerIn(0, last)),
+                                      static_cast<std::uint32_t>(t.at(2).integerIn(0, last))});
         }
         mesh.smooth = smooth;
         if (node.has("normals")) {
             Node normals = node.at("normals");
-            if (!normals.value.is_array() || normals.value.size() != mesh.vertices.size())
+            if (!normals.value().is_array() || normals.value().size() != mesh.vertices.size())
                 normals.fail("expected one normal per vertex (" + std::to_string(mesh.vertices.size()) + ")");
-            for (std::size_t k = 0; k < normals.value.size(); ++k)
+            for (std::size_t k = 0; k < normals.value().size(); ++k)
                 mesh.normals.push_back(vecCast<float>(normalize(nonZeroVec3(normals.at(k)))));
         } else if (smooth) {
             node.fail("a smooth inline mesh needs 'normals'");
@@ -371,8 +287,8 @@ std::shared_ptr<const Mesh> parseMesh(const Node& node, const std::filesystem::p
 }
 
 Object parseObject(const Node& node, const std::filesystem::path& baseDir) {
-    requireKey(node, "type");
-    std::string type = string(node.at("type"));
+    node.requireKey("type");
+    std::string type = node.at("type").string();
     const std::initializer_list<const char*> common = {"type", "pigment", "finish", "interior",
                                                        "material", "no_shadow"};
     auto keys = [&](std::initializer_list<const char*> own) {
@@ -397,26 +313,26 @@ Object parseObject(const Node& node, const std::filesystem::path& baseDir) {
     } else {
         node.at("type").fail("unknown object type '" + type + "' (sphere, plane, box, mesh)");
     }
-    if (!node.value.is_object()) node.fail("expected an object");
-    for (const auto& item : node.value.items()) {
+    if (!node.value().is_object()) node.fail("expected an object");
+    for (const auto& item : node.value().items()) {
         bool known = false;
         for (const char* key : allowed) known = known || item.key() == key;
         if (!known) node.at(item.key()).fail("unknown key '" + item.key() + "' for a " + type);
     }
     switch (o.shape) {
         case ShapeType::Sphere:
-            requireKey(node, "radius");
+            node.requireKey("radius");
             optional(node, "center", o.center, vec3);
-            o.radius = numberIn(node.at("radius"), 0.0, 1e6, true);
+            o.radius = node.at("radius").numberIn(0.0, 1e6, true);
             break;
         case ShapeType::Plane:
-            requireKey(node, "normal");
+            node.requireKey("normal");
             o.normal = normalize(nonZeroVec3(node.at("normal")));
-            optional(node, "distance", o.distance, number);
+            optional(node, "distance", o.distance, &Node::number);
             break;
         case ShapeType::Box:
-            requireKey(node, "corner1");
-            requireKey(node, "corner2");
+            node.requireKey("corner1");
+            node.requireKey("corner2");
             o.corner1 = vec3(node.at("corner1"));
             o.corner2 = vec3(node.at("corner2"));
             break;
@@ -428,56 +344,56 @@ Object parseObject(const Node& node, const std::filesystem::path& baseDir) {
     if (node.has("finish")) o.finish = parseFinish(node.at("finish"));
     if (node.has("interior")) {
         Node interior = node.at("interior");
-        requireObject(interior, {"ior"});
-        if (interior.has("ior")) o.finish.ior = numberIn(interior.at("ior"), 0.0, 100.0, true);
+        interior.requireObject({"ior"});
+        if (interior.has("ior")) o.finish.ior = interior.at("ior").numberIn(0.0, 100.0, true);
     }
     if (node.has("material")) o.material = parseMaterial(node.at("material"));
-    optional(node, "no_shadow", o.noShadow, boolean);
+    optional(node, "no_shadow", o.noShadow, &Node::boolean);
     return o;
 }
 
 GlobalSettings parseGlobal(const Node& node) {
-    requireObject(node, {"ambient_light", "background", "max_trace_level", "adc_bailout"});
+    node.requireObject({"ambient_light", "background", "max_trace_level", "adc_bailout"});
     GlobalSettings g;
     optional(node, "ambient_light", g.ambientLight, color);
     optional(node, "background", g.background, color);
-    if (node.has("max_trace_level")) g.maxTraceLevel = integerIn(node.at("max_trace_level"), 1, 256);
-    if (node.has("adc_bailout")) g.adcBailout = numberIn(node.at("adc_bailout"), 0.0, 1.0);
+    if (node.has("max_trace_level")) g.maxTraceLevel = static_cast<int>(node.at("max_trace_level").integerIn(1, 256));
+    if (node.has("adc_bailout")) g.adcBailout = node.at("adc_bailout").numberIn(0.0, 1.0);
     return g;
 }
 
 Scene parseRoot(const Node& root, const std::filesystem::path& baseDir) {
-    requireObject(root, {"name", "description", "image", "camera", "global_settings", "lights",
+    root.requireObject({"name", "description", "image", "camera", "global_settings", "lights",
                          "objects", "comparison"});
     Scene s;
     if (root.has("name")) s.name = name(root.at("name"));
-    if (root.has("description")) string(root.at("description"));
-    requireKey(root, "image");
+    if (root.has("description")) root.at("description").string();
+    root.requireKey("image");
     Node image = root.at("image");
-    requireObject(image, {"width", "height"});
-    requireKey(image, "width");
-    requireKey(image, "height");
-    s.width = integerIn(image.at("width"), 1, kMaxImageSide);
-    s.height = integerIn(image.at("height"), 1, kMaxImageSide);
-    requireKey(root, "camera");
+    image.requireObject({"width", "height"});
+    image.requireKey("width");
+    image.requireKey("height");
+    s.width = static_cast<int>(image.at("width").integerIn(1, kMaxImageSide));
+    s.height = static_cast<int>(image.at("height").integerIn(1, kMaxImageSide));
+    root.requireKey("camera");
     s.camera = parseCamera(root.at("camera"), double(s.width) / double(s.height));
     if (root.has("global_settings")) s.global = parseGlobal(root.at("global_settings"));
     for (const char* key : {"lights", "objects"}) {
-        if (root.has(key) && !root.at(key).value.is_array()) root.at(key).fail("expected an array");
+        if (root.has(key) && !root.at(key).value().is_array()) root.at(key).fail("expected an array");
     }
     if (root.has("lights")) {
         Node lights = root.at("lights");
-        for (std::size_t k = 0; k < lights.value.size(); ++k) s.lights.push_back(parseLight(lights.at(k)));
+        for (std::size_t k = 0; k < lights.value().size(); ++k) s.lights.push_back(parseLight(lights.at(k)));
     }
-    requireKey(root, "objects");
+    root.requireKey("objects");
     Node objects = root.at("objects");
-    for (std::size_t k = 0; k < objects.value.size(); ++k)
+    for (std::size_t k = 0; k < objects.value().size(); ++k)
         s.objects.push_back(parseObject(objects.at(k), baseDir));
     if (root.has("comparison")) {
         Node c = root.at("comparison");
-        requireObject(c, {"absolute", "max_share_over"});
-        if (c.has("absolute")) s.thresholds.absolute = numberIn(c.at("absolute"), 0.0, 1e3);
-        if (c.has("max_share_over")) s.thresholds.maxShareOver = numberIn(c.at("max_share_over"), 0.0, 1.0);
+        c.requireObject({"absolute", "max_share_over"});
+        if (c.has("absolute")) s.thresholds.absolute = c.at("absolute").numberIn(0.0, 1e3);
+        if (c.has("max_share_over")) s.thresholds.maxShareOver = c.at("max_share_over").numberIn(0.0, 1.0);
     }
     return s;
 }
@@ -485,15 +401,12 @@ Scene parseRoot(const Node& root, const std::filesystem::path& baseDir) {
 }  // namespace
 
 Scene parseScene(const std::string& text, const std::string& file, const std::filesystem::path& baseDir) {
-    Json json;
     try {
-        json = Json::parse(text);
-    } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number like 1e999
-        throw SceneError(file + ": not valid JSON: " + e.what());
+        const Json document = parseJsonDocument(text, file);
+        return parseRoot(Node(document, file), baseDir);
+    } catch (const JsonInputError& e) {
+        throw SceneError(e.what());
     }
-    if (const auto duplicate = firstDuplicateKey(text))
-        throw SceneError(file + ": " + *duplicate + kDuplicateKeyProblem);
-    return parseRoot(Node{json, "", file}, baseDir);
 }
 
 Scene loadScene(const std::filesystem::path& file) {

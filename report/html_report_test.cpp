@@ -179,7 +179,7 @@ TEST(TradeDocument, RejectsAnotherSchemaAndAVariantWithoutATimeNamingThePath) {
         checkTradeDocument(noTime, "t.json");
         ADD_FAILURE() << "accepted a variant without a time";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("t.json: /axes/0/variants/0/timeNs"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("t.json: /axes/0/variants/0: missing required key 'timeNs'"), std::string::npos) << e.what();
     }
 }
 
@@ -192,7 +192,7 @@ TEST(TradeDocument, ReadsTheTradeInsideABenchDocument) {
         checkTradeDocument(R"({"schema": "shadecheck-bench", "schemaVersion": 1, "suites": []})", "b.json");
         ADD_FAILURE() << "accepted a bench document without a trade";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("b.json: /trade: this bench document holds no trade run"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("b.json: /: missing required key 'trade': this bench document holds no trade run"), std::string::npos)
             << e.what();
     }
     try {

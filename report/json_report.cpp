@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/json_duplicate_keys.h"
+#include "io/json_reader.h"
 #include "io/read_file.h"
 #include "report/build_info_json.h"
 
@@ -74,168 +74,87 @@ json resultToJson(const ValidationResult& r) {
     return out;
 }
 
-// A value for an error message: its JSON type and its text, cut short if long.
-std::string describe(const json& v) {
-    constexpr std::size_t kShown = 60;
-    std::string text = v.dump();
-    if (text.size() > kShown) text = text.substr(0, kShown) + "...";
-    return std::string(v.type_name()) + " " + text;
+std::vector<double> numbers(const JsonNode& array) {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < array.arraySize(); ++i) out.push_back(array.at(i).numberOrNonFinite());
+    return out;
 }
 
-// Parses `text`, or throws naming the source, the byte offset (counted from 0, where the parser
-// stopped) and what the parser expected there. An empty text gets its own message.
-json parseOrFail(std::string_view text, const std::string& sourceName) {
-    if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
-        throw ReportFormatError(sourceName + ": not valid JSON: the file is empty (expected a shadecheck report object)");
-    try {
-        json parsed = json::parse(text);
-        if (const auto duplicate = firstDuplicateKey(text))
-            throw ReportFormatError(sourceName + ": " + *duplicate + kDuplicateKeyProblem);
-        return parsed;
-    } catch (const json::parse_error& e) {
-        // e.what() is "[json.exception.parse_error.101] parse error at line L, column C: ...";
-        // drop the library's tag, keep the line, column and expectation. e.byte counts from 1.
-        std::string what = e.what();
-        const std::size_t tag = what.find("] ");
-        if (tag != std::string::npos) what = what.substr(tag + 2);
-        const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
-        const std::string truncated = offset + 1 >= text.size() ? " (the file ends early: truncated?)" : "";
-        throw ReportFormatError(sourceName + ": not valid JSON at byte " + std::to_string(offset) + " of " +
-                                std::to_string(text.size()) + truncated + ": " + what);
-    }
+Vec3<double> vec(const JsonNode& node) {
+    const std::vector<double> v = numbers(node);
+    if (v.size() != 3) node.fail("expected 3 numbers, got " + std::to_string(v.size()));
+    return {v[0], v[1], v[2]};
 }
 
-// Reads fields with the file and JSON pointer in every error.
-class Reader {
-public:
-    explicit Reader(std::string source) : source_(std::move(source)) {}
-
-    [[noreturn]] void fail(const json::json_pointer& at, const std::string& problem) const {
-        throw ReportFormatError(source_ + ": " + (at.empty() ? std::string("/") : at.to_string()) + ": " + problem);
-    }
-
-    const json& field(const json& object, const json::json_pointer& at, const std::string& key) const {
-        if (!object.is_object()) fail(at, "expected an object, got " + describe(object));
-        auto it = object.find(key);
-        if (it == object.end()) fail(at, "missing field '" + key + "'");
-        return *it;
-    }
-
-    std::string string(const json& object, const json::json_pointer& at, const std::string& key) const {
-        const json& v = field(object, at, key);
-        if (!v.is_string()) fail(at / key, "expected a string, got " + describe(v));
-        return v.get<std::string>();
-    }
-
-    bool boolean(const json& object, const json::json_pointer& at, const std::string& key) const {
-        const json& v = field(object, at, key);
-        if (!v.is_boolean()) fail(at / key, "expected true or false, got " + describe(v));
-        return v.get<bool>();
-    }
-
-    std::uint64_t unsignedInt(const json& object, const json::json_pointer& at, const std::string& key) const {
-        const json& v = field(object, at, key);
-        if (!v.is_number_unsigned()) fail(at / key, "expected a non-negative integer, got " + describe(v));
-        return v.get<std::uint64_t>();
-    }
-
-    double real(const json& v, const json::json_pointer& at) const {
-        if (v.is_number()) return v.get<double>();
-        if (v == "nan") return std::nan("");
-        if (v == "inf") return HUGE_VAL;
-        if (v == "-inf") return -HUGE_VAL;
-        fail(at, "expected a number, got " + describe(v));
-    }
-
-    double real(const json& object, const json::json_pointer& at, const std::string& key) const {
-        return real(field(object, at, key), at / key);
-    }
-
-    const json& array(const json& object, const json::json_pointer& at, const std::string& key) const {
-        const json& v = field(object, at, key);
-        if (!v.is_array()) fail(at / key, "expected an array, got " + describe(v));
-        return v;
-    }
-
-    std::vector<double> reals(const json& object, const json::json_pointer& at, const std::string& key) const {
-        std::vector<double> out;
-        const json& a = array(object, at, key);
-        for (std::size_t i = 0; i < a.size(); ++i) out.push_back(real(a[i], at / key / i));
-        return out;
-    }
-
-    Vec3<double> vec(const json& object, const json::json_pointer& at, const std::string& key) const {
-        std::vector<double> v = reals(object, at, key);
-        if (v.size() != 3) fail(at / key, "expected 3 numbers, got " + std::to_string(v.size()));
-        return {v[0], v[1], v[2]};
-    }
-
-private:
-    std::string source_;
-};
-
-Verdict parseVerdict(const Reader& reader, const std::string& text, const json::json_pointer& at) {
+Verdict verdict(const JsonNode& node) {
+    const std::string text = node.string();
     for (Verdict v : {Verdict::Pass, Verdict::Fail, Verdict::ExpectedFailure, Verdict::UnexpectedPass, Verdict::Error})
         if (text == toString(v)) return v;
-    reader.fail(at, "unknown verdict '" + text + "'");
+    node.fail("unknown verdict '" + text + "'");
 }
 
-ValidationResult resultFromJson(const Reader& in, const json& j, const json::json_pointer& at) {
+ValidationResult resultFromJson(const JsonNode& j) {
     ValidationResult r;
-    r.validator = in.string(j, at, "validator");
-    r.model = in.string(j, at, "model");
-    r.preset = in.string(j, at, "preset");
-    r.verdict = parseVerdict(in, in.string(j, at, "verdict"), at / "verdict");
-    r.claimed = in.boolean(j, at, "claimed");
-    r.holds = in.boolean(j, at, "holds");
-    r.statisticalFailure = in.boolean(j, at, "statisticalFailure");
-    r.figureName = in.string(j, at, "figureName");
-    r.figure = in.real(j, at, "figure");
-    r.threshold = in.real(j, at, "threshold");
-    r.thresholdText = in.string(j, at, "thresholdText");
-    const json& worst = in.field(j, at, "worst");
-    r.worst.wi = in.vec(worst, at / "worst", "wi");
-    r.worst.wo = in.vec(worst, at / "worst", "wo");
-    r.worst.parameters = in.string(worst, at / "worst", "parameters");
-    r.worst.what = in.string(worst, at / "worst", "what");
-    r.seed = in.unsignedInt(j, at, "seed");
-    r.samples = in.unsignedInt(j, at, "samples");
-    r.tier = in.string(j, at, "tier");
-    r.reproduce = in.string(j, at, "reproduce");
-    r.message = in.string(j, at, "message");
-    const json& measures = in.array(j, at, "measures");
-    for (std::size_t i = 0; i < measures.size(); ++i)
-        r.measures.push_back({in.string(measures[i], at / "measures" / i, "name"),
-                              in.real(measures[i], at / "measures" / i, "value")});
-    const json& curves = in.array(j, at, "curves");
-    for (std::size_t i = 0; i < curves.size(); ++i) {
-        auto here = at / "curves" / i;
+    r.validator = j.at("validator").string();
+    r.model = j.at("model").string();
+    r.preset = j.at("preset").string();
+    r.verdict = verdict(j.at("verdict"));
+    r.claimed = j.at("claimed").boolean();
+    r.holds = j.at("holds").boolean();
+    r.statisticalFailure = j.at("statisticalFailure").boolean();
+    r.figureName = j.at("figureName").string();
+    r.figure = j.at("figure").numberOrNonFinite();
+    r.threshold = j.at("threshold").numberOrNonFinite();
+    r.thresholdText = j.at("thresholdText").string();
+    const JsonNode worst = j.at("worst");
+    r.worst.wi = vec(worst.at("wi"));
+    r.worst.wo = vec(worst.at("wo"));
+    r.worst.parameters = worst.at("parameters").string();
+    r.worst.what = worst.at("what").string();
+    r.seed = j.at("seed").unsignedInteger();
+    r.samples = j.at("samples").unsignedInteger();
+    r.tier = j.at("tier").string();
+    r.reproduce = j.at("reproduce").string();
+    r.message = j.at("message").string();
+    const JsonNode measures = j.at("measures");
+    for (std::size_t i = 0; i < measures.arraySize(); ++i)
+        r.measures.push_back({measures.at(i).at("name").string(), measures.at(i).at("value").numberOrNonFinite()});
+    const JsonNode curves = j.at("curves");
+    for (std::size_t i = 0; i < curves.arraySize(); ++i) {
+        const JsonNode curve = curves.at(i);
         Curve c;
-        c.name = in.string(curves[i], here, "name");
-        c.xLabel = in.string(curves[i], here, "xLabel");
-        c.yLabel = in.string(curves[i], here, "yLabel");
-        c.x = in.reals(curves[i], here, "x");
-        c.y = in.reals(curves[i], here, "y");
-        if (curves[i].contains("lower")) {
-            c.lower = in.reals(curves[i], here, "lower");
-            c.upper = in.reals(curves[i], here, "upper");
+        c.name = curve.at("name").string();
+        c.xLabel = curve.at("xLabel").string();
+        c.yLabel = curve.at("yLabel").string();
+        c.x = numbers(curve.at("x"));
+        c.y = numbers(curve.at("y"));
+        if (curve.has("lower")) {
+            c.lower = numbers(curve.at("lower"));
+            c.upper = numbers(curve.at("upper"));
         }
-        if (c.x.size() != c.y.size()) in.fail(here, "x and y have different lengths");
+        if (c.x.size() != c.y.size()) curve.fail("x and y have different lengths");
         r.curves.push_back(std::move(c));
     }
-    const json& notes = in.array(j, at, "notes");
-    for (std::size_t i = 0; i < notes.size(); ++i) {
-        if (!notes[i].is_string()) in.fail(at / "notes" / i, "expected a string, got " + describe(notes[i]));
-        r.notes.push_back(notes[i].get<std::string>());
-    }
-    const json& runs = in.array(j, at, "runs");
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-        auto here = at / "runs" / i;
-        r.runs.push_back({in.unsignedInt(runs[i], here, "seed"), in.unsignedInt(runs[i], here, "samples"),
-                          in.real(runs[i], here, "figure"), in.boolean(runs[i], here, "holds"),
-                          in.string(runs[i], here, "summary")});
+    const JsonNode notes = j.at("notes");
+    for (std::size_t i = 0; i < notes.arraySize(); ++i) r.notes.push_back(notes.at(i).string());
+    const JsonNode runs = j.at("runs");
+    for (std::size_t i = 0; i < runs.arraySize(); ++i) {
+        const JsonNode run = runs.at(i);
+        r.runs.push_back({run.at("seed").unsignedInteger(), run.at("samples").unsignedInteger(),
+                          run.at("figure").numberOrNonFinite(), run.at("holds").boolean(), run.at("summary").string()});
     }
     return r;
+}
+
+// Reads a document with `read`, turning the reader's errors into ReportFormatError.
+template <typename Read>
+auto readReportDocument(std::string_view text, const std::string& sourceName, Read&& read) {
+    try {
+        const json document = parseJsonDocument(text, sourceName);
+        return read(JsonNode(document, sourceName));
+    } catch (const JsonInputError& e) {
+        throw ReportFormatError(e.what());
+    }
 }
 
 }  // namespace
@@ -267,65 +186,61 @@ std::string toJsonText(const Report& report) {
 }
 
 Report parseJsonReport(std::string_view text, const std::string& sourceName) {
-    const json j = parseOrFail(text, sourceName);
-    Reader in(sourceName);
-    json::json_pointer root;
-    if (in.string(j, root, "schema") != "shadecheck-report") in.fail(root / "schema", "not a shadecheck report");
-    const json& version = in.field(j, root, "schemaVersion");
-    if (version != kReportSchemaVersion)
-        in.fail(root / "schemaVersion", "schema version " + version.dump() + " is not the supported version " +
-                                            std::to_string(kReportSchemaVersion));
-    Report report;
-    ReportMetadata& m = report.meta;
-    m.tool = in.string(j, root, "tool");
-    m.tier = in.string(j, root, "tier");
-    m.seed = in.unsignedInt(j, root, "seed");
-    m.shard = in.string(j, root, "shard");
-    m.createdAt = in.string(j, root, "createdAt");
-    m.wallSeconds = in.real(j, root, "wallSeconds");
-    const json& build = in.field(j, root, "build");
-    m.build = {in.string(build, root / "build", "version"), in.string(build, root / "build", "compiler"),
-               in.string(build, root / "build", "flags"), in.string(build, root / "build", "buildType"),
-               in.string(build, root / "build", "commit")};
-    const json& machine = in.field(j, root, "machine");
-    m.machine.cpu = in.string(machine, root / "machine", "cpu");
-    m.machine.hardwareThreads = static_cast<unsigned>(in.unsignedInt(machine, root / "machine", "hardwareThreads"));
-    m.machine.os = in.string(machine, root / "machine", "os");
-    if (j.contains("enumeration")) {  // reports of earlier versions lack it
-        const json& enumeration = in.field(j, root, "enumeration");
-        m.enumerationCases = in.unsignedInt(enumeration, root / "enumeration", "cases");
-        m.enumerationDigest = in.string(enumeration, root / "enumeration", "digest");
-    }
-    // Reports written before the ISA was recorded lack both fields; they stay readable.
-    if (machine.contains("isa")) m.machine.isa = in.string(machine, root / "machine", "isa");
-    if (machine.contains("nativeIsa")) m.machine.nativeIsa = in.string(machine, root / "machine", "nativeIsa");
-    const json& results = in.array(j, root, "results");
-    for (std::size_t i = 0; i < results.size(); ++i)
-        report.results.push_back(resultFromJson(in, results[i], root / "results" / i));
-    // The summary must count the records: a report edited in one place and not the other is not
-    // read as either.
-    const json& summary = in.field(j, root, "summary");
-    const VerdictCounts counts = countVerdicts(report.results);
-    const std::pair<const char*, int> expected[] = {{"total", counts.total()},
-                                                            {"pass", counts.pass},
-                                                            {"fail", counts.fail},
-                                                            {"expectedFailure", counts.expectedFailure},
-                                                            {"unexpectedPass", counts.unexpectedPass},
-                                                            {"error", counts.error}};
-    for (const auto& [key, count] : expected) {
-        const std::uint64_t stated = in.unsignedInt(summary, root / "summary", key);
-        if (stated != static_cast<std::uint64_t>(count))
-            in.fail(root / "summary" / key, "says " + std::to_string(stated) + ", but the results hold " +
-                                                std::to_string(count) + " (the report was edited, or is damaged)");
-    }
-    return report;
+    return readReportDocument(text, sourceName, [](const JsonNode& root) {
+        if (root.at("schema").string() != "shadecheck-report") root.at("schema").fail("not a shadecheck report");
+        const JsonNode version = root.at("schemaVersion");
+        if (version.value() != kReportSchemaVersion)
+            version.fail("schema version " + version.value().dump() + " is not the supported version " +
+                         std::to_string(kReportSchemaVersion));
+        Report report;
+        ReportMetadata& m = report.meta;
+        m.tool = root.at("tool").string();
+        m.tier = root.at("tier").string();
+        m.seed = root.at("seed").unsignedInteger();
+        m.shard = root.at("shard").string();
+        m.createdAt = root.at("createdAt").string();
+        m.wallSeconds = root.at("wallSeconds").numberOrNonFinite();
+        const JsonNode build = root.at("build");
+        m.build = {build.at("version").string(), build.at("compiler").string(), build.at("flags").string(),
+                   build.at("buildType").string(), build.at("commit").string()};
+        const JsonNode machine = root.at("machine");
+        m.machine.cpu = machine.at("cpu").string();
+        m.machine.hardwareThreads = static_cast<unsigned>(machine.at("hardwareThreads").unsignedInteger());
+        m.machine.os = machine.at("os").string();
+        if (root.has("enumeration")) {  // reports of earlier versions lack it
+            const JsonNode enumeration = root.at("enumeration");
+            m.enumerationCases = enumeration.at("cases").unsignedInteger();
+            m.enumerationDigest = enumeration.at("digest").string();
+        }
+        // Reports written before the ISA was recorded lack both fields; they stay readable.
+        if (machine.has("isa")) m.machine.isa = machine.at("isa").string();
+        if (machine.has("nativeIsa")) m.machine.nativeIsa = machine.at("nativeIsa").string();
+        const JsonNode results = root.at("results");
+        for (std::size_t i = 0; i < results.arraySize(); ++i) report.results.push_back(resultFromJson(results.at(i)));
+        // The summary must count the records: a report edited in one place and not the other is
+        // not read as either.
+        const JsonNode summary = root.at("summary");
+        const VerdictCounts counts = countVerdicts(report.results);
+        const std::pair<const char*, int> expected[] = {{"total", counts.total()},
+                                                        {"pass", counts.pass},
+                                                        {"fail", counts.fail},
+                                                        {"expectedFailure", counts.expectedFailure},
+                                                        {"unexpectedPass", counts.unexpectedPass},
+                                                        {"error", counts.error}};
+        for (const auto& [key, count] : expected) {
+            const JsonNode stated = summary.at(key);
+            if (stated.unsignedInteger() != static_cast<std::uint64_t>(count))
+                stated.fail("says " + std::to_string(stated.unsignedInteger()) + ", but the results hold " +
+                            std::to_string(count) + " (the report was edited, or is damaged)");
+        }
+        return report;
+    });
 }
 
 std::string resultToJsonLine(const ValidationResult& result) { return resultToJson(result).dump(); }
 
 ValidationResult parseResultJsonLine(std::string_view line, const std::string& sourceName) {
-    const json j = parseOrFail(line, sourceName);
-    return resultFromJson(Reader(sourceName), j, json::json_pointer());
+    return readReportDocument(line, sourceName, [](const JsonNode& root) { return resultFromJson(root); });
 }
 
 Report readJsonReport(const std::filesystem::path& path) {

@@ -87,7 +87,7 @@ TEST(JsonReport, MalformedReportsNameTheFileAndThePath) {
     expectError(badVerdict, "/results/0/verdict: unknown verdict 'maybe'");
     std::string badSeed = good;
     badSeed.replace(badSeed.find("\"seed\": 42"), 10, "\"seed\": -4");
-    expectError(badSeed, "/results/0/seed: expected a non-negative integer, got number -4");
+    expectError(badSeed, "/results/0/seed: expected a non-negative integer, got -4");
 }
 
 TEST(JsonReport, TruncatedEmptyOrMistypedReportsNameTheByteOffsetOrThePathAndValue) {
@@ -104,7 +104,7 @@ TEST(JsonReport, TruncatedEmptyOrMistypedReportsNameTheByteOffsetOrThePathAndVal
                              std::to_string(doubled.size()) + ": parse error at line 1, column ");
     std::string mistyped = good;
     mistyped.replace(mistyped.find("\"claimed\": "), 11, "\"claimed\": \"yes\", \"x\":");
-    expectError(mistyped, "shard-2.json: /results/0/claimed: expected true or false, got string \"yes\"");
+    expectError(mistyped, "shard-2.json: /results/0/claimed: expected true or false, got \"yes\"");
 }
 
 }  // namespace

@@ -6,56 +6,61 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/json_duplicate_keys.h"
+#include "io/json_reader.h"
 #include "io/read_file.h"
 
 namespace shadecheck {
 
-std::string checkTradeDocument(const std::string& text, const std::string& sourceName) {
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw std::invalid_argument(sourceName + ": not JSON: " + e.what());
-    }
-    if (const auto duplicate = firstDuplicateKey(text))
-        throw std::invalid_argument(sourceName + ": " + *duplicate + kDuplicateKeyProblem);
-    // `shadecheck bench --trade --json` writes a bench document with the trade under /trade.
-    std::string prefix;
-    if (j.is_object() && j.contains("schema") && j["schema"] == kBenchSchemaName) {
-        if (!j.contains("trade") || !j["trade"].is_object())
-            throw std::invalid_argument(sourceName + ": /trade: this bench document holds no trade run (run `shadecheck bench --trade`)");
-        nlohmann::json trade = j["trade"];
-        j = std::move(trade);
-        prefix = "/trade";
-    }
-    auto fail = [&](const std::string& path, const std::string& problem) {
-        throw std::invalid_argument(sourceName + ": " + prefix + path + ": " + problem);
-    };
-    if (!j.is_object() || !j.contains("schema") || j["schema"] != kTradeSchemaName)
-        fail("/schema", std::string("expected \"") + kTradeSchemaName + "\" or \"" + kBenchSchemaName + "\", found " +
-                            (j.is_object() && j.contains("schema") ? j["schema"].dump() : std::string("nothing")));
-    if (!j.contains("schemaVersion") || j["schemaVersion"] != kTradeSchemaVersionRead)
-        fail("/schemaVersion", "expected " + std::to_string(kTradeSchemaVersionRead) + ", found " +
-                                   (j.contains("schemaVersion") ? j["schemaVersion"].dump() : std::string("nothing")));
-    if (!j.contains("axes") || !j["axes"].is_array()) fail("/axes", "expected an array");
-    for (std::size_t k = 0; k < j["axes"].size(); ++k) {
-        const nlohmann::json& a = j["axes"][k];
-        const std::string where = "/axes/" + std::to_string(k);
-        if (!a.is_object() || !a.contains("name") || !a["name"].is_string()) fail(where + "/name", "expected a string");
-        if (!a.contains("variants") || !a["variants"].is_array()) fail(where + "/variants", "expected an array");
-        for (std::size_t i = 0; i < a["variants"].size(); ++i) {
-            const nlohmann::json& v = a["variants"][i];
-            const std::string at = where + "/variants/" + std::to_string(i);
-            if (!v.is_object() || !v.contains("name") || !v["name"].is_string()) fail(at + "/name", "expected a string");
-            // A number, or "nan"/"inf" (JSON has no such numbers).
-            for (const char* field : {"error", "timeNs"})
-                if (!v.contains(field) || !(v[field].is_number() || v[field].is_string()))
-                    fail(at + "/" + field, "expected a number, found " + (v.contains(field) ? v[field].dump() : std::string("nothing")));
-            if (!v.contains("onFront") || !v["onFront"].is_boolean()) fail(at + "/onFront", "expected true or false");
+namespace {
+
+using nlohmann::json;
+
+// A trade run: its schema and version, and axes of named variants with an error and a time each
+// (a number, or "nan"/"inf": JSON has no such numbers) and whether it is on the Pareto front.
+void checkTrade(const JsonNode& trade) {
+    const JsonNode schema = trade.at("schema");
+    if (schema.value() != kTradeSchemaName)
+        schema.fail(std::string("expected \"") + kTradeSchemaName + "\" or \"" + kBenchSchemaName + "\", got " +
+                    JsonNode::shortDump(schema.value()));
+    const JsonNode version = trade.at("schemaVersion");
+    if (version.value() != kTradeSchemaVersionRead)
+        version.fail("expected " + std::to_string(kTradeSchemaVersionRead) + ", got " +
+                     JsonNode::shortDump(version.value()));
+    const JsonNode axes = trade.at("axes");
+    for (std::size_t k = 0; k < axes.arraySize(); ++k) {
+        const JsonNode axis = axes.at(k);
+        axis.at("name").string();
+        const JsonNode variants = axis.at("variants");
+        for (std::size_t i = 0; i < variants.arraySize(); ++i) {
+            const JsonNode variant = variants.at(i);
+            variant.at("name").string();
+            variant.at("error").numberOrNonFinite();
+            variant.at("timeNs").numberOrNonFinite();
+            variant.at("onFront").boolean();
         }
     }
-    return j.dump();
+}
+
+}  // namespace
+
+std::string checkTradeDocument(const std::string& text, const std::string& sourceName) {
+    try {
+        const json document = parseJsonDocument(text, sourceName);
+        const JsonNode root(document, sourceName);
+        // `shadecheck bench --trade --json` writes a bench document with the trade under /trade.
+        if (root.has("schema") && root.at("schema").value() == kBenchSchemaName) {
+            if (!root.has("trade"))
+                root.fail(
+                    "missing required key 'trade': this bench document holds no trade run (run `shadecheck bench "
+                    "--trade`)");
+            checkTrade(root.at("trade"));
+            return root.at("trade").value().dump();
+        }
+        checkTrade(root);
+        return document.dump();
+    } catch (const JsonInputError& e) {
+        throw std::invalid_argument(e.what());
+    }
 }
 
 std::string readTradeDocument(const std::filesystem::path& file) {
