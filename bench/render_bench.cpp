@@ -23,7 +23,6 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
@@ -42,6 +41,7 @@
 #include "bench/median.h"
 #include "bench/povray_statistics.h"
 #include "bench/tool_arguments.h"
+#include "io/child_process.h"
 #include "io/command_line.h"
 #include "io/exit_status.h"
 #include "render/image_compare.h"
@@ -122,17 +122,15 @@ double processCpuSeconds() {
     return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
-std::string quote(const std::filesystem::path& p) { return shellQuoted(p.string()); }
-
-// Runs a shell command with output to `log`; returns its wall time. Throws InternalError naming the
-// command and the log when it fails.
-double runTimed(const std::string& command, const std::filesystem::path& log) {
-    const std::string full = command + " >" + quote(log) + " 2>&1";
+// Runs a command with both its outputs to `log`; returns its wall time. Throws InternalError naming
+// the command and the log when it fails.
+double runTimed(const std::vector<std::string>& argv, const std::filesystem::path& log) {
     const auto start = Clock::now();
-    const int status = std::system(full.c_str());
+    const ChildExit child = runChild({.argv = argv, .output = ChildProcess::Output::File, .outputFile = log});
     const double wall = seconds(Clock::now() - start);
-    if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw InternalError("command failed (status " + std::to_string(status) + "): " + full + " (see " + log.string() + ")");
+    if (child.kind != ChildExit::Kind::Exited || child.exitCode != 0) {
+        throw InternalError("command " + child.describe() + ": " + shellCommand(argv) + " (see " + log.string() + ")");
+    }
     return wall;
 }
 
@@ -151,13 +149,14 @@ PovrayRun runPovray(const Scene& scene, const std::filesystem::path& pov, const 
                     int threads, const std::filesystem::path& log) {
     // The references' command line (-A -D +Q9 +FE, half EXR), with POV-Ray's thread count set and its
     // statistics stream switched back on (+GA after the command's -GA); the image is unaffected.
-    const std::string command = povrayCommand(scene, pov, exr) + " +GA +WT" + std::to_string(threads);
+    std::vector<std::string> command = povrayArguments(scene, pov, exr);
+    command.insert(command.end(), {"+GA", "+WT" + std::to_string(threads)});
     PovrayRun run;
     run.processWall = runTimed(command, log);
     const bench::PovrayStatistics stats = bench::parsePovrayStatistics(readText(log));
     if (!stats.trace || !stats.parse)
         throw InternalError("no 'Trace Time' and 'Parse Time' statistics in POV-Ray's output " + log.string() +
-                            " (command: " + command + ")");
+                            " (command: " + shellCommand(command) + ")");
     if (stats.trace->threads != threads)
         throw InternalError(log.string() + ": POV-Ray traced with " + std::to_string(stats.trace->threads) +
                             " thread(s), asked for " + std::to_string(threads));
@@ -242,9 +241,8 @@ Json benchmarkThreads(const Options& o, const std::filesystem::path& sceneFile, 
         trace.push_back(r.traceWall);
         traceCpu.push_back(r.traceCpu);
         if (!o.oursOnly)
-            process.push_back(runTimed(quote(self) + " --child-render " + quote(sceneFile) + " " + std::to_string(o.width) +
-                                           " " + std::to_string(o.height) + " " + std::to_string(threads) + " " +
-                                           quote(oursExr),
+            process.push_back(runTimed({self, "--child-render", sceneFile.string(), std::to_string(o.width),
+                                        std::to_string(o.height), std::to_string(threads), oursExr.string()},
                                        dir / "ours.log"));
         ours = std::move(r.image);
     }

@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace shadecheck {
 
@@ -23,6 +24,13 @@ inline std::string shellQuoted(std::string_view word) {
     for (char c : word) quoted.append(c == '\'' ? "'\\''" : std::string(1, c));
     quoted.push_back('\'');
     return quoted;
+}
+
+// The words of a command (program first) as one line a shell runs as the same command.
+inline std::string shellCommand(const std::vector<std::string>& words) {
+    std::string line;
+    for (const std::string& word : words) line.append(line.empty() ? "" : " ").append(shellQuoted(word));
+    return line;
 }
 
 class CommandLine {

@@ -8,36 +8,24 @@
 #include <string_view>
 #include <vector>
 
+#include "io/child_process.h"
 #include "plugin/plugin_library.h"
 
 namespace shadecheck {
 
-struct ChildOutcome {
-    enum class Kind { Exited, Signaled, TimedOut, SpawnFailed };
-    Kind kind = Kind::SpawnFailed;
-    int exitCode = -1;
-    int signal = 0;
-    std::string output;       // the child's standard output (last 64 KiB): the plugin may print there
-    std::string errorOutput;  // its standard error (last 64 KiB)
-    std::string protocol;     // what it wrote on the protocol channel (writeProtocolLine), whole
-    PluginCallRecord lastCall{};  // the last call into the plugin the child recorded
-    double seconds = 0.0;
+// A plugin worker's end: how its process ended (io/child_process.h) and the last call into the
+// plugin it recorded.
+struct ChildOutcome : ChildExit {
+    PluginCallRecord lastCall{};
 
     // "exited with 0", "killed by SIGSEGV (segmentation fault) in eval(wi=..., wo=...)", ...
     std::string describe() const;
-    // The non-empty lines of the standard output.
-    std::vector<std::string> outputLines() const;
-    // The non-empty lines of the protocol channel.
-    std::vector<std::string> protocolLines() const;
-    // The last `count` non-empty lines of the standard error, joined by newlines.
-    std::string errorTail(std::size_t count) const;
 };
 
-// Spawns argv[0] with argv in a process group of its own, sharing a PluginCallRecord with it
-// through a memory file on file descriptor 3 (named by SHADECHECK_CALL_RECORD_FD) and giving it a
-// protocol channel on descriptor 4 (SHADECHECK_PROTOCOL_FD) apart from its standard output, which
-// the code it runs may print to. Collects all three, kills it after `timeout`, and kills its
-// process group when it ends, so nothing it forked outlives it.
+// Runs argv[0] with argv as runChild does (its own process group, killed after `timeout` and when
+// it ends), sharing a PluginCallRecord with it through a memory file on file descriptor 3 (named
+// by SHADECHECK_CALL_RECORD_FD) and giving it a protocol channel on descriptor 4
+// (SHADECHECK_PROTOCOL_FD) apart from its standard output, which the code it runs may print to.
 ChildOutcome runIsolated(const std::vector<std::string>& argv, std::chrono::milliseconds timeout);
 
 // In the child: writes `line` and a newline on the protocol channel (standard output when not run
@@ -46,9 +34,6 @@ void writeProtocolLine(std::string_view line);
 
 // In the child: the shared call record, or nullptr when not run by runIsolated.
 PluginCallRecord* sharedCallRecordFromEnvironment();
-
-// "SIGSEGV (segmentation fault; a stack overflow ends this way too)".
-std::string describeSignal(int signal);
 
 std::string describeCall(const PluginCallRecord& call);
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/command_line.h"
 
 namespace shadecheck::render {
 namespace {
@@ -164,9 +165,14 @@ std::string toPovray(const Scene& scene) {
 
 void writePovray(const Scene& scene, const std::filesystem::path& file) { writeFileAtomically(file, toPovray(scene)); }
 
+std::vector<std::string> povrayArguments(const Scene& scene, const std::filesystem::path& pov,
+                                         const std::filesystem::path& exr) {
+    return {"povray", "+I" + pov.string(), "+O" + exr.string(), "+FE", "+W" + std::to_string(scene.width),
+            "+H" + std::to_string(scene.height), "-A", "-D", "-V", "-GA", "+Q9"};
+}
+
 std::string povrayCommand(const Scene& scene, const std::filesystem::path& pov, const std::filesystem::path& exr) {
-    return "povray +I" + pov.string() + " +O" + exr.string() + " +FE +W" + std::to_string(scene.width) + " +H" +
-           std::to_string(scene.height) + " -A -D -V -GA +Q9";
+    return shellCommand(povrayArguments(scene, pov, exr));
 }
 
 }  // namespace shadecheck::render

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "render/scene.h"
 
@@ -15,9 +16,10 @@ std::string toPovray(const Scene& scene);
 // previous file whole. Throws FileWriteError naming the file.
 void writePovray(const Scene& scene, const std::filesystem::path& file);
 
-// The POV-Ray command line that renders `pov` into the half-float EXR `exr` exactly as the
-// references were made (povray-3.7-shading.md §5).
-std::string povrayCommand(const Scene& scene, const std::filesystem::path& pov,
-                          const std::filesystem::path& exr);
+// The POV-Ray command that renders `pov` into the half-float EXR `exr` exactly as the references
+// were made (povray-3.7-shading.md §5): its arguments, and the same as one shell-quoted line.
+std::vector<std::string> povrayArguments(const Scene& scene, const std::filesystem::path& pov,
+                                         const std::filesystem::path& exr);
+std::string povrayCommand(const Scene& scene, const std::filesystem::path& pov, const std::filesystem::path& exr);
 
 }  // namespace shadecheck::render

@@ -1,14 +1,8 @@
 #include "runner/bench.h"
 
-#include "runner/outputs.h"
-
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <ostream>
 #include <sstream>
@@ -16,12 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "io/child_process.h"
 #include "report/build_info_json.h"
 #include "report/report.h"
 #include "report/trade_document.h"
 #include "runner/install_layout.h"
-
-extern char** environ;
+#include "runner/outputs.h"
 
 namespace shadecheck::runner {
 namespace {
@@ -37,22 +31,12 @@ fs::path findExecutable(const std::string& name, const fs::path& benchDir) {
     return {};
 }
 
-// Runs argv with this process's standard output and error (progress shows as it comes); the
-// exit code, or 128 + the signal.
+// Runs argv with this process's standard output and error (progress shows as it comes) and in
+// its process group (Ctrl-C stops it too); the exit code, or 128 + the signal.
 int spawnAndWait(const std::vector<std::string>& argv, std::ostream& err) {
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    pid_t pid = 0;
-    if (int e = posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ); e != 0) {
-        err << "shadecheck bench: cannot start " << argv[0] << ": " << std::strerror(e) << "\n";
-        return 127;
-    }
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR) return 127;
-    if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-    return WEXITSTATUS(status);
+    const ChildExit child = runChild({.argv = argv, .output = ChildProcess::Output::Ours, .ownProcessGroup = false});
+    if (child.kind == ChildExit::Kind::SpawnFailed) err << "shadecheck bench: cannot start " << child.errorOutput << "\n";
+    return child.shellStatus();
 }
 
 nlohmann::json readJson(const fs::path& file) {

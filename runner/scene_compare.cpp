@@ -6,8 +6,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "io/child_process.h"
 #include "io/command_line.h"
-#include "plugin/isolated_process.h"
 #include "report/json_report.h"
 
 namespace shadecheck::runner {
@@ -70,9 +70,9 @@ SceneRun compareScene(const SceneInput& scene, const fs::path& tool, const fs::p
     SceneRun run;
     run.name = scene.name;
     fs::path images = work / ("images-" + run.name), result = work / (run.name + ".json");
-    ChildOutcome child = runIsolated({tool.string(), "compare", scene.scene.string(), scene.referenceImage.string(),
-                                      "--images", images.string(), "--result", result.string()},
-                                     std::chrono::minutes(5));
+    const ChildExit child = runChild({.argv = {tool.string(), "compare", scene.scene.string(), scene.referenceImage.string(),
+                                               "--images", images.string(), "--result", result.string()},
+                                      .timeout = std::chrono::minutes(5)});
     if (!fs::exists(result)) {
         run.result = sceneError(scene, "the scene tool " + child.describe() + ": " + child.errorOutput);
         return run;
