@@ -1,4 +1,5 @@
-# Google Benchmark suites. Speed is measured here, never asserted in a test.
+# Google Benchmark suites, and in tool/ the mains of the trade runner and the timed tools. Speed is
+# measured here, never asserted in a test.
 add_executable(shadecheck_bench scalar_model_bench.cpp)
 target_link_libraries(shadecheck_bench PRIVATE shadecheck::models benchmark::benchmark shadecheck::options)
 
@@ -29,7 +30,7 @@ add_library(shadecheck_trade_core STATIC pareto.cpp trade_json.cpp trade_runner.
   trade_render_axes.cpp trade_monte_carlo_axes.cpp trade_measured_axes.cpp)
 target_link_libraries(shadecheck_trade_core PUBLIC shadecheck::models shadecheck::options
   PRIVATE shadecheck::batch shadecheck::render shadecheck::validators shadecheck::measured TBB::tbb nlohmann_json::nlohmann_json)
-add_executable(shadecheck_trade trade_main.cpp)
+add_executable(shadecheck_trade tool/trade_main.cpp)
 target_link_libraries(shadecheck_trade PRIVATE shadecheck_trade_core shadecheck::report shadecheck::options)
 target_compile_definitions(shadecheck_trade PRIVATE SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
 
@@ -45,14 +46,14 @@ endif()
 # ratios, the image checked): a plain timed tool writing JSON, since it times whole processes.
 add_library(shadecheck_bench_timing STATIC power_law_fit.cpp povray_statistics.cpp)
 target_link_libraries(shadecheck_bench_timing PUBLIC shadecheck::options)
-add_executable(shadecheck_bench_render render_bench.cpp)
+add_executable(shadecheck_bench_render tool/render_bench.cpp)
 target_link_libraries(shadecheck_bench_render PRIVATE shadecheck_bench_timing shadecheck::render_io embree TBB::tbb
   nlohmann_json::nlohmann_json shadecheck::options)
 target_compile_definitions(shadecheck_bench_render PRIVATE SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
 
 # How cost grows with the work (pixels, triangles, lights, BRDF evaluations, samples), with the
 # fitted exponent of each.
-add_executable(shadecheck_bench_scaling scaling_bench.cpp)
+add_executable(shadecheck_bench_scaling tool/scaling_bench.cpp)
 target_link_libraries(shadecheck_bench_scaling PRIVATE shadecheck_bench_timing shadecheck::render embree TBB::tbb
   nlohmann_json::nlohmann_json shadecheck::options)
 target_compile_definitions(shadecheck_bench_scaling PRIVATE SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")

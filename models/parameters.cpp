@@ -7,12 +7,6 @@
 namespace shadecheck {
 namespace {
 
-std::string formatNumber(double v) {
-    char buffer[64];
-    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
-}
-
 double parseNumber(std::string_view text, std::string_view name) {
     double value = 0.0;
     const char* first = text.data();
@@ -31,6 +25,12 @@ double parseNumber(std::string_view text, std::string_view name) {
 }
 
 }  // namespace
+
+std::string shortestNumber(double v) {
+    char buffer[64];
+    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
+}
 
 ParameterSet ParameterSet::defaults(const std::vector<ParameterSpec>& schema) {
     ParameterSet set;
@@ -88,10 +88,10 @@ std::string ParameterSet::toString() const {
         if (!out.empty()) out += ' ';
         out += e.name + '=';
         if (e.kind == ParameterKind::Scalar) {
-            out += formatNumber(e.value.r);
+            out += shortestNumber(e.value.r);
         } else {
-            out += formatNumber(e.value.r) + ',' + formatNumber(e.value.g) + ',' +
-                   formatNumber(e.value.b);
+            out += shortestNumber(e.value.r) + ',' + shortestNumber(e.value.g) + ',' +
+                   shortestNumber(e.value.b);
         }
     }
     return out;
@@ -156,8 +156,8 @@ void validateParameters(const std::vector<ParameterSpec>& schema, const Paramete
                 std::ostringstream msg;
                 msg << "parameter '" << spec.name << "'";
                 if (channels == 3) msg << " channel " << "rgb"[c];
-                msg << " = " << formatNumber(v[c]) << " is outside its range [" << formatNumber(spec.min)
-                    << ", " << formatNumber(spec.max) << "]";
+                msg << " = " << shortestNumber(v[c]) << " is outside its range [" << shortestNumber(spec.min)
+                    << ", " << shortestNumber(spec.max) << "]";
                 throw ParameterError(msg.str());
             }
         }

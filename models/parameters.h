@@ -22,6 +22,9 @@ struct ParameterSpec {
     std::string description;
 };
 
+// The shortest digits that read back to the same double ("0.1", "1e-300"); "nan" for NaN.
+std::string shortestNumber(double v);
+
 // Bad input: a parameter that is unknown, missing, malformed or outside its declared range.
 // The message names the parameter and the value.
 class ParameterError : public std::invalid_argument {

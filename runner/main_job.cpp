@@ -19,16 +19,12 @@ namespace fs = std::filesystem;
 
 int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err) {
     Tier tier = Tier::Quick;
-    if (!parseTier(options.tier, tier)) {
-        err << "shadecheck report: --tier: unknown tier '" << options.tier << "' (expected quick or full)\n";
-        return 2;
-    }
-    std::string error;
-    std::optional<Shard> shard = resolveShard(options.shard, error);
-    if (!shard) {
-        err << "shadecheck report: " << error << "\n";
-        return 2;
-    }
+    std::optional<Shard> shard;
+    const auto badUsage = exitCodeIfItThrows("shadecheck report", err, [&] {
+        tier = tierOption(options.tier);
+        shard = shardOption(options.shard);
+    });
+    if (badUsage) return *badUsage;
     std::string tradeJson;
     if (!options.trade.empty()) {
         const auto refused =
@@ -38,6 +34,7 @@ int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err
     const std::vector<fs::path> inputs{options.trade, options.references.empty() ? defaultReferencesDir() : options.references};
     if (auto refused = refusedOutputs({.html = options.out}, inputs, err, "shadecheck report")) return *refused;
     const auto start = std::chrono::steady_clock::now();
+    std::string error;
     auto cases = selectBuiltinCases({}, error);
     std::vector<SuiteCase> all = *cases;
     std::vector<SuiteCase> mine = shardCases(all, *shard);

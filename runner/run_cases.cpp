@@ -10,6 +10,7 @@
 #include <mutex>
 #include <ostream>
 #include <set>
+#include <stdexcept>
 
 #include <tbb/parallel_for.h>
 
@@ -23,6 +24,19 @@ std::string names(const std::vector<std::string>& list) {
 }
 
 }  // namespace
+
+Tier tierOption(const std::string& text) {
+    Tier tier = Tier::Quick;
+    if (!parseTier(text, tier)) throw std::invalid_argument("--tier: unknown tier '" + text + "' (expected quick or full)");
+    return tier;
+}
+
+Shard shardOption(const std::string& text) {
+    std::string error;
+    const std::optional<Shard> shard = resolveShard(text, error);
+    if (!shard) throw std::invalid_argument(error);
+    return *shard;
+}
 
 std::optional<std::vector<SuiteCase>> selectBuiltinCases(const Selection& selection, std::string& error) {
     std::vector<const ModelEntry*> models;

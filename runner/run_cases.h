@@ -21,6 +21,12 @@ struct Selection {
     std::string tag;        // empty: all; else only models carrying this tag ("microfacet", "lecture", ...)
 };
 
+// The --tier and --shard options of validate and report (an empty --shard: the GoogleTest
+// variables, else the whole suite). Throw std::invalid_argument, bad usage, naming the option and
+// the value.
+Tier tierOption(const std::string& text);
+Shard shardOption(const std::string& text);
+
 // The built-in cases the selection names, in registry order; nullopt with a message naming the
 // unknown name and the known ones.
 std::optional<std::vector<SuiteCase>> selectBuiltinCases(const Selection& selection, std::string& error);

@@ -31,16 +31,12 @@ void printDetails(const ValidationResult& r, std::ostream& out) {
 int runValidate(const ValidateOptions& options, const std::filesystem::path& self, std::ostream& out,
                 std::ostream& err) {
     Tier tier = Tier::Quick;
-    if (!parseTier(options.tier, tier)) {
-        err << "shadecheck validate: --tier: unknown tier '" << options.tier << "' (expected quick or full)\n";
-        return 2;
-    }
-    std::string error;
-    std::optional<Shard> shard = resolveShard(options.shard, error);
-    if (!shard) {
-        err << "shadecheck validate: " << error << "\n";
-        return 2;
-    }
+    std::optional<Shard> shard;
+    const auto badUsage = exitCodeIfItThrows(kCommand, err, [&] {
+        tier = tierOption(options.tier);
+        shard = shardOption(options.shard);
+    });
+    if (badUsage) return *badUsage;
     // A day bounds the conversion to milliseconds, and one millisecond (the resolution it is kept
     // at) is the least; NaN fails both comparisons.
     constexpr double kMinPluginTimeoutSeconds = 0.001, kMaxPluginTimeoutSeconds = 86400.0;
@@ -113,6 +109,7 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
             return 2;
         }
     } else if (options.plugin.empty() && !differentialOnly) {
+        std::string error;
         auto cases = selectBuiltinCases(options.selection, error);
         if (!cases) {
             err << "shadecheck validate: " << error << "\n";

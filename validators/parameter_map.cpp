@@ -8,12 +8,6 @@
 namespace shadecheck {
 namespace {
 
-std::string formatNumber(double v) {
-    char buffer[64];
-    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
-}
-
 bool isNameStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool isNameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
@@ -275,14 +269,14 @@ ParameterSet ParameterMap::apply(const std::vector<ParameterSpec>& reference,
         const bool scalar = spec.kind == ParameterKind::Scalar;
         if (scalar && std::isfinite(value.r) && !(value.r == value.g && value.r == value.b))
             throw ParameterMapError("--map: reference parameter '" + spec.name + "' is a scalar but gets the colour " +
-                                    formatNumber(value.r) + "," + formatNumber(value.g) + "," +
-                                    formatNumber(value.b) + where());
+                                    shortestNumber(value.r) + "," + shortestNumber(value.g) + "," +
+                                    shortestNumber(value.b) + where());
         for (int c = 0; c < (scalar ? 1 : 3); ++c) {
             if (!std::isfinite(value[c]) || value[c] < spec.min || value[c] > spec.max) {
                 std::string channel = scalar ? "" : std::string(" channel ") + "rgb"[c];
                 throw ParameterMapError("--map: reference parameter '" + spec.name + "'" + channel + " = " +
-                                        formatNumber(value[c]) + " is outside its range [" + formatNumber(spec.min) +
-                                        ", " + formatNumber(spec.max) + "]" + where());
+                                        shortestNumber(value[c]) + " is outside its range [" + shortestNumber(spec.min) +
+                                        ", " + shortestNumber(spec.max) + "]" + where());
             }
         }
         if (scalar) out.set(spec.name, value.r);
@@ -306,10 +300,10 @@ std::string ParameterMap::describe(const std::vector<ParameterSpec>& reference,
         } else {
             const ParameterSpec& spec = reference[i];
             s << "default ";
-            if (spec.kind == ParameterKind::Scalar) s << formatNumber(spec.defaultValue.r);
+            if (spec.kind == ParameterKind::Scalar) s << shortestNumber(spec.defaultValue.r);
             else
-                s << formatNumber(spec.defaultValue.r) << "," << formatNumber(spec.defaultValue.g) << ","
-                  << formatNumber(spec.defaultValue.b);
+                s << shortestNumber(spec.defaultValue.r) << "," << shortestNumber(spec.defaultValue.g) << ","
+                  << shortestNumber(spec.defaultValue.b);
             s << " (not mapped)";
         }
     }
