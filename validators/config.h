@@ -14,6 +14,15 @@ enum class Tier { Quick, Full };
 const char* toString(Tier t);
 bool parseTier(std::string_view text, Tier& tier);
 
+// How much of something (samples, direction pairs, bins) each tier takes: each validator names its
+// counts once as constants, so its file says what the quick and the full tier do.
+template <typename T>
+struct PerTier {
+    T quick;
+    T full;
+    constexpr T operator()(Tier tier) const { return tier == Tier::Full ? full : quick; }
+};
+
 struct ValidatorConfig {
     Tier tier = Tier::Quick;
     std::uint64_t seed = 0;

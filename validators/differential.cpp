@@ -230,9 +230,11 @@ struct SamplingOutcome {
 SamplingOutcome compareSampling(const std::vector<Point>& points, Tier tier, std::uint64_t seed, double scale) {
     SamplingOutcome out;
     const std::vector<Vec3<double>> wos = samplingIncidences(tier);
-    const int thetaBins = tier == Tier::Quick ? 20 : 40;
     // About 50 samples per hemisphere cell of a diffuse lobe at 2e4 on 20×40.
-    const auto samples = static_cast<std::uint64_t>((tier == Tier::Quick ? 2e4 : 1e5) * scale);
+    constexpr PerTier<int> kThetaBins{20, 40};
+    constexpr PerTier<double> kSamples{2e4, 1e5};
+    const int thetaBins = kThetaBins(tier);
+    const auto samples = static_cast<std::uint64_t>(kSamples(tier) * scale);
     for (std::size_t p = 0; p < points.size(); ++p) {
         for (std::size_t k = 0; k < wos.size(); ++k) {
             std::uint64_t caseSeed = hashCombine(hashCombine(seed, p), k);
@@ -280,7 +282,8 @@ DifferentialReference builtinReference(const ModelEntry& model) {
 
 std::vector<DirectionPair> differentialPairs(Tier tier, std::uint64_t seed) {
     std::vector<DirectionPair> pairs;
-    for (const auto& [wi, wo] : validationPairs(seed, tier == Tier::Quick ? 64 : 512, false)) {
+    constexpr PerTier<int> kRandomPairs{64, 512};
+    for (const auto& [wi, wo] : validationPairs(seed, kRandomPairs(tier), false)) {
         DirectionPair p{roundedToFloat(wi), roundedToFloat(wo)};
         if (wellConditioned(p)) pairs.push_back(p);
     }

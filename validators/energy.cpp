@@ -22,7 +22,8 @@ ValidationResult validateEnergy(const ModelHandle& model, const ValidatorConfig&
     if (!model.info().claims.isotropic) phis = {0.0, 45.0, 90.0, 135.0};
     // Quick tier: 2e4 weights per angle on the typical preset, 5e3 elsewhere (the bound is
     // derived from the samples either way; fewer samples only widen it); full tier: 4e5.
-    double perAngleBase = config.tier == Tier::Full ? 400000.0 : (config.strict ? 20000.0 : 5000.0);
+    constexpr PerTier<double> kWeightsPerAngle{5000.0, 400000.0}, kStrictWeightsPerAngle{20000.0, 400000.0};
+    const double perAngleBase = (config.strict ? kStrictWeightsPerAngle : kWeightsPerAngle)(config.tier);
     const std::uint64_t perAngle = static_cast<std::uint64_t>(perAngleBase * config.sampleScale);
     const int tests = static_cast<int>(thetas.size() * phis.size() * 3);
     // One-sided per test: P(lower bound > true albedo) = alphaTest/2 with the two-sided bound.

@@ -33,7 +33,8 @@ ValidationResult validateFiniteness(const ModelHandle& model, const ValidatorCon
     Violations bad;
 
     // eval and pdf: every pair of the sweep, horizon and below-horizon directions included.
-    auto pairs = validationPairs(config.seed, config.tier == Tier::Full ? 50000 : 1000, true);
+    constexpr PerTier<int> kRandomPairs{1000, 50000}, kRandomSamplesPerWo{64, 2000};
+    auto pairs = validationPairs(config.seed, kRandomPairs(config.tier), true);
     for (double c : {-1e-7, -0.3, -1.0})
         for (double c2 : sweepCosines(true)) {
             pairs.emplace_back(directionFromCosine(c, 0.4), directionFromCosine(c2, 2.5));
@@ -53,7 +54,7 @@ ValidationResult validateFiniteness(const ModelHandle& model, const ValidatorCon
 
     // sample: every sweep wo (horizon included) × random numbers at the ends of [0, 1).
     const double edges[] = {0.0, 0x1.0p-53, 1e-7, 0.25, 0.5, 1.0 - 0x1.0p-24, 1.0 - 0x1.0p-53};
-    const int randomPerWo = config.tier == Tier::Full ? 2000 : 64;
+    const int randomPerWo = kRandomSamplesPerWo(config.tier);
     for (double cosine : sweepCosines(true)) {
         for (double phi : {0.0, 1.3, 4.0}) {
             Vec3<double> wo = directionFromCosine(cosine, phi);

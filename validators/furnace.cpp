@@ -14,9 +14,11 @@ ValidationResult validateFurnace(const ModelHandle& model, const ValidatorConfig
     r.validator = "furnace";
     r.claimed = true;
     const std::vector<double> thetas = albedoSweepDegrees(config.tier);
-    // The loss curve of a lossy configuration is a report, not a gate: a tenth of the samples.
-    double base = config.tier == Tier::Full ? 400000.0 : 40000.0;
-    if (!config.lossless) base /= config.tier == Tier::Full ? 10.0 : 20.0;
+    // The loss curve of a lossy configuration is a report, not a gate: a tenth (full tier) or a
+    // twentieth (quick) of the samples.
+    constexpr PerTier<double> kWeightsPerAngle{40000.0, 400000.0}, kLossyReduction{20.0, 10.0};
+    double base = kWeightsPerAngle(config.tier);
+    if (!config.lossless) base /= kLossyReduction(config.tier);
     const std::uint64_t perAngle = static_cast<std::uint64_t>(base * config.sampleScale);
     const double alphaTest = sidakLevel(kFurnaceSignificance, static_cast<int>(thetas.size() * 3));
 

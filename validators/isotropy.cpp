@@ -28,7 +28,8 @@ ValidationResult validateIsotropy(const ModelHandle& model, const ValidatorConfi
     r.thresholdText = claimsIsotropy ? thresholdText("<=", kIsotropyTolerance)
                                      : thresholdText(">", kIsotropyTolerance, " (anisotropy must be shown)");
 
-    const auto pairs = validationPairs(config.seed, config.tier == Tier::Full ? 50000 : 2000, false);
+    constexpr PerTier<int> kRandomPairs{2000, 50000};
+    const auto pairs = validationPairs(config.seed, kRandomPairs(config.tier), false);
     const double angles[] = {1e-3, 0.5 * kPi<double>, kPi<double>, 2.1};
     double peak = 0.0;
     for (const auto& [wi, wo] : pairs) peak = std::max(peak, maxChannel(model.eval(wi, wo)));

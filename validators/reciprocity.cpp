@@ -16,7 +16,8 @@ ValidationResult validateReciprocity(const ModelHandle& model, const ValidatorCo
     r.figureName = "worst relative error |f(wi,wo) - f(wo,wi)| / max";
     r.threshold = kReciprocityTolerance;
     r.thresholdText = thresholdText("<=", kReciprocityTolerance);
-    const int randomPairs = config.tier == Tier::Full ? 100000 : 4000;
+    constexpr PerTier<int> kRandomPairs{4000, 100000};
+    const int randomPairs = kRandomPairs(config.tier);
     const auto pairs = validationPairs(config.seed, static_cast<int>(randomPairs * config.sampleScale), false);
     r.samples = pairs.size();
 

@@ -261,11 +261,14 @@ ValidationResult validateSampling(const ModelHandle& model, const ValidatorConfi
     // The strict test (typical preset, or the full tier): 80×160 as pbrt-v4, 1e6 samples; the
     // quick tier's other presets: 2e4 samples on 20×40 (about 50 per hemisphere cell, well
     // above the pooling threshold). The full tier's typical preset: 160×320 and 4e6 samples.
-    SphereGrid grid;
-    if (!strict) grid = {20, 40};
-    if (config.tier == Tier::Full && config.strict) grid = {160, 320};
-    double base = strict ? 1e6 : 2e4;
-    if (config.tier == Tier::Full && config.strict) base = 4e6;
+    struct TestSize {
+        SphereGrid grid;
+        double samples;
+    };
+    constexpr TestSize kLoose{{20, 40}, 2e4}, kStrict{{80, 160}, 1e6}, kFullTypical{{160, 320}, 4e6};
+    const TestSize size = config.tier == Tier::Full && config.strict ? kFullTypical : strict ? kStrict : kLoose;
+    const SphereGrid grid = size.grid;
+    const double base = size.samples;
     const std::uint64_t samples = static_cast<std::uint64_t>(base * config.sampleScale);
     const double alpha = sidakLevel(kSamplingSignificance, static_cast<int>(wos.size()));
     r.threshold = alpha;

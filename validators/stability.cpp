@@ -53,7 +53,8 @@ std::vector<Input> extremeInputs(std::uint64_t seed, Tier tier) {
             add(wi, wo, "near-degenerate half vector");
         }
     // Tiny tilts off the mirror direction, where sharp lobes are steepest.
-    const int random = tier == Tier::Full ? 20000 : 2000;
+    constexpr PerTier<int> kMirrorTilts{2000, 20000};
+    const int random = kMirrorTilts(tier);
     for (int i = 0; i < random; ++i) {
         CounterRng rng(seed, static_cast<std::uint64_t>(i));
         Vec3<double> wo = directionFromCosine(std::pow(10.0, -7.0 * rng.uniform()), 2.0 * kPi<double> * rng.uniform());
