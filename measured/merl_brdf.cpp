@@ -252,4 +252,26 @@ ModelHandle makeMerlModel(std::shared_ptr<const MerlBrdf> table, Interpolation i
     });
 }
 
+Rgb<double> merlLookupSpread(const ModelHandle& lookup, const MerlDims& dims, const Vec3<double>& wi,
+                             const Vec3<double>& wo) {
+    const Rgb<double> centre = lookup.eval(wi, wo);
+    const HalfDiffAngles a = halfDiffAngles(wi, wo);
+    const double bin[3] = {0.5 * kPi<double> / dims.thetaH, 0.5 * kPi<double> / dims.thetaD, kPi<double> / dims.phiD};
+    Rgb<double> spread(0.0);
+    for (int axis = 0; axis < 3; ++axis)
+        for (double sign : {-1.0, 1.0}) {
+            const double thetaH = a.thetaH + (axis == 0 ? sign * bin[0] : 0.0);
+            const double thetaD = a.thetaD + (axis == 1 ? sign * bin[1] : 0.0);
+            const double phiD = a.phiD + (axis == 2 ? sign * bin[2] : 0.0);
+            if (thetaH < 0.0 || thetaD < 0.0) continue;
+            const DirectionPair moved = directionsFromHalfDiff(thetaH, a.phiH, thetaD, phiD);
+            if (!(moved.wi.z > 0.0) || !(moved.wo.z > 0.0)) continue;
+            const Rgb<double> v = lookup.eval(moved.wi, moved.wo);
+            for (int c = 0; c < 3; ++c) spread[c] = std::max(spread[c], std::abs(v[c] - centre[c]));
+        }
+    return spread;
+}
+
+double merlMinimumCosine(const MerlDims& dims) { return std::sin(0.5 * (kPi<double> / 2.0) / dims.thetaD); }
+
 }  // namespace shadecheck

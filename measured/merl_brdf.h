@@ -114,4 +114,14 @@ private:
 ModelHandle makeMerlModel(std::shared_ptr<const MerlBrdf> table, Interpolation interpolation,
                           const std::string& sourceName, bool sourceConservesEnergy);
 
+// What a table of these dimensions is good for as a reference. Its interpolation error is not
+// known, but it cannot much exceed the variation of f between the nodes that bracket a point:
+// the largest change of `lookup` at (wi, wo) when θh, θd or φd moves by one bin (the bracketing
+// bin centres are at most one bin away).
+Rgb<double> merlLookupSpread(const ModelHandle& lookup, const MerlDims& dims, const Vec3<double>& wi,
+                             const Vec3<double>& wo);
+// The smallest cosine the table resolves: its last θd bin centre is half a bin from the horizon;
+// closer, a lookup only clamps.
+double merlMinimumCosine(const MerlDims& dims);
+
 }  // namespace shadecheck

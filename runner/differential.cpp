@@ -82,30 +82,10 @@ DifferentialReference loadReference(const DifferentialOptions& o) {
     reference.model.create = [linear](const ParameterSet&) { return linear; };
     reference.description = "MERL table " + o.referenceTable.string() + " (multilinear lookup)";
     reference.comparePdf = reference.compareSampling = false;
-    // The last θd bin centre is half a bin from the horizon; closer, the table only clamps.
-    reference.minimumCosine = std::sin(0.5 * (kPi<double> / 2.0) / table->dims().thetaD);
-    // The table's interpolation error is not known, but it cannot much exceed the variation of
-    // f between the nodes that bracket a point: the largest change of the lookup when θh, θd or φd
-    // moves by one bin (the bracketing bin centres are at most one bin away).
     const MerlDims dims = table->dims();
+    reference.minimumCosine = merlMinimumCosine(dims);
     reference.uncertainty = [linear, dims](const Vec3<double>& wi, const Vec3<double>& wo) {
-        const Rgb<double> centre = linear.eval(wi, wo);
-        const HalfDiffAngles a = halfDiffAngles(wi, wo);
-        const double bin[3] = {0.5 * kPi<double> / dims.thetaH, 0.5 * kPi<double> / dims.thetaD,
-                               kPi<double> / dims.phiD};
-        Rgb<double> spread(0.0);
-        for (int axis = 0; axis < 3; ++axis)
-            for (double sign : {-1.0, 1.0}) {
-                double thetaH = a.thetaH + (axis == 0 ? sign * bin[0] : 0.0);
-                double thetaD = a.thetaD + (axis == 1 ? sign * bin[1] : 0.0);
-                double phiD = a.phiD + (axis == 2 ? sign * bin[2] : 0.0);
-                if (thetaH < 0.0 || thetaD < 0.0) continue;
-                DirectionPair moved = directionsFromHalfDiff(thetaH, a.phiH, thetaD, phiD);
-                if (!(moved.wi.z > 0.0) || !(moved.wo.z > 0.0)) continue;
-                Rgb<double> v = linear.eval(moved.wi, moved.wo);
-                for (int c = 0; c < 3; ++c) spread[c] = std::max(spread[c], std::abs(v[c] - centre[c]));
-            }
-        return spread;
+        return merlLookupSpread(linear, dims, wi, wo);
     };
     return reference;
 }
