@@ -6,7 +6,7 @@ target_link_libraries(shadecheck_bench PRIVATE shadecheck::models benchmark::ben
 # The batch benchmarks: every ISA's kernels in one binary (models/batch_eval.h), each ISA this CPU
 # has timed, or SHADECHECK_ISA's alone.
 add_executable(shadecheck_bench_batch batch_eval_bench.cpp)
-target_link_libraries(shadecheck_bench_batch PRIVATE shadecheck::batch xsimd benchmark::benchmark shadecheck::options)
+target_link_libraries(shadecheck_bench_batch PRIVATE shadecheck::batch shadecheck::io xsimd benchmark::benchmark shadecheck::options)
 # The documented maximum error of each ISA's batch evaluation against long double: tests
 # bench.EveryIsa/BatchAccuracy.*, an ISA the CPU lacks skipped with its reason.
 if(SHADECHECK_BUILD_TESTS)

@@ -18,12 +18,14 @@
 #include <bit>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <vector>
 
 #include <cstdlib>
 #include <string>
 
 #include "bench/batch_accuracy.h"
+#include "io/exit_status.h"
 #include "models/batch_eval.h"
 #include "models/registry.h"
 #include "models/rng.h"
@@ -134,12 +136,8 @@ int main(int argc, char** argv) {
     using namespace shadecheck;
     std::string skipped;
     std::vector<Isa> isas;
-    try {
-        isas = isasToRun(skipped);
-    } catch (const IsaError& e) {
-        std::fprintf(stderr, "shadecheck_bench_batch: %s\n", e.what());
-        return 2;
-    }
+    if (const auto refused = exitCodeIfItThrows("shadecheck_bench_batch", std::cerr, [&] { isas = isasToRun(skipped); }))
+        return *refused;
     if (!skipped.empty()) std::fprintf(stderr, "shadecheck_bench_batch: skipped %s\n", skipped.c_str());
     for (Isa isa : isas)
         for (const std::string& name : batchModelNames())

@@ -173,12 +173,9 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
     }
-    try {
-        shadecheck::cli::applyIsaOption(isa);
-    } catch (const shadecheck::IsaError& e) {
-        std::cerr << "shadecheck: " << e.what() << "\n";
-        return 2;
-    }
+    if (const auto refused =
+            shadecheck::exitCodeIfItThrows("shadecheck", std::cerr, [&] { shadecheck::cli::applyIsaOption(isa); }))
+        return *refused;
     std::optional<tbb::global_control> threads;
     if (jobs > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs));
     try {
