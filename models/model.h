@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <optional>
 #include <string>
@@ -83,12 +84,21 @@ concept ReflectionModel = requires(const M model, Vec3<typename M::Scalar> w,
     { model.sample(w, u, uLobe) } -> std::same_as<std::optional<BrdfSample<typename M::Scalar>>>;
 };
 
-// Builds a sample record for a non-delta lobe from f and pdf; no sample when the pdf is 0 or wi
-// is below the horizon (the sampling routine fell off the hemisphere).
+// Builds a sample record for a non-delta lobe from f and pdf; no sample when the pdf is 0, when wi
+// is below the horizon (the sampling routine fell off the hemisphere), or when a finite f over
+// the pdf overflows T: the pdf underflowed to a subnormal (a half vector at the horizon of a
+// sharp lobe, e.g. Beckmann's tan²θh = −α² ln u at u → 0, gives pdf ≈ 1e-44 in float), and a
+// direction of no representable probability is no sample in that precision either. A non-finite
+// f still makes a sample, so the finiteness validator sees it.
 template <typename T>
 std::optional<BrdfSample<T>> makeSample(const Vec3<T>& wi, const Rgb<T>& f, T pdf, Lobe lobe) {
+    using std::isfinite;
     if (!(pdf > T(0)) || !(wi.z > T(0))) return std::nullopt;
-    return BrdfSample<T>{wi, f, pdf, f * (wi.z / pdf), lobe};
+    const Rgb<T> weight = f * (wi.z / pdf);
+    const bool overflowed = isfinite(f.r) && isfinite(f.g) && isfinite(f.b) &&
+                            !(isfinite(weight.r) && isfinite(weight.g) && isfinite(weight.b));
+    if (overflowed) return std::nullopt;
+    return BrdfSample<T>{wi, f, pdf, weight, lobe};
 }
 
 // Diffuse-like models sample the cosine-weighted hemisphere: pdf = cosθi/π for wo above the
