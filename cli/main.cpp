@@ -69,6 +69,10 @@ int main(int argc, char** argv) {
     validate->add_option("--tag", v.selection.tag, "Only models with this tag (e.g. microfacet, diffuse, lecture)");
     shadecheck::cli::addSeedOption(*validate, v.seed, "Seed (default: derived from validator, model, preset)");
     validate->add_option("--tier", v.tier, "quick (default) or full");
+    validate->add_option("--precision", v.precision,
+                         "The precision the models compute in, which every tolerance scales with: float64, float32 "
+                         "or float16. Built-in models: that instantiation (float64 default; float16 not yet). A plugin: "
+                         "declared for each of its models (default: what each declares, float64 for ABI version 1)");
     validate->add_option("--shard", v.shard, "Run shard i of n (i/n, 1-based); GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS work too");
     validate->add_option("--plugin", v.plugin, "Validate the models of this plugin library (shadecheck/plugin.h)");
     validate->add_option("--plugin-timeout", v.pluginTimeoutSeconds, "Seconds a plugin child process may take (default 120)");

@@ -20,6 +20,7 @@ if(SHADECHECK_BUILD_TESTS)
       rng_test.cpp
       warps_test.cpp
       parameters_test.cpp
+      precision_test.cpp
       fresnel_test.cpp
       lambert_test.cpp
       mirror_test.cpp

@@ -4,9 +4,11 @@
 
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 
 #include "models/model.h"
+#include "models/precision.h"
 
 namespace shadecheck {
 
@@ -25,7 +27,19 @@ public:
     const std::vector<ParameterSpec>& schema() const { return impl_->schema; }
     const ParameterSet& parameters() const { return impl_->values; }
 
-    // The double instantiation: what validators measure.
+    // The precision the model computes in: what eval, pdf and sample evaluate, and what the
+    // validators' tolerances scale with. float64 unless declared or chosen (judgedAt).
+    DeclaredPrecision precision() const { return precision_; }
+
+    // The same model evaluated in precision `p`: a built-in model's instantiation of that scalar
+    // type; for a plugin, the precision its author computes in (declared, not changed). Throws
+    // std::invalid_argument when the model has no such instantiation.
+    ModelHandle judgedAt(DeclaredPrecision p) const {
+        auto instantiation = impl_->withPrecision(p);
+        return ModelHandle(instantiation ? std::move(instantiation) : impl_, p);
+    }
+
+    // The instantiation of precision(), in double: what validators measure.
     Rgb<double> eval(const Vec3<double>& wi, const Vec3<double>& wo) const { return impl_->eval(wi, wo); }
     double pdf(const Vec3<double>& wi, const Vec3<double>& wo) const { return impl_->pdf(wi, wo); }
     std::optional<BrdfSample<double>> sample(const Vec3<double>& wo, Vec2<double> u, double uLobe) const {
@@ -48,6 +62,9 @@ private:
         std::vector<ParameterSpec> schema;
         ParameterSet values;
         virtual ~Interface() = default;
+        // The instantiation that evaluates in that precision; nullptr when the backend computes
+        // in whatever its author wrote (a plugin, a table), for which a precision is declared only.
+        virtual std::shared_ptr<const Interface> withPrecision(DeclaredPrecision) const { return nullptr; }
         virtual Rgb<double> eval(const Vec3<double>&, const Vec3<double>&) const = 0;
         virtual double pdf(const Vec3<double>&, const Vec3<double>&) const = 0;
         virtual std::optional<BrdfSample<double>> sample(const Vec3<double>&, Vec2<double>, double) const = 0;
@@ -61,10 +78,12 @@ private:
 public:
     // For handles whose model lives elsewhere (a plugin in a child process).
     using Backend = Interface;
-    explicit ModelHandle(std::shared_ptr<const Interface> impl) : impl_(std::move(impl)) {}
+    explicit ModelHandle(std::shared_ptr<const Interface> impl, DeclaredPrecision precision = DeclaredPrecision::Float64)
+        : impl_(std::move(impl)), precision_(precision) {}
 
 private:
     std::shared_ptr<const Interface> impl_;
+    DeclaredPrecision precision_ = DeclaredPrecision::Float64;
 };
 
 template <template <typename> class M>
@@ -85,13 +104,37 @@ struct ModelHandle::Concrete final : ModelHandle::Interface {
         values = v;
     }
 
+    std::shared_ptr<const Interface> withPrecision(DeclaredPrecision p) const override {
+        if (p == DeclaredPrecision::Float16)
+            throw std::invalid_argument("--precision float16: built-in models have no float16 instantiation yet "
+                                        "(float64 and float32 are built); a plugin may declare float16");
+        auto copy = std::make_shared<Concrete>(*this);
+        copy->precision = p;
+        return copy;
+    }
+
+    DeclaredPrecision precision = DeclaredPrecision::Float64;
+
+    // A random number of [0, 1) in float: rounded, and kept below 1 as a float caller's is.
+    static float floatBelowOne(double u) { return std::min(static_cast<float>(u), 0x1.fffffep-1f); }
+    // Directions and random numbers are rounded to float first, as a float caller holds them.
+    bool inFloat() const { return precision == DeclaredPrecision::Float32; }
     Rgb<double> eval(const Vec3<double>& wi, const Vec3<double>& wo) const override {
+        if (inFloat()) return rgbCast<double>(single.eval(vecCast<float>(wi), vecCast<float>(wo)));
         return dbl.eval(wi, wo);
     }
-    double pdf(const Vec3<double>& wi, const Vec3<double>& wo) const override { return dbl.pdf(wi, wo); }
+    double pdf(const Vec3<double>& wi, const Vec3<double>& wo) const override {
+        if (inFloat()) return static_cast<double>(single.pdf(vecCast<float>(wi), vecCast<float>(wo)));
+        return dbl.pdf(wi, wo);
+    }
     std::optional<BrdfSample<double>> sample(const Vec3<double>& wo, Vec2<double> u,
                                              double uLobe) const override {
-        return dbl.sample(wo, u, uLobe);
+        if (!inFloat()) return dbl.sample(wo, u, uLobe);
+        const auto s = single.sample(vecCast<float>(wo), Vec2<float>{floatBelowOne(u.x), floatBelowOne(u.y)},
+                                     floatBelowOne(uLobe));
+        if (!s) return std::nullopt;
+        return BrdfSample<double>{vecCast<double>(s->wi), rgbCast<double>(s->f), static_cast<double>(s->pdf),
+                                  rgbCast<double>(s->weight), s->lobe};
     }
     Rgb<long double> evalAt(Precision p, const Vec3<long double>& wi,
                             const Vec3<long double>& wo) const override {

@@ -17,6 +17,9 @@ struct ModelEntry {
     // parameter range ("<param>-min", "<param>-max"), others at their defaults.
     std::vector<Preset> presets;
     std::function<ModelHandle(const ParameterSet&)> create;
+    // What create's handles compute in: float64 for the built-in models (judgedAt chooses another
+    // instantiation), what a plugin declares for its models.
+    DeclaredPrecision precision = DeclaredPrecision::Float64;
 
     const Preset* findPreset(std::string_view name) const;
 };

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <set>
 #include <string>
@@ -123,6 +124,28 @@ void checkName(const std::string& where, const char* field, const char* name) {
                           "; names are printable text");
 }
 
+// Model `index` of the library's array, as a version-2 description. A version-1 library lays its
+// models out without the trailing `precision` field: that stride, and float64.
+sc_model modelDescription(const sc_plugin& plugin, int index) {
+    constexpr std::size_t kVersion1Size = offsetof(sc_model, precision);
+    static_assert(kVersion1Size % alignof(sc_model) == 0, "version 1's sc_model ended where `precision` begins");
+    if (plugin.abi_version != 1) return plugin.models[index];
+    sc_model m{};
+    std::memcpy(&m, reinterpret_cast<const char*>(plugin.models) + static_cast<std::size_t>(index) * kVersion1Size,
+                kVersion1Size);
+    m.precision = SC_PRECISION_FLOAT64;
+    return m;
+}
+
+DeclaredPrecision declaredPrecision(const sc_model& m) {
+    switch (m.precision) {
+        case SC_PRECISION_FLOAT32: return DeclaredPrecision::Float32;
+        case SC_PRECISION_FLOAT16: return DeclaredPrecision::Float16;
+        default: break;
+    }
+    return DeclaredPrecision::Float64;
+}
+
 void checkDescription(const std::filesystem::path& path, int index, const sc_model& m) {
     std::string where = path.string() + ": model " + std::to_string(index);
     if (!m.name || !*m.name) throw PluginError(where + ": field 'name' is empty");
@@ -130,6 +153,9 @@ void checkDescription(const std::filesystem::path& path, int index, const sc_mod
     where += " ('" + std::string(m.name) + "')";
     if (!m.eval) throw PluginError(where + ": field 'eval' is NULL (eval is required)");
     if (!m.create) throw PluginError(where + ": field 'create' is NULL");
+    if (m.precision != SC_PRECISION_FLOAT64 && m.precision != SC_PRECISION_FLOAT32 && m.precision != SC_PRECISION_FLOAT16)
+        throw PluginError(where + ": field 'precision' = " + std::to_string(m.precision) +
+                          " is not SC_PRECISION_FLOAT64 (0), SC_PRECISION_FLOAT32 (1) or SC_PRECISION_FLOAT16 (2)");
     if (m.parameter_count < 0 || m.parameter_count > 64 || (m.parameter_count > 0 && !m.parameters))
         throw PluginError(where + ": field 'parameter_count' = " + std::to_string(m.parameter_count) +
                           " does not match its 'parameters' (0 to 64 declared parameters)");
@@ -174,11 +200,11 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
         ::dlclose(handle);
         throw PluginError(path.string() + ": shadecheck_plugin() returned NULL");
     }
-    if (plugin->abi_version != SHADECHECK_PLUGIN_ABI_VERSION) {
-        int version = plugin->abi_version;
+    const int version = plugin->abi_version;
+    if (version != 1 && version != SHADECHECK_PLUGIN_ABI_VERSION) {
         ::dlclose(handle);
         throw PluginError(path.string() + ": plugin ABI version " + std::to_string(version) +
-                          ", but this shadecheck supports version " + std::to_string(SHADECHECK_PLUGIN_ABI_VERSION));
+                          ", but this shadecheck supports versions 1 and " + std::to_string(SHADECHECK_PLUGIN_ABI_VERSION));
     }
     // Read before any dlclose: the description lives in the library's memory.
     const int modelCount = plugin->model_count;
@@ -188,31 +214,33 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
                           (modelCount > 0 && modelCount <= 1024 ? " with 'models' NULL" : "") +
                           " (a plugin declares 1 to 1024 models)");
     }
+    std::vector<sc_model> models;
     try {
         std::set<std::string> names;
         for (int i = 0; i < modelCount; ++i) {
-            checkDescription(path, i, plugin->models[i]);
+            models.push_back(modelDescription(*plugin, i));
+            checkDescription(path, i, models.back());
             // Two models of one name: only one could be selected and judged, the other never.
-            if (!names.insert(plugin->models[i].name).second)
+            if (!names.insert(models.back().name).second)
                 throw PluginError(path.string() + ": model " + std::to_string(i) + ": field 'name' = '" +
-                                  plugin->models[i].name + "' is the name of an earlier model; names must be unique");
+                                  models.back().name + "' is the name of an earlier model; names must be unique");
         }
     } catch (...) {
         ::dlclose(handle);
         throw;
     }
-    return std::shared_ptr<PluginLibrary>(new PluginLibrary(path, handle, plugin));
+    return std::shared_ptr<PluginLibrary>(new PluginLibrary(path, handle, std::move(models)));
 }
 
-PluginLibrary::PluginLibrary(std::filesystem::path path, void* handle, const sc_plugin* plugin)
-    : path_(std::move(path)), handle_(handle), plugin_(plugin) {}
+PluginLibrary::PluginLibrary(std::filesystem::path path, void* handle, std::vector<sc_model> models)
+    : path_(std::move(path)), handle_(handle), models_(std::move(models)) {}
 
 PluginLibrary::~PluginLibrary() { ::dlclose(handle_); }
 
 std::vector<ModelEntry> PluginLibrary::models(PluginCallRecord* record) const {
     std::vector<ModelEntry> entries;
-    for (int i = 0; i < plugin_->model_count; ++i) {
-        const sc_model* m = &plugin_->models[i];
+    for (const sc_model& description : models_) {
+        const sc_model* m = &description;
         ModelEntry entry;
         entry.info = {text(m->name),
                       text(m->summary),
@@ -224,6 +252,7 @@ std::vector<ModelEntry> PluginLibrary::models(PluginCallRecord* record) const {
                        .hasDeltaLobe = m->claims.has_delta_lobe != 0},
                       {"plugin"}};
         entry.schema = schemaOf(*m);
+        entry.precision = declaredPrecision(*m);
         std::vector<Preset> named;
         for (int k = 0; k < m->preset_count; ++k)
             named.push_back({text(m->presets[k].name), unflatten(entry.schema, m->presets[k].values),
@@ -245,7 +274,7 @@ std::vector<ModelEntry> PluginLibrary::models(PluginCallRecord* record) const {
             std::vector<double> flat = flatten(schema, values);
             recordCall(record, "create", {});
             backend->instance = m->create(flat.data());
-            return ModelHandle(std::shared_ptr<const ModelHandle::Backend>(backend));
+            return ModelHandle(std::shared_ptr<const ModelHandle::Backend>(backend), declaredPrecision(*m));
         };
         entries.push_back(std::move(entry));
     }

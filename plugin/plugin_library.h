@@ -12,8 +12,7 @@
 #include "models/model_handle.h"
 #include "models/registry.h"
 
-struct sc_plugin;
-struct sc_model;
+#include "shadecheck/plugin.h"
 
 namespace shadecheck {
 
@@ -46,10 +45,10 @@ public:
     std::vector<ModelEntry> models(PluginCallRecord* record = nullptr) const;
 
 private:
-    PluginLibrary(std::filesystem::path path, void* handle, const sc_plugin* plugin);
+    PluginLibrary(std::filesystem::path path, void* handle, std::vector<sc_model> models);
     std::filesystem::path path_;
     void* handle_;
-    const sc_plugin* plugin_;
+    std::vector<sc_model> models_;  // copied from the library (its strings and functions stay in it)
 };
 
 }  // namespace shadecheck

@@ -41,7 +41,7 @@ void expectLoadError(const std::string& path, const std::string& fragment) {
 
 TEST(PluginLibrary, RefusesBadLibrariesWithAClearMessage) {
     expectLoadError(plugin("no_symbol"), "missing symbol 'shadecheck_plugin'");
-    expectLoadError(plugin("wrong_abi"), "plugin ABI version 99, but this shadecheck supports version 1");
+    expectLoadError(plugin("wrong_abi"), "plugin ABI version 99, but this shadecheck supports versions 1 and 2");
     expectLoadError(plugin("nonexistent"), "no such plugin library");
     expectLoadError(std::string(TEST_PLUGIN_DIR) + "/CMakeFiles", "cannot load");
 }

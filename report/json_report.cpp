@@ -8,6 +8,7 @@
 
 #include "io/json_reader.h"
 #include "io/read_file.h"
+#include "models/precision.h"
 #include "report/build_info_json.h"
 
 namespace shadecheck {
@@ -57,6 +58,7 @@ json resultToJson(const ValidationResult& r) {
              {"seed", r.seed},
              {"samples", r.samples},
              {"tier", r.tier},
+             {"precision", r.precision},
              {"reproduce", r.reproduce},
              {"message", r.message},
              {"measures", json::array()},
@@ -114,6 +116,12 @@ ValidationResult resultFromJson(const JsonNode& j) {
     r.seed = j.at("seed").unsignedInteger();
     r.samples = j.at("samples").unsignedInteger();
     r.tier = j.at("tier").string();
+    if (j.has("precision")) {  // reports written before precisions were declared judged float64
+        const JsonNode precision = j.at("precision");
+        r.precision = precision.string();
+        if (!parseDeclaredPrecision(r.precision))
+            precision.fail("unknown precision '" + r.precision + "' (float64, float32 or float16)");
+    }
     r.reproduce = j.at("reproduce").string();
     r.message = j.at("message").string();
     const JsonNode measures = j.at("measures");

@@ -109,3 +109,26 @@ TEST(JsonReport, TruncatedEmptyOrMistypedReportsNameTheByteOffsetOrThePathAndVal
 
 }  // namespace
 }  // namespace shadecheck
+
+namespace shadecheck {
+namespace {
+
+TEST(JsonReport, ThePrecisionOfEachRecordRoundTripsAndAnUnknownOneIsRefused) {
+    Report report = testing::sampleReport();
+    report.results.front().precision = "float32";
+    const std::string text = toJsonText(report);
+    EXPECT_EQ(parseJsonReport(text, "r.json").results.front().precision, "float32");
+    std::string unknown = text;
+    unknown.replace(unknown.find("\"float32\""), 9, "\"float8\"");
+    expectError(unknown, "/results/0/precision: unknown precision 'float8' (float64, float32 or float16)");
+    // A record written before precisions were declared was judged at float64.
+    std::string older = toJsonText(testing::sampleReport());
+    const std::string field = "\"precision\": \"float64\",";
+    int removed = 0;
+    for (std::size_t at; (at = older.find(field)) != std::string::npos; ++removed) older.erase(at, field.size());
+    EXPECT_EQ(removed, static_cast<int>(testing::sampleReport().results.size()));
+    for (const auto& r : parseJsonReport(older, "old.json").results) EXPECT_EQ(r.precision, "float64");
+}
+
+}  // namespace
+}  // namespace shadecheck

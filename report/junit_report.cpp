@@ -2,6 +2,7 @@
 
 #include <iomanip>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace shadecheck {
@@ -29,6 +30,7 @@ namespace {
 std::string details(const ValidationResult& r) {
     std::ostringstream out;
     out << summaryLine(r) << "\n";
+    out << "judged at " << r.precision << ", threshold " << r.thresholdText << "\n";
     if (!r.worst.what.empty())
         out << "worst case: " << r.worst.what << " at wi=" << r.worst.wi << " wo=" << r.worst.wo << " with "
             << r.worst.parameters << "\n";
@@ -54,16 +56,21 @@ std::string toJUnitXml(const Report& report) {
     int id = 0;
     for (const auto& [model, results] : byModel) {
         int failures = 0, errors = 0;
+        std::set<std::string> precisions;  // one per run of a model, but a merged report may hold more
         for (const auto* r : results) {
             failures += r->verdict == Verdict::Fail;
             errors += r->verdict == Verdict::Error;
+            precisions.insert(r->precision);
         }
+        std::string precision;
+        for (const auto& p : precisions) precision += (precision.empty() ? "" : ",") + p;
         xml << "  <testsuite name=\"" << escapeXml(model) << "\" id=\"" << id++ << "\" tests=\"" << results.size()
             << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" skipped=\"0\" timestamp=\""
             << escapeXml(report.meta.createdAt) << "\" hostname=\"localhost\" time=\"0\">\n";
         xml << "    <properties>\n"
             << "      <property name=\"tier\" value=\"" << escapeXml(report.meta.tier) << "\"/>\n"
             << "      <property name=\"seed\" value=\"" << report.meta.seed << "\"/>\n"
+            << "      <property name=\"precision\" value=\"" << escapeXml(precision) << "\"/>\n"
             << "      <property name=\"commit\" value=\"" << escapeXml(report.meta.build.commit) << "\"/>\n"
             << "    </properties>\n";
         for (const auto* r : results) {

@@ -73,7 +73,7 @@ std::string toMarkdown(const Report& report) {
         if (!anyFailure) md << "\n## Failures\n\n";
         anyFailure = true;
         md << "- **" << cell(r.model) << "** / " << cell(r.preset) << " / " << cell(r.validator) << ": " << r.figureName
-           << " = " << r.figure << " (threshold " << r.thresholdText << ")";
+           << " = " << r.figure << " (threshold " << r.thresholdText << ", judged at " << r.precision << ")";
         if (!r.worst.what.empty()) md << "; worst: " << r.worst.what;
         if (!r.message.empty()) md << "; " << r.message;
         md << "\n  `" << r.reproduce << "`\n";

@@ -23,6 +23,7 @@ ValidationResult crashResult(const CrashedCase& c, const ChildOutcome& out) {
         r.worst.wo = {a[0], a[1], a[2]};
     }
     r.tier = toString(c.tier);
+    r.precision = c.precision;
     r.message = "the plugin's process " + out.describe();
     const std::string stderrTail = out.errorTail(3);
     if (!stderrTail.empty()) r.notes.push_back("plugin stderr: " + stderrTail);

@@ -14,6 +14,7 @@ struct CrashedCase {
     std::string validator, model, preset;
     Tier tier = Tier::Quick;
     std::string reproduce;
+    std::string precision = "float64";  // judged at
 };
 
 ValidationResult crashResult(const CrashedCase& c, const ChildOutcome& out);

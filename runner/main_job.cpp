@@ -40,7 +40,7 @@ int runReport(const ReportOptions& options, std::ostream& out, std::ostream& err
     std::vector<SuiteCase> mine = shardCases(all, *shard);
     out << "validating " << mine.size() << " cases (" << builtinModels().size() << " models, every preset, "
         << allValidators().size() << " validators, " << toString(tier) << " tier)\n";
-    std::vector<ValidationResult> results = runCases(mine, tier, options.seed, err, progressWanted());
+    std::vector<ValidationResult> results = runCases(mine, tier, options.seed, std::nullopt, err, progressWanted());
 
     std::vector<ReportImage> images;
     std::vector<std::string> sceneKeys;

@@ -26,7 +26,8 @@ std::vector<PluginModel> describePlugin(const PluginRunOptions& o) {
     std::vector<PluginModel> models;
     for (const auto& line : out.protocolLines()) {
         auto j = nlohmann::json::parse(line);
-        models.push_back({j.at("model").get<std::string>(), j.at("presets").get<std::vector<std::string>>()});
+        models.push_back({j.at("model").get<std::string>(), j.at("presets").get<std::vector<std::string>>(),
+                          j.at("precision").get<std::string>()});
     }
     return models;
 }
@@ -44,9 +45,15 @@ std::vector<ValidationResult> validatePlugin(const PluginRunOptions& o) {
             while (!remaining.empty()) {
                 std::string list;
                 for (const auto& v : remaining) list += (list.empty() ? "" : ",") + v;
-                std::vector<std::string> argv = {o.self.string(), "__plugin-worker", o.plugin.string(), declared.name, preset,
-                                                 list, toString(o.tier)};
-                if (o.seed) argv.push_back(std::to_string(*o.seed));
+                const std::vector<std::string> argv = {o.self.string(),
+                                                       "__plugin-worker",
+                                                       o.plugin.string(),
+                                                       declared.name,
+                                                       preset,
+                                                       list,
+                                                       toString(o.tier),
+                                                       o.seed ? std::to_string(*o.seed) : "derived",
+                                                       o.precision ? toString(*o.precision) : "declared"};
                 ChildOutcome out = runIsolated(argv, o.timeout);
                 std::size_t done = 0;
                 for (const auto& line : out.protocolLines()) {
@@ -66,11 +73,13 @@ std::vector<ValidationResult> validatePlugin(const PluginRunOptions& o) {
                 const std::size_t failed = hungCreating ? remaining.size() : 1;
                 for (std::size_t k = 0; k < failed; ++k) {
                     const std::string& validator = remaining[k];
+                    const std::string precision = o.precision ? toString(*o.precision) : declared.precision;
                     results.push_back(crashResult(
                         {validator, declared.name, preset, o.tier,
                          reproduceCommand(declared.name, preset, validator,
                                           o.seed.value_or(caseSeed(validator, declared.name, preset)), o.tier,
-                                          o.plugin.string())},
+                                          o.plugin.string(), o.precision ? precision : ""),
+                         precision},
                         out));
                 }
                 remaining.erase(remaining.begin(), remaining.begin() + static_cast<std::ptrdiff_t>(failed));
@@ -112,11 +121,12 @@ int runPluginWorker(int argc, char** argv) {
             for (const auto& m : library->models()) {
                 nlohmann::json presets = nlohmann::json::array();
                 for (const auto& p : m.presets) presets.push_back(p.name);
-                writeProtocolLine(nlohmann::json{{"model", m.info.name}, {"presets", presets}}.dump());
+                writeProtocolLine(
+                    nlohmann::json{{"model", m.info.name}, {"presets", presets}, {"precision", toString(m.precision)}}.dump());
             }
             return 0;
         }
-        if (argc != 7 && argc != 8) {
+        if (argc != 9) {
             std::cerr << "shadecheck __plugin-worker: internal use only\n";
             return 2;
         }
@@ -132,14 +142,22 @@ int runPluginWorker(int argc, char** argv) {
         Tier tier = Tier::Quick;
         if (!parseTier(argv[6], tier)) throw PluginError(std::string("unknown tier '") + argv[6] + "'");
         ModelHandle handle = entry->create(preset->values);
+        const std::string precisionText = argv[8];
+        if (precisionText != "declared") {
+            const auto precision = parseDeclaredPrecision(precisionText);
+            if (!precision) throw PluginError("unknown precision '" + precisionText + "'");
+            handle = handle.judgedAt(*precision);
+        }
         std::stringstream names(argv[5]);
         for (std::string name; std::getline(names, name, ',');) {
             const ValidatorSpec* spec = findValidator(name);
             if (!spec) throw PluginError("unknown validator '" + name + "'");
-            std::uint64_t seed = argc == 8 ? std::stoull(argv[7]) : caseSeed(name, entry->info.name, preset->name);
+            const std::string seedText = argv[7];
+            std::uint64_t seed = seedText != "derived" ? std::stoull(seedText) : caseSeed(name, entry->info.name, preset->name);
             ValidationResult r =
                 runValidator(*spec, handle, *preset, entry->info.name, tier, seed, preset->name == "typical");
-            r.reproduce = reproduceCommand(entry->info.name, preset->name, name, seed, tier, argv[2]);
+            r.reproduce = reproduceCommand(entry->info.name, preset->name, name, seed, tier, argv[2],
+                                           precisionText == "declared" ? "" : precisionText);
             writeProtocolLine(resultToJsonLine(r));
         }
         return 0;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "models/precision.h"
 #include "validators/config.h"
 #include "validators/result.h"
 
@@ -22,6 +23,7 @@ struct PluginRunOptions {
     std::string validator;  // empty: every validator
     Tier tier = Tier::Quick;
     std::optional<std::uint64_t> seed;
+    std::optional<DeclaredPrecision> precision;  // declared for every model, over the plugin's own
     std::chrono::milliseconds timeout{120000};  // per child process
     std::filesystem::path self;                 // the shadecheck executable, run as the worker
 };
@@ -30,6 +32,7 @@ struct PluginRunOptions {
 struct PluginModel {
     std::string name;
     std::vector<std::string> presets;
+    std::string precision;  // what it declares: float64, float32 or float16
 };
 
 // The plugin's models, asked of it in a child process. Throws PluginError when the library

@@ -104,13 +104,14 @@ std::vector<SuiteCase> shardCases(const std::vector<SuiteCase>& cases, const Sha
 bool progressWanted() { return ::isatty(STDERR_FILENO) && std::getenv("CI") == nullptr; }
 
 std::vector<ValidationResult> runCases(const std::vector<SuiteCase>& cases, Tier tier,
-                                       std::optional<std::uint64_t> seed, std::ostream& progress, bool terminal) {
+                                       std::optional<std::uint64_t> seed, std::optional<DeclaredPrecision> precision,
+                                       std::ostream& progress, bool terminal) {
     std::vector<ValidationResult> results(cases.size());
     std::atomic<std::size_t> done{0};
     std::mutex printing;
     const auto start = std::chrono::steady_clock::now();
     tbb::parallel_for(std::size_t(0), cases.size(), [&](std::size_t i) {
-        results[i] = runCase(cases[i], tier, seed);
+        results[i] = runCase(cases[i], tier, seed, precision);
         std::size_t finished = ++done;
         if (!terminal) return;
         std::lock_guard lock(printing);

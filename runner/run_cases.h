@@ -37,7 +37,8 @@ std::vector<SuiteCase> shardCases(const std::vector<SuiteCase>& cases, const Sha
 // Runs every case (in parallel), returning results in the order of `cases`. With a terminal on
 // `progress`, shows "case i of n, elapsed, estimate".
 std::vector<ValidationResult> runCases(const std::vector<SuiteCase>& cases, Tier tier,
-                                       std::optional<std::uint64_t> seed, std::ostream& progress, bool terminal);
+                                       std::optional<std::uint64_t> seed, std::optional<DeclaredPrecision> precision,
+                                       std::ostream& progress, bool terminal);
 
 // Whether standard error is a terminal and CI is not set.
 bool progressWanted();

@@ -23,6 +23,7 @@ struct CheckedRequest {
     Shard shard;
     PluginRunOptions plugin;  // used when options.plugin is given
     bool differentialOnly = false;
+    std::optional<DeclaredPrecision> precision;  // --precision; else float64, or what a plugin declares
 };
 
 // Throws bad usage (std::invalid_argument, OutputRefused, DifferentialInputError) naming the
@@ -31,6 +32,14 @@ CheckedRequest checkRequest(const ValidateOptions& options, const std::filesyste
     CheckedRequest request;
     request.tier = tierOption(options.tier);
     request.shard = shardOption(options.shard);
+    if (!options.precision.empty()) {
+        request.precision = parseDeclaredPrecision(options.precision);
+        if (!request.precision)
+            throw std::invalid_argument("--precision: '" + options.precision + "' is not float64, float32 or float16");
+        if (options.plugin.empty() && *request.precision == DeclaredPrecision::Float16)
+            throw std::invalid_argument("--precision float16: the built-in models have no float16 instantiation yet "
+                                        "(float64 and float32 are built); a plugin may declare float16");
+    }
     std::ostringstream problem;
     // A day bounds the conversion to milliseconds, and one millisecond (the resolution it is kept
     // at) is the least; NaN fails both comparisons.
@@ -72,6 +81,7 @@ CheckedRequest checkRequest(const ValidateOptions& options, const std::filesyste
     p.tier = request.tier;
     p.seed = options.seed;
     p.timeout = std::chrono::milliseconds(static_cast<long long>(options.pluginTimeoutSeconds * 1000));
+    p.precision = request.precision;
     p.self = self;
     return request;
 }
@@ -90,7 +100,8 @@ std::vector<ValidationResult> propertyResults(const ValidateOptions& options, co
     const auto cases = selectBuiltinCases(options.selection, error);
     if (!cases) throw std::invalid_argument(error);
     enumeration = enumerationOfCases(*cases);
-    return runCases(shardCases(*cases, request.shard), request.tier, options.seed, progress, progressWanted());
+    return runCases(shardCases(*cases, request.shard), request.tier, options.seed, request.precision, progress,
+                    progressWanted());
 }
 
 std::vector<ValidationResult> differentialResults(const ValidateOptions& options, const CheckedRequest& request) {

@@ -20,6 +20,7 @@ struct ValidateOptions {
     std::optional<std::uint64_t> seed;  // empty: derived from (validator, model, preset)
     std::string tier = "quick";
     std::string shard;                  // "i/n"; empty: GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS or all
+    std::string precision;              // float64, float32, float16; empty: float64, or a plugin's own
     std::filesystem::path plugin;       // a plugin library instead of the built-in models
     double pluginTimeoutSeconds = 120;  // per child process
     double pluginMemoryMiB = 8192;      // address space per child process

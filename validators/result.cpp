@@ -29,6 +29,7 @@ bool parseTier(std::string_view text, Tier& tier) {
 std::string summaryLine(const ValidationResult& r) {
     std::ostringstream s;
     s << toString(r.verdict) << "  " << r.validator << "  " << r.model << "/" << r.preset << "  ";
+    if (r.precision != "float64") s << "[" << r.precision << "]  ";
     if (r.verdict == Verdict::Error) {
         s << "error: " << r.message;
         return s.str();

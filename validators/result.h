@@ -78,6 +78,7 @@ struct ValidationResult {
     std::uint64_t seed = 0;
     std::uint64_t samples = 0;
     std::string tier;
+    std::string precision = "float64";  // what the model was judged at: float64, float32 or float16
     std::string reproduce;  // shadecheck validate --model M --preset P --validator V --seed S --tier T
 
     std::vector<Measure> measures;

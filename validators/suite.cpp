@@ -49,7 +49,7 @@ std::uint64_t caseSeed(std::string_view validator, std::string_view model, std::
 }
 
 std::string reproduceCommand(std::string_view model, std::string_view preset, std::string_view validator,
-                             std::uint64_t seed, Tier tier, std::string_view plugin) {
+                             std::uint64_t seed, Tier tier, std::string_view plugin, std::string_view precision) {
     return CommandLine("shadecheck")
         .arg("validate")
         .optionIfGiven("--plugin", plugin)
@@ -58,6 +58,7 @@ std::string reproduceCommand(std::string_view model, std::string_view preset, st
         .option("--validator", validator)
         .option("--seed", std::to_string(seed))
         .option("--tier", toString(tier))
+        .optionIfGiven("--precision", precision)
         .text();
 }
 
@@ -105,13 +106,18 @@ ValidationResult runValidator(const ValidatorSpec& validator, const ModelHandle&
     result.worst.parameters = preset.values.toString();
     result.seed = seed;
     result.tier = toString(tier);
-    result.reproduce = reproduceCommand(model, preset.name, validator.name, seed, tier);
+    result.precision = toString(handle.precision());
+    const DeclaredPrecision precision = handle.precision();
+    result.reproduce = reproduceCommand(model, preset.name, validator.name, seed, tier, {},
+                                        precision == DeclaredPrecision::Float64 ? "" : toString(precision));
     return result;
 }
 
-ValidationResult runCase(const SuiteCase& c, Tier tier, std::optional<std::uint64_t> seed) {
+ValidationResult runCase(const SuiteCase& c, Tier tier, std::optional<std::uint64_t> seed,
+                         std::optional<DeclaredPrecision> precision) {
     std::uint64_t s = seed ? *seed : caseSeed(c.validator->name, c.model->info.name, c.preset->name);
     ModelHandle handle = c.model->create(c.preset->values);
+    if (precision) handle = handle.judgedAt(*precision);
     return runValidator(*c.validator, handle, *c.preset, c.model->info.name, tier, s, c.preset->name == "typical");
 }
 

@@ -41,16 +41,19 @@ std::vector<SuiteCase> enumerateCases(const std::vector<ModelEntry>& models);
 std::uint64_t caseSeed(std::string_view validator, std::string_view model, std::string_view preset);
 
 // The command that reproduces one case alone, shell-quoted; with `plugin`, the case of that
-// plugin's model.
+// plugin's model; with `precision` (float32, float16), judged at that precision.
 std::string reproduceCommand(std::string_view model, std::string_view preset, std::string_view validator,
-                             std::uint64_t seed, Tier tier, std::string_view plugin = {});
+                             std::uint64_t seed, Tier tier, std::string_view plugin = {},
+                             std::string_view precision = {});
 
 // Runs one validator on one configured model, applying the re-run rule; catches exceptions
 // from the model into an Error verdict. `model` and `preset` name the case in the record.
 ValidationResult runValidator(const ValidatorSpec& validator, const ModelHandle& handle, const Preset& preset,
                               std::string_view model, Tier tier, std::uint64_t seed, bool strict);
 
-// One case of the suite: the seed is caseSeed(...) unless `seed` is given.
-ValidationResult runCase(const SuiteCase& c, Tier tier, std::optional<std::uint64_t> seed = std::nullopt);
+// One case of the suite: the seed is caseSeed(...) unless `seed` is given; the model's float64
+// instantiation unless `precision` names another (ModelHandle::judgedAt).
+ValidationResult runCase(const SuiteCase& c, Tier tier, std::optional<std::uint64_t> seed = std::nullopt,
+                         std::optional<DeclaredPrecision> precision = std::nullopt);
 
 }  // namespace shadecheck

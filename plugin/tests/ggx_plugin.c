@@ -2,61 +2,78 @@
  * perceptual roughness r, built once per GGX_PLUGIN_KIND_* for the differential check's tests:
  * "right" uses alpha = r^2 (what --map 'alpha=roughness^2' states), "unsquared" uses alpha = r,
  * and "schlick4" has Schlick's exponent 4 instead of 5. All three are reciprocal, bounded and
- * valid BRDFs; only a comparison with the reference model tells the wrong ones apart. */
-#include <math.h>
+ * valid BRDFs; only a comparison with the reference model tells the wrong ones apart.
+ * "float32" is "right" computed in single precision, as most shading code is, and declares it;
+ * "float32_asymmetric" is that with a 2% asymmetry planted (f scaled by 1 + 0.02 cos_i), the
+ * smallest real fault the reciprocity validator exists for. */
 #include <stdlib.h>
+#include <tgmath.h> /* sqrt of a float is a float */
 
 #include "shadecheck/plugin.h"
 
+#if defined(GGX_PLUGIN_KIND_float32) || defined(GGX_PLUGIN_KIND_float32_asymmetric)
+typedef float real;
+#define GGX_PLUGIN_PRECISION SC_PRECISION_FLOAT32
+#else
+typedef double real;
+#define GGX_PLUGIN_PRECISION SC_PRECISION_FLOAT64
+#endif
+
 typedef struct instance {
-    double alpha;
-    double f0[3];
+    real alpha;
+    real f0[3];
 } instance;
 
 static void* create(const double* values) {
     instance* m = (instance*)malloc(sizeof(instance));
 #if defined(GGX_PLUGIN_KIND_unsquared)
-    m->alpha = values[0];
+    m->alpha = (real)values[0];
 #else
-    m->alpha = values[0] * values[0];
+    m->alpha = (real)(values[0] * values[0]);
 #endif
-    m->f0[0] = values[1];
-    m->f0[1] = values[2];
-    m->f0[2] = values[3];
+    m->f0[0] = (real)values[1];
+    m->f0[1] = (real)values[2];
+    m->f0[2] = (real)values[3];
     return m;
 }
 
 static void destroy(void* m) { free(m); }
 
 /* Smith's Lambda for GGX, (-1 + sqrt(1 + alpha^2 tan^2))/2, without the cancellation near the normal. */
-static double lambda(double alpha, sc_vec3 w) {
-    double a2s2 = alpha * alpha * (w.x * w.x + w.y * w.y);
-    double root = sqrt(w.z * w.z + a2s2);
-    return a2s2 / (2.0 * w.z * (root + w.z));
+typedef struct vec { real x, y, z; } vec;
+
+static real lambda(real alpha, vec w) {
+    real a2s2 = alpha * alpha * (w.x * w.x + w.y * w.y);
+    real root = sqrt(w.z * w.z + a2s2);
+    return a2s2 / ((real)2 * w.z * (root + w.z));
 }
 
-static sc_rgb eval(const void* p, sc_vec3 wi, sc_vec3 wo) {
+static sc_rgb eval(const void* p, sc_vec3 inWi, sc_vec3 inWo) {
     const instance* m = (const instance*)p;
     sc_rgb zero = {0, 0, 0};
+    const vec wi = {(real)inWi.x, (real)inWi.y, (real)inWi.z}, wo = {(real)inWo.x, (real)inWo.y, (real)inWo.z};
     if (wi.z <= 0 || wo.z <= 0) return zero;
-    sc_vec3 sum = {wi.x + wo.x, wi.y + wo.y, wi.z + wo.z};
-    double length = sqrt(sum.x * sum.x + sum.y * sum.y + sum.z * sum.z);
+    vec sum = {wi.x + wo.x, wi.y + wo.y, wi.z + wo.z};
+    real length = sqrt(sum.x * sum.x + sum.y * sum.y + sum.z * sum.z);
     if (length <= 0) return zero;
-    sc_vec3 h = {sum.x / length, sum.y / length, sum.z / length};
-    double cosThetaD = 0.5 * length;
-    double a2 = m->alpha * m->alpha;
-    double s = h.x * h.x + h.y * h.y + a2 * h.z * h.z;
-    double d = a2 / (M_PI * s * s);
-    double g = 1.0 / (1.0 + lambda(m->alpha, wi) + lambda(m->alpha, wo));
-    double common = d * g / (4.0 * wi.z * wo.z);
-    double c = 1.0 - (cosThetaD > 1.0 ? 1.0 : cosThetaD);
-#if defined(GGX_PLUGIN_KIND_schlick4)
-    double power = c * c * c * c;
-#else
-    double power = c * c * c * c * c;
+    vec h = {sum.x / length, sum.y / length, sum.z / length};
+    real cosThetaD = (real)0.5 * length;
+    real a2 = m->alpha * m->alpha;
+    real s = h.x * h.x + h.y * h.y + a2 * h.z * h.z;
+    real d = a2 / ((real)M_PI * s * s);
+    real g = (real)1 / ((real)1 + lambda(m->alpha, wi) + lambda(m->alpha, wo));
+    real common = d * g / ((real)4 * wi.z * wo.z);
+#if defined(GGX_PLUGIN_KIND_float32_asymmetric)
+    common *= (real)1 + (real)0.02 * wi.z;
 #endif
-    sc_rgb f = {common * (m->f0[0] + (1.0 - m->f0[0]) * power), common * (m->f0[1] + (1.0 - m->f0[1]) * power),
-                common * (m->f0[2] + (1.0 - m->f0[2]) * power)};
+    real c = (real)1 - (cosThetaD > (real)1 ? (real)1 : cosThetaD);
+#if defined(GGX_PLUGIN_KIND_schlick4)
+    real power = c * c * c * c;
+#else
+    real power = c * c * c * c * c;
+#endif
+    sc_rgb f = {common * (m->f0[0] + ((real)1 - m->f0[0]) * power), common * (m->f0[1] + ((real)1 - m->f0[1]) * power),
+                common * (m->f0[2] + ((real)1 - m->f0[2]) * power)};
     return f;
 }
 
@@ -86,6 +103,7 @@ static const sc_model models[] = {{
     eval,
     NULL,
     NULL,
+    GGX_PLUGIN_PRECISION,
 }};
 
 static const sc_plugin plugin = {SHADECHECK_PLUGIN_ABI_VERSION, 1, models};

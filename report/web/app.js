@@ -115,12 +115,13 @@ function curveChart(name, entries) {
 
 function resultsTable(results) {
   const table = element("table", {});
-  table.append(element("tr", {}, ...["preset", "validator", "verdict", "figure", "threshold", "worst case", "reproduce"].map(h => element("th", {}, h))));
+  table.append(element("tr", {}, ...["preset", "validator", "verdict", "figure", "threshold", "precision", "worst case", "reproduce"].map(h => element("th", {}, h))));
   for (const r of results) {
     table.append(element("tr", {},
       element("td", {}, r.preset), element("td", {}, r.validator),
       element("td", { class: "v-" + r.verdict }, r.verdict),
       element("td", {}, `${r.figureName} = ${number(r.figure)}`), element("td", {}, r.thresholdText),
+      element("td", {}, r.precision || "float64"),
       element("td", {}, r.worst.what + (r.message ? " " + r.message : "")),
       element("td", {}, element("code", {}, r.reproduce))));
   }

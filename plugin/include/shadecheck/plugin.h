@@ -7,7 +7,9 @@
  * toward the light, wo toward the viewer, both unit and pointing away from the surface; eval
  * returns f in 1/sr without the cosine.
  *
- * Version 1. A library built against another version is refused with a message naming both.
+ * Version 2: each model declares the precision it computes in (`precision`). A library built
+ * against version 1 still loads, its models judged as float64. Another version is refused with a
+ * message naming both.
  */
 #ifndef SHADECHECK_PLUGIN_H
 #define SHADECHECK_PLUGIN_H
@@ -16,13 +18,22 @@
 extern "C" {
 #endif
 
-#define SHADECHECK_PLUGIN_ABI_VERSION 1
+#define SHADECHECK_PLUGIN_ABI_VERSION 2
 
 #if defined(__GNUC__)
 #define SHADECHECK_PLUGIN_EXPORT __attribute__((visibility("default")))
 #else
 #define SHADECHECK_PLUGIN_EXPORT
 #endif
+
+/* The floating-point format a model's eval, pdf and sample compute in, whatever the double
+ * arguments and results of this interface: shadecheck scales each validator's tolerance with its
+ * unit roundoff (2^-53, 2^-24, 2^-11). */
+enum {
+    SC_PRECISION_FLOAT64 = 0, /* also what a zeroed description declares */
+    SC_PRECISION_FLOAT32 = 1,
+    SC_PRECISION_FLOAT16 = 2
+};
 
 typedef struct sc_vec3 { double x, y, z; } sc_vec3;
 typedef struct sc_rgb { double r, g, b; } sc_rgb;
@@ -80,6 +91,9 @@ typedef struct sc_model {
      * sample returns 0 when it produces no direction. */
     double (*pdf)(const void* instance, sc_vec3 wi, sc_vec3 wo);
     int (*sample)(const void* instance, sc_vec3 wo, double u1, double u2, double u_lobe, sc_sample* out);
+
+    /* Version 2: SC_PRECISION_FLOAT64, SC_PRECISION_FLOAT32 or SC_PRECISION_FLOAT16. */
+    int precision;
 } sc_model;
 
 typedef struct sc_plugin {
