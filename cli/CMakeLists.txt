@@ -8,9 +8,9 @@ target_link_libraries(shadecheck PRIVATE shadecheck::runner CLI11::CLI11 TBB::tb
 add_dependencies(shadecheck shadecheck_scene)
 
 if(SHADECHECK_BUILD_TESTS)
-  shadecheck_add_gtest(cli_test AREA cli SOURCES cli_test.cpp LIBRARIES shadecheck::plugin shadecheck::report
-    nlohmann_json::nlohmann_json)
-  add_dependencies(cli_test shadecheck test_plugin_good)
+  shadecheck_add_gtest(cli_test AREA cli SOURCES cli_test.cpp precision_cli_test.cpp LIBRARIES shadecheck::plugin
+    shadecheck::report nlohmann_json::nlohmann_json)
+  add_dependencies(cli_test shadecheck test_plugin_good test_plugin_v1 ggx_plugin_float32 ggx_plugin_float32_asymmetric)
   shadecheck_add_gtest(differential_cli_test AREA cli SOURCES differential_cli_test.cpp
     LIBRARIES shadecheck::plugin shadecheck::reference_values)
   # The property runs of the wrong plugins, the MERL table and a whole-grid pin (seconds): full tier.
@@ -28,4 +28,9 @@ if(SHADECHECK_BUILD_TESTS)
   add_dependencies(cli_commands_test shadecheck shadecheck_scene)
   target_compile_definitions(cli_commands_test PRIVATE SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"
     SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
+  # Every built-in model's float instantiation through the whole quick suite: no verdict fails, as
+  # a correct float BRDF must pass (issue 15). About 30 s on 2 cores.
+  add_test(NAME cli.Precision.EveryBuiltInModelPassesTheQuickSuiteInFloat32
+    COMMAND shadecheck validate --precision float32 --json ${CMAKE_CURRENT_BINARY_DIR}/float32-suite.json)
+  set_tests_properties(cli.Precision.EveryBuiltInModelPassesTheQuickSuiteInFloat32 PROPERTIES LABELS quick)
 endif()

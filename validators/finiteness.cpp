@@ -55,6 +55,8 @@ ValidationResult validateFiniteness(const ModelHandle& model, const ValidatorCon
     // sample: every sweep wo (horizon included) × random numbers at the ends of [0, 1).
     const double edges[] = {0.0, 0x1.0p-53, 1e-7, 0.25, 0.5, 1.0 - 0x1.0p-24, 1.0 - 0x1.0p-53};
     const int randomPerWo = kRandomSamplesPerWo(config.tier);
+    const double roundoff = unitRoundoff(model.precision());
+    double worstUnitLengthError = 0.0;  // over the unit samples, in units of u
     for (double cosine : sweepCosines(true)) {
         for (double phi : {0.0, 1.3, 4.0}) {
             Vec3<double> wo = directionFromCosine(cosine, phi);
@@ -73,7 +75,9 @@ ValidationResult validateFiniteness(const ModelHandle& model, const ValidatorCon
                 if (!s) continue;
                 std::ostringstream what;
                 what << "sample(u=(" << u.x << ", " << u.y << "), uLobe=" << uLobe << "): ";
-                bool unit = std::isfinite(length(s->wi)) && std::abs(length(s->wi) - 1.0) <= kUnitLengthTolerance;
+                const double unitLengthError = std::abs(length(s->wi) - 1.0) / roundoff;
+                const bool unit = std::isfinite(unitLengthError) && unitLengthError <= kUnitLengthRoundings;
+                if (unit) worstUnitLengthError = std::max(worstUnitLengthError, unitLengthError);
                 if (!unit) bad.add(s->wi, wo, what.str() + "wi not a unit vector");
                 else if (!finiteNonNegative(s->pdf) || (!s->isDelta() && !(s->pdf > 0.0)))
                     bad.add(s->wi, wo, what.str() + "pdf = " + std::to_string(s->pdf));
@@ -84,6 +88,9 @@ ValidationResult validateFiniteness(const ModelHandle& model, const ValidatorCon
             }
         }
     }
+    r.measures.push_back({"unit-length error: max | |wi| - 1 | / u over the samples (allowed " +
+                              std::to_string(static_cast<int>(kUnitLengthRoundings)) + ")",
+                          worstUnitLengthError});
     r.figure = static_cast<double>(bad.count);
     r.holds = bad.count == 0;
     if (!r.holds) r.worst = bad.first;

@@ -33,7 +33,7 @@ ValidationResult validateFurnace(const ModelHandle& model, const ValidatorConfig
         for (int c = 0; c < 3; ++c) {
             MeanBound b = normalBound(p.sum[c], p.sumSquares[c], p.samples, alphaTest);
             double deviation = std::abs(b.mean - 1.0);
-            double allowed = (b.upper - b.mean) + kFurnaceRoundingSlack;
+            double allowed = (b.upper - b.mean) + furnaceRoundingSlack(model.precision(), p.samples);
             if (config.lossless && !(deviation <= allowed)) holds = false;
             if (config.lossless && (deviation > worstDeviation || !std::isfinite(deviation))) {
                 worstDeviation = deviation;
@@ -68,8 +68,8 @@ ValidationResult validateFurnace(const ModelHandle& model, const ValidatorConfig
         r.figureName = "max |albedo - 1| over theta_o (lossless preset)";
         r.figure = worstDeviation;
         std::ostringstream text;
-        text << "within the confidence bound (Sidak-corrected " << kFurnaceSignificance << ") + "
-             << kFurnaceRoundingSlack;
+        text << "within the confidence bound (Sidak-corrected " << kFurnaceSignificance << ") + " << kFurnaceRoundings
+             << "u (" << toString(model.precision()) << ") + n·2^-53 rounding";
         r.thresholdText = text.str();
         r.threshold = kFurnaceSignificance;
         r.holds = holds;

@@ -7,6 +7,7 @@
 #include "models/rng.h"
 #include "validators/directions.h"
 #include "validators/evaluation_error.h"
+#include "validators/relative_error.h"
 
 namespace shadecheck {
 namespace {
@@ -55,6 +56,9 @@ ValidationResult validateIsotropy(const ModelHandle& model, const ValidatorConfi
                     double allowance = evaluationError(model, wi, wo, f)[c] +
                                        evaluationError(model, wiRotated, woRotated, g)[c];
                     error = std::max(0.0, error - allowance);
+                    // And what rounding in the model's declared precision explains.
+                    if (error > kIsotropyTolerance)
+                        error = std::max(0.0, error - roundingAllowance(model, wi, wo, f, wiRotated, woRotated, g, c));
                 }
                 if (error > worst) {
                     worst = error;

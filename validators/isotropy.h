@@ -13,7 +13,8 @@ namespace shadecheck {
 // most ~2e-8 relative change in f. 1e-6 is well above that and far below real anisotropy
 // (a 1% stretch of one axis changes f by ~1e-2).
 // As for reciprocity, each evaluation is also allowed its own measured error against the
-// model's long double instantiation (an approximate pow is isotropic only to its accuracy).
+// model's long double instantiation (an approximate pow is isotropic only to its accuracy), and
+// what rounding in the model's precision explains (roundingAllowance, relative_error.h).
 inline constexpr double kIsotropyTolerance = 1e-6;
 
 // Lobe tails below this fraction of the largest f are skipped (their relative error is underflow).

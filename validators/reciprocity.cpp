@@ -6,6 +6,7 @@
 
 #include "validators/directions.h"
 #include "validators/evaluation_error.h"
+#include "validators/relative_error.h"
 
 namespace shadecheck {
 
@@ -60,6 +61,10 @@ ValidationResult validateReciprocity(const ModelHandle& model, const ValidatorCo
                 double allowance = evaluationError(model, wi, wo, values[i].first)[c] +
                                    evaluationError(model, wo, wi, values[i].second)[c];
                 error = std::max(0.0, error - allowance);
+                // And what rounding in the model's declared precision explains.
+                if (error > kReciprocityTolerance)
+                    error = std::max(0.0, error - roundingAllowance(model, wi, wo, values[i].first, wo, wi,
+                                                                    values[i].second, c));
             }
             if (error > worstError) {
                 worstError = error;

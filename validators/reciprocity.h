@@ -18,6 +18,10 @@ namespace shadecheck {
 // A model whose double evaluation is itself an approximation (a polynomial pow, a fitted table)
 // is allowed, on top, its own measured error against its long double instantiation at each of
 // the two evaluations: a symmetry is broken only by more than the model's evaluation error.
+// A model computing in less than double (float32, float16: declared, or the float instantiation
+// of a built-in) is allowed, on top, what its rounding explains at that pair:
+// roundingAllowance (validators/relative_error.h), 64u·(2 + κ₁ + κ₂) with u its unit roundoff
+// and κ the condition of f at each evaluation.
 inline constexpr double kReciprocityTolerance = 1e-6;
 
 // Values below this fraction of the largest f seen are lobe tails: there the relative error

@@ -31,13 +31,15 @@ inline double relativeError(double candidate, double reference, double floor) {
     return std::abs(candidate - reference) / std::max(std::abs(reference), floor);
 }
 
-// The six input components of (wi, wo), each scaled by (1 + 2^-24): one float rounding of each.
+// The six input components of (wi, wo), each scaled by (1 + step): by default one float rounding
+// of each.
 template <typename F>
-void forEachRoundingPerturbation(const Vec3<double>& wi, const Vec3<double>& wo, F&& visit) {
+void forEachRoundingPerturbation(const Vec3<double>& wi, const Vec3<double>& wo, F&& visit,
+                                 double step = kFloatUnitRoundoff) {
     for (int k = 0; k < 6; ++k) {
         Vec3<double> a = wi, b = wo;
         double& component = k < 3 ? (k == 0 ? a.x : (k == 1 ? a.y : a.z)) : (k == 3 ? b.x : (k == 4 ? b.y : b.z));
-        component *= 1.0 + kFloatUnitRoundoff;
+        component *= 1.0 + step;
         visit(a, b);
     }
 }
@@ -49,18 +51,42 @@ void forEachRoundingPerturbation(const Vec3<double>& wi, const Vec3<double>& wo,
 // large at a discontinuity. A float evaluation rounds the directional intermediates (h, cosθh,
 // wi·wo, ...) by about u each, and f inherits each such rounding amplified by this condition:
 // that is the factor by which a float candidate's error exceeds a few ulps.
+// `step` is the relative perturbation (float's u by default).
 inline Rgb<double> evalCondition(const ModelHandle& model, const Vec3<double>& wi, const Vec3<double>& wo,
-                                 const Rgb<double>& value, double floor) {
+                                 const Rgb<double>& value, double floor, double step = kFloatUnitRoundoff) {
     Rgb<double> condition(0.0);
-    forEachRoundingPerturbation(wi, wo, [&](const Vec3<double>& a, const Vec3<double>& b) {
-        Rgb<double> perturbed = model.eval(a, b);
-        for (int c = 0; c < 3; ++c) {
-            double change = std::abs(perturbed[c] - value[c]);
-            condition[c] += std::isfinite(change) ? change / (kFloatUnitRoundoff * std::max(std::abs(value[c]), floor))
-                                                  : 0.0;
-        }
-    });
+    forEachRoundingPerturbation(
+        wi, wo,
+        [&](const Vec3<double>& a, const Vec3<double>& b) {
+            Rgb<double> perturbed = model.eval(a, b);
+            for (int c = 0; c < 3; ++c) {
+                double change = std::abs(perturbed[c] - value[c]);
+                condition[c] += std::isfinite(change) ? change / (step * std::max(std::abs(value[c]), floor)) : 0.0;
+            }
+        },
+        step);
     return condition;
+}
+
+// How far apart two evaluations of f, at (wi1, wo1) and at (wi2, wo2), may be relative to the
+// larger, channel by channel, through rounding alone when the model computes in precision p (a
+// symmetry broken by less is not broken). Each evaluation rounds its six inputs, which f turns
+// into at most κ·u (κ the condition above, measured here by perturbing each input by 4u, so that
+// the perturbation survives the model's own rounding of its inputs), and its own operations,
+// about 40 on the longest chain of the built-in formulas, at most 40u. kSymmetryRoundings = 64
+// per unit of (1 + κ) and per evaluation covers both with the margin 1.6 of kDifferentialTolerance
+// on the operations. In float64 the allowance stays below the fixed symmetry tolerances (1e-6)
+// wherever κ₁ + κ₂ < 1.4e8; in float32 it is 3.8e-6·(2 + κ₁ + κ₂), far below a real asymmetry (1e-2).
+inline constexpr double kSymmetryRoundings = 64.0;
+
+inline double roundingAllowance(const ModelHandle& model, const Vec3<double>& wi1, const Vec3<double>& wo1,
+                                const Rgb<double>& f1, const Vec3<double>& wi2, const Vec3<double>& wo2,
+                                const Rgb<double>& f2, int channel) {
+    const double u = unitRoundoff(model.precision());
+    const double floor = std::numeric_limits<double>::min();
+    const double kappa1 = evalCondition(model, wi1, wo1, f1, floor, 4.0 * u)[channel];
+    const double kappa2 = evalCondition(model, wi2, wo2, f2, floor, 4.0 * u)[channel];
+    return kSymmetryRoundings * u * (2.0 + kappa1 + kappa2);
 }
 
 // The same for pdf.

@@ -308,7 +308,7 @@ ValidationResult validateSampling(const ModelHandle& model, const ValidatorConfi
         };
         for (Check check : {Check{&t.pdf, kConsistencyTolerance}, Check{&t.f, kConsistencyTolerance},
                             Check{&t.weight, kConsistencyTolerance},
-                            Check{&t.deltaDirection, kDeltaDirectionTolerance},
+                            Check{&t.deltaDirection, kDeltaDirectionRoundings * unitRoundoff(model.precision())},
                             Check{&t.deltaWeight, kConsistencyTolerance}}) {
             if (check.mismatch->error > check.tolerance) {
                 if (deterministicOk) r.worst = {check.mismatch->wi, wos[k], "", check.mismatch->what};

@@ -28,9 +28,12 @@ inline constexpr double kSamplingSignificance = 0.01;
 // O(1e-2) or more.
 inline constexpr double kConsistencyTolerance = 1e-6;
 
-// The sampled delta direction must be the mirror of wo: exact sign flips, or 2(w·n)n − w which
-// rounds to a few ulps.
-inline constexpr double kDeltaDirectionTolerance = 1e-12;
+// The sampled delta direction must be the mirror of wo to within kDeltaDirectionRoundings·u of the
+// model's precision: the model holds wo rounded to its precision (each component within u), and
+// mirrors it exactly (sign flips) or by 2(w·n)n − w (a few roundings more), so the distance from
+// the mirror of the double wo is within about 4u. 64u leaves room; a wrong mirror (the half
+// vector, a flipped x) is off by 1e-2 or more. Measured: 0.54u in float32 (mirror, sign flips).
+inline constexpr double kDeltaDirectionRoundings = 64.0;
 
 // Quadrature error allowed in ∫pdf on top of the binomial bound on the sampled fraction: the
 // cells are integrated with Gauss-Legendre at a quarter of the lobe width, accurate to 1e-5

@@ -1,0 +1,97 @@
+// Declared precision, end to end: a correct GGX computed in float passes when judged as float32
+// and fails when judged as float64; a 2% asymmetry planted in it is still caught in float32; a
+// plugin built against ABI version 1 loads as float64 and --precision declares another; every
+// record, and its reproduce line, says the precision it was judged at.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "cli/cli_test_support.h"
+#include "report/json_report.h"
+
+namespace shadecheck {
+namespace {
+
+using test::runShadecheck;
+using Precision = test::CommandTest;
+
+std::string plugin(const std::string& name) { return std::string(TEST_PLUGIN_DIR) + "/" + name + ".so"; }
+
+std::set<std::string> failedValidators(const Report& report) {
+    std::set<std::string> failed;
+    for (const auto& r : report.results)
+        if (r.verdict == Verdict::Fail || r.verdict == Verdict::Error) failed.insert(r.validator);
+    return failed;
+}
+
+TEST_F(Precision, AFloatGgxPassesAsFloat32AndFailsAsFloat64) {
+    const auto declared = dir_ / "declared.json", asDouble = dir_ / "double.json";
+    const ChildOutcome pass = runShadecheck({"validate", "--plugin", plugin("ggx_plugin_float32"), "--json", declared.string()});
+    EXPECT_EQ(pass.exitCode, 0) << pass.output << pass.errorOutput;
+    const Report report = readJsonReport(declared);
+    ASSERT_FALSE(report.results.empty());
+    for (const auto& r : report.results) {
+        EXPECT_EQ(r.precision, "float32") << r.validator << " " << r.preset;
+        EXPECT_EQ(r.reproduce.find("--precision"), std::string::npos) << "declared by the plugin: " << r.reproduce;
+    }
+    EXPECT_TRUE(failedValidators(report).empty());
+
+    // The same code judged by double's tolerances: its float rounding at grazing angles reads as
+    // anisotropy (the finding, 1e-5 and more against 1e-6).
+    const ChildOutcome fail = runShadecheck(
+        {"validate", "--plugin", plugin("ggx_plugin_float32"), "--precision", "float64", "--json", asDouble.string()});
+    EXPECT_EQ(fail.exitCode, 1) << fail.output << fail.errorOutput;
+    EXPECT_TRUE(failedValidators(readJsonReport(asDouble)).count("isotropy"));
+}
+
+TEST_F(Precision, APlantedAsymmetryIsCaughtInFloat32) {
+    const auto json = dir_ / "r.json";
+    const ChildOutcome run =
+        runShadecheck({"validate", "--plugin", plugin("ggx_plugin_float32_asymmetric"), "--json", json.string()});
+    EXPECT_EQ(run.exitCode, 1) << run.output << run.errorOutput;
+    EXPECT_EQ(failedValidators(readJsonReport(json)), std::set<std::string>{"reciprocity"});
+}
+
+TEST_F(Precision, AVersionOnePluginLoadsAsFloat64AndThePrecisionOptionDeclaresAnother) {
+    const auto json = dir_ / "v1.json", declared = dir_ / "v1-float32.json";
+    const ChildOutcome run = runShadecheck({"validate", "--plugin", plugin("test_plugin_v1"), "--json", json.string()});
+    EXPECT_EQ(run.exitCode, 0) << run.output << run.errorOutput;
+    for (const auto& r : readJsonReport(json).results) EXPECT_EQ(r.precision, "float64");
+
+    const ChildOutcome again = runShadecheck({"validate", "--plugin", plugin("test_plugin_v1"), "--precision", "float32",
+                                              "--validator", "finiteness", "--json", declared.string()});
+    EXPECT_EQ(again.exitCode, 0) << again.output << again.errorOutput;
+    const Report report = readJsonReport(declared);
+    ASSERT_FALSE(report.results.empty());
+    for (const auto& r : report.results) {
+        EXPECT_EQ(r.precision, "float32");
+        EXPECT_NE(r.reproduce.find("--precision float32"), std::string::npos) << r.reproduce;
+    }
+}
+
+TEST_F(Precision, BuiltInModelsAreJudgedAtTheirFloatInstantiation) {
+    const auto json = dir_ / "r.json";
+    const ChildOutcome run = runShadecheck({"validate", "--model", "cook-torrance-ggx-smith-correlated-schlick", "--precision",
+                                            "float32", "--json", json.string()});
+    EXPECT_EQ(run.exitCode, 0) << run.output << run.errorOutput;
+    const Report report = readJsonReport(json);
+    ASSERT_FALSE(report.results.empty());
+    for (const auto& r : report.results) {
+        EXPECT_EQ(r.precision, "float32");
+        EXPECT_NE(r.reproduce.find("--precision float32"), std::string::npos) << r.reproduce;
+    }
+}
+
+TEST_F(Precision, AnUnknownPrecisionOrFloat16ForBuiltInModelsIsBadUsage) {
+    const ChildOutcome unknown = runShadecheck({"validate", "--model", "lambert", "--precision", "float8"});
+    EXPECT_EQ(unknown.exitCode, 2);
+    EXPECT_NE(unknown.errorOutput.find("--precision: 'float8' is not float64, float32 or float16"), std::string::npos)
+        << unknown.errorOutput;
+    const ChildOutcome half = runShadecheck({"validate", "--model", "lambert", "--precision", "float16"});
+    EXPECT_EQ(half.exitCode, 2);
+    EXPECT_NE(half.errorOutput.find("no float16 instantiation yet"), std::string::npos) << half.errorOutput;
+}
+
+}  // namespace
+}  // namespace shadecheck
