@@ -28,9 +28,4 @@ if(SHADECHECK_BUILD_TESTS)
   add_dependencies(cli_commands_test shadecheck shadecheck_scene)
   target_compile_definitions(cli_commands_test PRIVATE SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"
     SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
-  # Every built-in model's float instantiation through the whole quick suite: no verdict fails, as
-  # a correct float BRDF must pass (issue 15). About 30 s on 2 cores.
-  add_test(NAME cli.Precision.EveryBuiltInModelPassesTheQuickSuiteInFloat32
-    COMMAND shadecheck validate --precision float32 --json ${CMAKE_CURRENT_BINARY_DIR}/float32-suite.json)
-  set_tests_properties(cli.Precision.EveryBuiltInModelPassesTheQuickSuiteInFloat32 PROPERTIES LABELS quick)
 endif()

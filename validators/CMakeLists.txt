@@ -45,3 +45,12 @@ if(SHADECHECK_BUILD_TESTS)
     SOURCES suite_case_test.cpp suite_full_test.cpp
     LIBRARIES shadecheck::validators)
 endif()
+
+# Every built-in model's float instantiation through the whole quick suite: no verdict fails, as a
+# correct float BRDF must pass (issue 15). About 30 s on 2 cores; a property of the models and
+# validators, so not among the sanitizer build's tests.
+if(SHADECHECK_BUILD_TESTS)
+  add_test(NAME validators.Precision.EveryBuiltInModelPassesTheQuickSuiteInFloat32
+    COMMAND shadecheck validate --precision float32 --json ${CMAKE_CURRENT_BINARY_DIR}/float32-suite.json)
+  set_tests_properties(validators.Precision.EveryBuiltInModelPassesTheQuickSuiteInFloat32 PROPERTIES LABELS quick)
+endif()
