@@ -14,7 +14,7 @@ if(SHADECHECK_BUILD_TESTS)
   # Test plugins: one correct, and one for each way a user's code can fail.
   foreach(kind IN ITEMS good segfault abort hang stack_overflow nan garbage no_symbol wrong_abi exit0 printf forks
       duplicate_model duplicate_preset count_zero count_negative count_huge hang_in_create
-      control_name allocates)
+      control_name allocates bad_precision)
     add_library(test_plugin_${kind} MODULE tests/test_plugin.c)
     target_compile_definitions(test_plugin_${kind} PRIVATE TEST_PLUGIN_KIND_${kind})
     target_link_libraries(test_plugin_${kind} PRIVATE shadecheck::plugin_abi m)

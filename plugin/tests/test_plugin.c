@@ -124,6 +124,10 @@ static const sc_model models[] = {
      destroy, eval, NULL, NULL},
 };
 #define TEST_MODEL_COUNT 2
+#elif defined(TEST_PLUGIN_KIND_bad_precision)
+/* Version 2's precision field holding none of the SC_PRECISION_* values. */
+static const sc_model models[] = {{"test-lambert", "Lambertian test plugin", "Lambert 1760", "f = kd / pi", {1, 1, 1, 0}, 1,
+                                   parameters, 2, presets, create, destroy, eval, NULL, NULL, 7}};
 #else
 static const sc_model models[] = {{
     "test-lambert",
