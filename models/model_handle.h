@@ -106,8 +106,7 @@ struct ModelHandle::Concrete final : ModelHandle::Interface {
 
     std::shared_ptr<const Interface> withPrecision(DeclaredPrecision p) const override {
         if (p == DeclaredPrecision::Float16)
-            throw std::invalid_argument("--precision float16: built-in models have no float16 instantiation yet "
-                                        "(float64 and float32 are built); a plugin may declare float16");
+            throw std::invalid_argument("built-in models have no float16 instantiation yet (float64 and float32 are built)");
         auto copy = std::make_shared<Concrete>(*this);
         copy->precision = p;
         return copy;
@@ -115,10 +114,10 @@ struct ModelHandle::Concrete final : ModelHandle::Interface {
 
     DeclaredPrecision precision = DeclaredPrecision::Float64;
 
-    // A random number of [0, 1) in float: rounded, and kept below 1 as a float caller's is.
-    static float floatBelowOne(double u) { return std::min(static_cast<float>(u), 0x1.fffffep-1f); }
-    // Directions and random numbers are rounded to float first, as a float caller holds them.
+    // In float32, directions and random numbers are rounded to float first, as a float caller
+    // holds them; a random number stays below 1 (1 − 2⁻⁵³ would round to 1).
     bool inFloat() const { return precision == DeclaredPrecision::Float32; }
+    static float floatBelowOne(double u) { return std::min(static_cast<float>(u), 0x1.fffffep-1f); }
     Rgb<double> eval(const Vec3<double>& wi, const Vec3<double>& wo) const override {
         if (inFloat()) return rgbCast<double>(single.eval(vecCast<float>(wi), vecCast<float>(wo)));
         return dbl.eval(wi, wo);

@@ -26,7 +26,7 @@ ValidationResult validateIsotropy(const ModelHandle& model, const ValidatorConfi
     r.claimed = claimsIsotropy;
     r.figureName = "worst relative change of f under a rotation about the normal";
     r.threshold = kIsotropyTolerance;
-    r.thresholdText = claimsIsotropy ? thresholdText("<=", kIsotropyTolerance)
+    r.thresholdText = claimsIsotropy ? thresholdText("<=", kIsotropyTolerance, roundingAllowanceText(model.precision()))
                                      : thresholdText(">", kIsotropyTolerance, " (anisotropy must be shown)");
 
     constexpr PerTier<int> kRandomPairs{2000, 50000};

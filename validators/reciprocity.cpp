@@ -16,7 +16,7 @@ ValidationResult validateReciprocity(const ModelHandle& model, const ValidatorCo
     r.claimed = model.info().claims.reciprocal;
     r.figureName = "worst relative error |f(wi,wo) - f(wo,wi)| / max";
     r.threshold = kReciprocityTolerance;
-    r.thresholdText = thresholdText("<=", kReciprocityTolerance);
+    r.thresholdText = thresholdText("<=", kReciprocityTolerance, roundingAllowanceText(model.precision()));
     constexpr PerTier<int> kRandomPairs{4000, 100000};
     const int randomPairs = kRandomPairs(config.tier);
     const auto pairs = validationPairs(config.seed, static_cast<int>(randomPairs * config.sampleScale), false);

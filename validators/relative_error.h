@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "models/model_handle.h"
 
@@ -78,6 +79,11 @@ inline Rgb<double> evalCondition(const ModelHandle& model, const Vec3<double>& w
 // on the operations. In float64 the allowance stays below the fixed symmetry tolerances (1e-6)
 // wherever κ₁ + κ₂ < 1.4e8; in float32 it is 3.8e-6·(2 + κ₁ + κ₂), far below a real asymmetry (1e-2).
 inline constexpr double kSymmetryRoundings = 64.0;
+
+// What a symmetry verdict's threshold text adds: the allowance, and the precision it is taken at.
+inline std::string roundingAllowanceText(DeclaredPrecision p) {
+    return std::string(" beyond rounding, 64u(2 + k1 + k2) with u of ") + toString(p);
+}
 
 inline double roundingAllowance(const ModelHandle& model, const Vec3<double>& wi1, const Vec3<double>& wo1,
                                 const Rgb<double>& f1, const Vec3<double>& wi2, const Vec3<double>& wo2,
