@@ -234,12 +234,17 @@ Preset presetOf(const std::string& name) {
     throw std::invalid_argument("no preset " + name);
 }
 
+// Every broken variant is judged in both precisions its instantiations are built in: a fault must
+// still be caught when the tolerances widen to float's (issue 15), and the control still pass.
+constexpr DeclaredPrecision kPrecisions[] = {DeclaredPrecision::Float64, DeclaredPrecision::Float32};
+
 template <template <typename> class M>
-ValidationResult validate(const std::string& validator, const std::string& preset) {
+ValidationResult validate(const std::string& validator, const std::string& preset,
+                          DeclaredPrecision precision = DeclaredPrecision::Float64) {
     const ValidatorSpec* spec = findValidator(validator);
     if (spec == nullptr) throw std::invalid_argument("no validator " + validator);
     Preset p = presetOf<M>(preset);
-    ModelHandle handle = ModelHandle::make<M>(p.values);
+    ModelHandle handle = ModelHandle::make<M>(p.values).judgedAt(precision);
     ValidationResult r = runValidator(*spec, handle, p, M<double>::info().name, Tier::Quick,
                                       caseSeed(validator, "broken", preset), /*strict=*/false);
     std::cout << summaryLine(r) << "\n";
@@ -250,8 +255,11 @@ ValidationResult validate(const std::string& validator, const std::string& prese
 // Caught: the broken model fails; control: the correct one passes the same validator.
 template <template <typename> class Broken, template <typename> class Correct>
 void expectCaught(const std::string& validator, const std::string& preset) {
-    EXPECT_EQ(validate<Broken>(validator, preset).verdict, Verdict::Fail) << "not caught by " << validator;
-    EXPECT_EQ(validate<Correct>(validator, preset).verdict, Verdict::Pass) << "control fails " << validator;
+    for (DeclaredPrecision precision : kPrecisions) {
+        SCOPED_TRACE(toString(precision));
+        EXPECT_EQ(validate<Broken>(validator, preset, precision).verdict, Verdict::Fail) << "not caught by " << validator;
+        EXPECT_EQ(validate<Correct>(validator, preset, precision).verdict, Verdict::Pass) << "control fails " << validator;
+    }
 }
 
 TEST(BrokenModels, WiWoSwappedInSampleOnlyIsCaughtBySampling) {
@@ -303,16 +311,21 @@ TEST(BrokenModels, AnisotropicErrorInAnIsotropicModelIsCaughtByIsotropy) {
 TEST(BrokenModels, EnergyGainAtHighRoughnessIsCaughtByEnergy) {
     expectCaught<PhongGainAtHighRoughness, PhongNormalized>("energy", "broad");
     // At the sharp setting the same bug is within 0.1% and is rightly not called a gain.
-    EXPECT_EQ(validate<PhongGainAtHighRoughness>("energy", "sharp").verdict, Verdict::Pass);
+    for (DeclaredPrecision precision : kPrecisions)
+        EXPECT_EQ(validate<PhongGainAtHighRoughness>("energy", "sharp", precision).verdict, Verdict::Pass)
+            << toString(precision);
 }
 
 TEST(BrokenModels, PdfIntegratingToNineTenthsIsCaughtBySampling) {
-    ValidationResult r = validate<LambertPdfIntegratesTo09>("sampling", "typical");
-    EXPECT_EQ(r.verdict, Verdict::Fail);
-    // The statistical failure was re-run with ten times the samples before it counted.
-    ASSERT_EQ(r.runs.size(), 2u);
-    EXPECT_EQ(r.runs[1].samples, 10 * r.runs[0].samples);
-    EXPECT_NE(r.runs[1].seed, r.runs[0].seed);
+    for (DeclaredPrecision precision : kPrecisions) {
+        SCOPED_TRACE(toString(precision));
+        ValidationResult r = validate<LambertPdfIntegratesTo09>("sampling", "typical", precision);
+        EXPECT_EQ(r.verdict, Verdict::Fail);
+        // The statistical failure was re-run with ten times the samples before it counted.
+        ASSERT_EQ(r.runs.size(), 2u);
+        EXPECT_EQ(r.runs[1].samples, 10 * r.runs[0].samples);
+        EXPECT_NE(r.runs[1].seed, r.runs[0].seed);
+    }
 }
 
 TEST(BrokenModels, UnguardedWarpAtTheEdgeOfTheUnitSquareIsCaughtByFiniteness) {
