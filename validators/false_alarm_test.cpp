@@ -27,10 +27,10 @@ struct Rate {
     double kolmogorovSmirnov = 0.0;
 };
 
-Rate measure(const char* model, const Vec3<double>& wo) {
+Rate measure(const char* model, const Vec3<double>& wo, DeclaredPrecision precision = DeclaredPrecision::Float64) {
     const ModelEntry* entry = findModel(model);
     EXPECT_NE(entry, nullptr);
-    ModelHandle handle = entry->create(entry->findPreset("typical")->values);
+    ModelHandle handle = entry->create(entry->findPreset("typical")->values).judgedAt(precision);
     std::vector<double> p;
     for (int s = 0; s < kSeeds; ++s)
         p.push_back(samplingPValue(handle, wo, hashCombine(hashString("false-alarm"), s), 100000, 80));
@@ -43,7 +43,7 @@ Rate measure(const char* model, const Vec3<double>& wo) {
     for (int i = 0; i < kSeeds; ++i)
         r.kolmogorovSmirnov = std::max({r.kolmogorovSmirnov, std::abs(p[i] - double(i) / kSeeds),
                                         std::abs(p[i] - double(i + 1) / kSeeds)});
-    std::cout << model << ": rejections at 0.01: " << r.rejectedAt001 << "/" << kSeeds
+    std::cout << model << " (" << toString(precision) << "): rejections at 0.01: " << r.rejectedAt001 << "/" << kSeeds
               << ", at 0.1: " << r.rejectedAt01 << "/" << kSeeds << ", KS distance " << r.kolmogorovSmirnov << "\n";
     return r;
 }
@@ -60,6 +60,21 @@ TEST(FalseAlarm, ChiSquareOnLambertIsCalibrated) { expectCalibrated(measure("lam
 
 TEST(FalseAlarm, ChiSquareOnNormalizedPhongAtGrazingIsCalibrated) {
     expectCalibrated(measure("phong-normalized", directionFromCosine(0.01, 1.1)));
+}
+
+// The float instantiations (issue 15): sampling in float must not make a correct model reject
+// more often than the level says.
+TEST(FalseAlarm, ChiSquareOnFloat32LambertIsCalibrated) {
+    expectCalibrated(measure("lambert", directionAtDegrees(37, 20), DeclaredPrecision::Float32));
+}
+
+TEST(FalseAlarm, ChiSquareOnFloat32GgxSchlickIsCalibrated) {
+    expectCalibrated(measure("cook-torrance-ggx-smith-correlated-schlick", directionAtDegrees(37, 20),
+                             DeclaredPrecision::Float32));
+}
+
+TEST(FalseAlarm, ChiSquareOnFloat32NormalizedPhongAtGrazingIsCalibrated) {
+    expectCalibrated(measure("phong-normalized", directionFromCosine(0.01, 1.1), DeclaredPrecision::Float32));
 }
 
 }  // namespace
