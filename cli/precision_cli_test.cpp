@@ -1,5 +1,6 @@
 // Declared precision, end to end: a correct GGX computed in float passes when judged as float32
-// and fails when judged as float64; a 2% asymmetry planted in it is still caught in float32; a
+// and fails when judged as float64; a 2% asymmetry planted in it is still caught in float32;
+// float Lambert, Phong and Oren-Nayar pass, and each with a planted fault fails its validator; a
 // plugin built against ABI version 1 loads as float64 and --precision declares another; every
 // record, and its reproduce line, says the precision it was judged at.
 #include <gtest/gtest.h>
@@ -51,6 +52,31 @@ TEST_F(Precision, APlantedAsymmetryIsCaughtInFloat32) {
         runShadecheck({"validate", "--plugin", plugin("ggx_plugin_float32_asymmetric"), "--json", json.string()});
     EXPECT_EQ(run.exitCode, 1) << run.output << run.errorOutput;
     EXPECT_EQ(failedValidators(readJsonReport(json)), std::set<std::string>{"reciprocity"});
+}
+
+// Lambert, normalised Phong (with its own sampler) and Oren-Nayar computed in float: every
+// validator passes; each planted fault fails the validator it belongs to.
+TEST_F(Precision, FloatLambertPhongAndOrenNayarPassAndEachPlantedFaultIsCaught) {
+    const auto correct = dir_ / "correct.json";
+    const ChildOutcome pass = runShadecheck({"validate", "--plugin", plugin("float_plugin_correct"), "--json", correct.string()});
+    EXPECT_EQ(pass.exitCode, 0) << pass.output << pass.errorOutput;
+    const Report report = readJsonReport(correct);
+    std::set<std::string> models;
+    for (const auto& r : report.results) models.insert(r.model);
+    EXPECT_EQ(models, (std::set<std::string>{"float-lambert", "float-oren-nayar", "float-phong-normalized"}));
+    EXPECT_TRUE(failedValidators(report).empty());
+
+    const std::pair<const char*, const char*> faults[] = {{"missing_inv_pi", "energy"},
+                                                          {"negative_grazing", "finiteness"},
+                                                          {"pdf_09", "sampling"},
+                                                          {"anisotropic", "isotropy"}};
+    for (const auto& [fault, validator] : faults) {
+        const auto json = dir_ / (std::string(fault) + ".json");
+        const ChildOutcome run =
+            runShadecheck({"validate", "--plugin", plugin(std::string("float_plugin_") + fault), "--json", json.string()});
+        EXPECT_EQ(run.exitCode, 1) << fault << ": " << run.output << run.errorOutput;
+        EXPECT_TRUE(failedValidators(readJsonReport(json)).count(validator)) << fault << " is not caught by " << validator;
+    }
 }
 
 TEST_F(Precision, AVersionOnePluginLoadsAsFloat64AndThePrecisionOptionDeclaresAnother) {

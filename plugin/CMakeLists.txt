@@ -28,6 +28,15 @@ if(SHADECHECK_BUILD_TESTS)
   target_link_libraries(test_plugin_v1 PRIVATE m)
   set_target_properties(test_plugin_v1 PROPERTIES PREFIX "" OUTPUT_NAME "test_plugin_v1")
   list(APPEND test_plugins test_plugin_v1)
+  # Lambert, normalised Phong and Oren-Nayar computed in float and declared float32, correct and
+  # with one planted fault each (tests/float_plugin.c).
+  foreach(kind IN ITEMS correct missing_inv_pi negative_grazing pdf_09 anisotropic)
+    add_library(float_plugin_${kind} MODULE tests/float_plugin.c)
+    target_compile_definitions(float_plugin_${kind} PRIVATE FLOAT_PLUGIN_KIND_${kind})
+    target_link_libraries(float_plugin_${kind} PRIVATE shadecheck::plugin_abi m)
+    set_target_properties(float_plugin_${kind} PROPERTIES PREFIX "" OUTPUT_NAME "float_plugin_${kind}")
+    list(APPEND test_plugins float_plugin_${kind})
+  endforeach()
   # GGX plugins for the differential check: the right one, and two wrong but valid ones.
   foreach(kind IN ITEMS right unsquared schlick4 float32 float32_asymmetric)
     add_library(ggx_plugin_${kind} MODULE tests/ggx_plugin.c)
