@@ -5,8 +5,10 @@
 // record, and its reproduce line, says the precision it was judged at.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "cli/cli_test_support.h"
 #include "report/json_report.h"
@@ -107,6 +109,24 @@ TEST_F(Precision, BuiltInModelsAreJudgedAtTheirFloatInstantiation) {
         EXPECT_EQ(r.precision, "float32");
         EXPECT_NE(r.reproduce.find("--precision float32"), std::string::npos) << r.reproduce;
     }
+}
+
+// Shards judged at different precisions are not one run: the merge refuses them, naming both.
+TEST_F(Precision, ShardsJudgedAtDifferentPrecisionsDoNotMerge) {
+    const auto first = dir_ / "1.json", second = dir_ / "2.json";
+    const std::vector<std::string> selection = {"validate", "--model", "lambert", "--validator", "finiteness"};
+    std::vector<std::string> a = selection, b = selection;
+    a.insert(a.end(), {"--shard", "1/2", "--json", first.string()});
+    b.insert(b.end(), {"--shard", "2/2", "--precision", "float32", "--json", second.string()});
+    ASSERT_EQ(runShadecheck(a).exitCode, 0);
+    ASSERT_EQ(runShadecheck(b).exitCode, 0);
+    const ChildOutcome merge =
+        runShadecheck({"report", "--merge", first.string(), second.string(), "--out", (dir_ / "merged").string()});
+    EXPECT_EQ(merge.exitCode, 2) << merge.output;
+    EXPECT_NE(merge.errorOutput.find("was judged at float32, but " + first.string() + " holds results judged at float64"),
+              std::string::npos)
+        << merge.errorOutput;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "merged"));
 }
 
 TEST_F(Precision, AnUnknownPrecisionOrFloat16ForBuiltInModelsIsBadUsage) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <optional>
+#include <utility>
 #include <ostream>
 
 #include "io/atomic_file.h"
@@ -18,6 +19,7 @@ Report mergeReports(const std::vector<std::filesystem::path>& files) {
     const ReportMetadata& first = shards.front().meta;
     std::map<int, std::string> shardFiles;
     std::map<std::string, std::string> caseFiles;
+    std::optional<std::pair<std::string, std::string>> precision;  // of the first record, and its file
     int count = 0;
     Report merged;
     merged.meta = first;
@@ -53,6 +55,12 @@ Report mergeReports(const std::vector<std::filesystem::path>& files) {
                 throw MergeError(file + ": /results/" + std::to_string(k) + " (" + caseKey(r) + "): verdict " +
                                  toString(r.verdict) + " does not follow from claimed = " + (r.claimed ? "true" : "false") +
                                  ", holds = " + (r.holds ? "true" : "false") + " (the shard was edited, or is damaged)");
+            // A verdict says what it means only at its precision: one run is judged at one.
+            if (!precision) precision = {r.precision, file};
+            if (r.precision != precision->first)
+                throw MergeError(file + ": /results/" + std::to_string(k) + " (" + caseKey(r) + ") was judged at " +
+                                 r.precision + ", but " + precision->second + " holds results judged at " +
+                                 precision->first + " (shards must come from one run, at one --precision)");
             auto [c, added] = caseFiles.emplace(caseKey(r), file);
             if (!added) throw MergeError(file + ": case " + caseKey(r) + " is also in " + c->second);
             merged.results.push_back(r);
