@@ -11,14 +11,18 @@ add_library(shadecheck::plugin ALIAS shadecheck_plugin)
 target_link_libraries(shadecheck_plugin PUBLIC shadecheck::models shadecheck::io shadecheck::plugin_abi PRIVATE ${CMAKE_DL_LIBS})
 
 if(SHADECHECK_BUILD_TESTS)
+  # One test plugin: `source` built with KIND defined, as `name`.so.
+  function(shadecheck_test_plugin name source kind)
+    add_library(${name} MODULE ${source})
+    target_compile_definitions(${name} PRIVATE ${kind})
+    target_link_libraries(${name} PRIVATE shadecheck::plugin_abi m)
+    set_target_properties(${name} PROPERTIES PREFIX "" OUTPUT_NAME "${name}")
+  endfunction()
   # Test plugins: one correct, and one for each way a user's code can fail.
   foreach(kind IN ITEMS good segfault abort hang stack_overflow nan garbage no_symbol wrong_abi exit0 printf forks
       duplicate_model duplicate_preset count_zero count_negative count_huge hang_in_create
       control_name allocates bad_precision)
-    add_library(test_plugin_${kind} MODULE tests/test_plugin.c)
-    target_compile_definitions(test_plugin_${kind} PRIVATE TEST_PLUGIN_KIND_${kind})
-    target_link_libraries(test_plugin_${kind} PRIVATE shadecheck::plugin_abi m)
-    set_target_properties(test_plugin_${kind} PROPERTIES PREFIX "" OUTPUT_NAME "test_plugin_${kind}")
+    shadecheck_test_plugin(test_plugin_${kind} tests/test_plugin.c TEST_PLUGIN_KIND_${kind})
     list(APPEND test_plugins test_plugin_${kind})
   endforeach()
   # A plugin built against version 1 of the header (frozen in tests/v1): it still loads, as float64.
@@ -31,18 +35,13 @@ if(SHADECHECK_BUILD_TESTS)
   # Lambert, normalised Phong and Oren-Nayar computed in float and declared float32, correct and
   # with one planted fault each (tests/float_plugin.c).
   foreach(kind IN ITEMS correct missing_inv_pi negative_grazing pdf_09 anisotropic)
-    add_library(float_plugin_${kind} MODULE tests/float_plugin.c)
-    target_compile_definitions(float_plugin_${kind} PRIVATE FLOAT_PLUGIN_KIND_${kind})
-    target_link_libraries(float_plugin_${kind} PRIVATE shadecheck::plugin_abi m)
-    set_target_properties(float_plugin_${kind} PROPERTIES PREFIX "" OUTPUT_NAME "float_plugin_${kind}")
+    shadecheck_test_plugin(float_plugin_${kind} tests/float_plugin.c FLOAT_PLUGIN_KIND_${kind})
     list(APPEND test_plugins float_plugin_${kind})
   endforeach()
-  # GGX plugins for the differential check: the right one, and two wrong but valid ones.
+  # GGX plugins for the differential check: the right one, two wrong but valid ones, and the right
+  # one in float (also with a planted asymmetry) for the declared precision.
   foreach(kind IN ITEMS right unsquared schlick4 float32 float32_asymmetric)
-    add_library(ggx_plugin_${kind} MODULE tests/ggx_plugin.c)
-    target_compile_definitions(ggx_plugin_${kind} PRIVATE GGX_PLUGIN_KIND_${kind})
-    target_link_libraries(ggx_plugin_${kind} PRIVATE shadecheck::plugin_abi m)
-    set_target_properties(ggx_plugin_${kind} PROPERTIES PREFIX "" OUTPUT_NAME "ggx_plugin_${kind}")
+    shadecheck_test_plugin(ggx_plugin_${kind} tests/ggx_plugin.c GGX_PLUGIN_KIND_${kind})
   endforeach()
   add_executable(plugin_probe tests/plugin_probe.cpp)
   target_link_libraries(plugin_probe PRIVATE shadecheck::plugin shadecheck::options)
