@@ -11,6 +11,7 @@ namespace shadecheck {
 
 // Defined by the user's conformance source, e.g.
 //   std::vector<ModelEntry> shadecheck::conformanceModels() { return {makeEntry<MyBrdf>()}; }
+// A model that ships in float is judged at float32 with makeEntry<MyBrdf, float>().
 std::vector<ModelEntry> conformanceModels();
 
 }  // namespace shadecheck

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "models/cook_torrance.h"
+#include "models/lambert.h"
 #include "models/registry.h"
 
 namespace shadecheck {
@@ -49,6 +50,20 @@ TEST(Precision, AFloat32HandleEvaluatesTheFloatInstantiation) {
     ASSERT_TRUE(edge.has_value());
     EXPECT_TRUE(std::isfinite(edge->weight.r) && std::isfinite(edge->pdf));
     EXPECT_THROW(asDouble.judgedAt(DeclaredPrecision::Float16), std::invalid_argument);
+}
+
+// A C++ model registered for the scalar type it ships in is judged at that type's precision.
+TEST(Precision, AnEntryTakesItsPrecisionFromItsScalarType) {
+    const ModelEntry asDouble = makeEntry<Lambert>(), asFloat = makeEntry<Lambert, float>();
+    EXPECT_EQ(asDouble.precision, DeclaredPrecision::Float64);
+    EXPECT_EQ(asFloat.precision, DeclaredPrecision::Float32);
+    const ParameterSet& values = asFloat.presets.front().values;
+    EXPECT_EQ(asDouble.create(values).precision(), DeclaredPrecision::Float64);
+    const ModelHandle handle = asFloat.create(values);
+    EXPECT_EQ(handle.precision(), DeclaredPrecision::Float32);
+    const Vec3<double> wi = normalize(Vec3<double>{0.3, -0.2, 0.8}), wo = normalize(Vec3<double>{-0.1, 0.4, 0.7});
+    const Rgb<float> expected = Lambert<float>::fromParameters(values).eval(vecCast<float>(wi), vecCast<float>(wo));
+    EXPECT_EQ(handle.eval(wi, wo).r, static_cast<double>(expected.r));
 }
 
 }  // namespace

@@ -30,20 +30,28 @@ const std::vector<ModelEntry>& builtinModels();
 // nullptr when no built-in model has that name.
 const ModelEntry* findModel(std::string_view name);
 
-// Registry entry for model template M: its presets plus generated range-end presets.
-template <template <typename> class M>
+// Registry entry for model template M: its presets plus generated range-end presets. Its handles
+// evaluate the instantiation M<Scalar>, judged at that scalar type's precision: a user's C++
+// model that ships in float is registered as makeEntry<MyBrdf, float>() (float32). Scalar types
+// with no instantiation built (a 2-byte half) are refused when a handle is made.
+template <template <typename> class M, typename Scalar = double>
 ModelEntry makeEntry();
 
 std::vector<Preset> withRangeEndPresets(std::vector<Preset> named,
                                         const std::vector<ParameterSpec>& schema);
 
-template <template <typename> class M>
+template <template <typename> class M, typename Scalar>
 ModelEntry makeEntry() {
+    constexpr DeclaredPrecision precision = precisionOf<Scalar>();
     ModelEntry entry;
     entry.info = M<double>::info();
     entry.schema = M<double>::schema();
     entry.presets = withRangeEndPresets(M<double>::presets(), entry.schema);
-    entry.create = [](const ParameterSet& values) { return ModelHandle::make<M>(values); };
+    entry.precision = precision;
+    entry.create = [](const ParameterSet& values) {
+        ModelHandle handle = ModelHandle::make<M>(values);
+        return precision == DeclaredPrecision::Float64 ? handle : handle.judgedAt(precision);
+    };
     return entry;
 }
 
