@@ -13,25 +13,14 @@
 #include <cstring>
 #include <sstream>
 
+#include "io/unique_fd.h"
+
 extern char** environ;
 
 namespace shadecheck {
 namespace {
 
 constexpr std::size_t kKeptOutputBytes = 64 * 1024;
-
-struct Fd {
-    int fd = -1;
-    Fd() = default;
-    explicit Fd(int f) : fd(f) {}
-    Fd(const Fd&) = delete;
-    Fd& operator=(const Fd&) = delete;
-    ~Fd() { reset(); }
-    void reset() {
-        if (fd >= 0) ::close(fd);
-        fd = -1;
-    }
-};
 
 std::vector<std::string> nonEmptyLines(const std::string& text) {
     std::vector<std::string> lines;
@@ -117,8 +106,8 @@ ChildExit runChild(const ChildProcess& child) {
     const bool collected = child.output == ChildProcess::Output::Collected;
     const bool piped = (!collected || (::pipe2(outPipe, O_CLOEXEC) == 0 && ::pipe2(errPipe, O_CLOEXEC) == 0)) &&
                        (child.protocolDescriptor < 0 || ::pipe2(protocolPipe, O_CLOEXEC) == 0);
-    Fd outRead(outPipe[0]), outWrite(outPipe[1]), errRead(errPipe[0]), errWrite(errPipe[1]);
-    Fd protocolRead(protocolPipe[0]), protocolWrite(protocolPipe[1]);
+    UniqueFd outRead(outPipe[0]), outWrite(outPipe[1]), errRead(errPipe[0]), errWrite(errPipe[1]);
+    UniqueFd protocolRead(protocolPipe[0]), protocolWrite(protocolPipe[1]);
     if (!piped) {
         result.errorOutput = std::string("pipe: ") + std::strerror(errno);
         return result;
@@ -166,7 +155,7 @@ ChildExit runChild(const ChildProcess& child) {
     bool timedOut = false, exited = false;
     char buffer[65536];
     struct Source {
-        Fd* fd;
+        UniqueFd* fd;
         std::string* sink;
         bool bounded;
     };
@@ -174,7 +163,7 @@ ChildExit runChild(const ChildProcess& child) {
                               {&errRead, &result.errorOutput, true},
                               {&protocolRead, &result.protocol, false}};
     // Readable when the child exits (Linux 5.3); without it, the loop looks every 10 ms.
-    Fd exitNotice(static_cast<int>(::syscall(SYS_pidfd_open, pid, 0)));
+    UniqueFd exitNotice(static_cast<int>(::syscall(SYS_pidfd_open, pid, 0)));
     const auto anyOpen = [&] { return outRead.fd >= 0 || errRead.fd >= 0 || protocolRead.fd >= 0; };
     while (!exited || anyOpen()) {
         siginfo_t info{};

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/unique_fd.h"
 #include "io/write_all.h"
 
 namespace shadecheck {
@@ -18,17 +19,6 @@ constexpr int kCallRecordFd = 3;
 constexpr int kProtocolFd = 4;
 constexpr const char* kCallRecordVariable = "SHADECHECK_CALL_RECORD_FD";
 constexpr const char* kProtocolVariable = "SHADECHECK_PROTOCOL_FD";
-
-// Closes the descriptor it holds.
-struct Fd {
-    int fd = -1;
-    explicit Fd(int f) : fd(f) {}
-    Fd(const Fd&) = delete;
-    Fd& operator=(const Fd&) = delete;
-    ~Fd() {
-        if (fd >= 0) ::close(fd);
-    }
-};
 
 }  // namespace
 
@@ -82,7 +72,7 @@ PluginCallRecord* sharedCallRecordFromEnvironment() {
 ChildOutcome runIsolated(const std::vector<std::string>& argv, std::chrono::milliseconds timeout) {
     ChildOutcome outcome;
     // Close-on-exec: runChild hands it to the child as descriptor 3 and to no other process.
-    const Fd record(::memfd_create("shadecheck-call-record", MFD_CLOEXEC));
+    const UniqueFd record(::memfd_create("shadecheck-call-record", MFD_CLOEXEC));
     if (record.fd < 0 || ::ftruncate(record.fd, sizeof(PluginCallRecord)) != 0) {
         outcome.errorOutput = std::string("memfd_create: ") + std::strerror(errno);
         return outcome;
