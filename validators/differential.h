@@ -35,7 +35,7 @@ namespace shadecheck {
 // their typical presets) reach at most 0.09 of it; with the reference-rounding allowance below,
 // every built-in model at every preset stays within it; the wrong-but-valid variants exceed it
 // by orders of magnitude (their relative errors are 1e-2 and more).
-inline constexpr double kDifferentialTolerance = 64.0 * 0x1p-24;
+inline constexpr double kDifferentialTolerance = 64.0 * unitRoundoff(DeclaredPrecision::Float32);
 
 // Family-wise significance of the sampling comparison over all incidences and parameter points,
 // Šidák-corrected per test, as the sampling validator's.

@@ -22,7 +22,7 @@ inline constexpr double kFurnaceRoundings = 8.0;
 
 // The slack for `samples` weights of a model computing in precision p.
 inline double furnaceRoundingSlack(DeclaredPrecision p, std::uint64_t samples) {
-    return kFurnaceRoundings * unitRoundoff(p) + static_cast<double>(samples) * 0x1p-53;
+    return kFurnaceRoundings * unitRoundoff(p) + static_cast<double>(samples) * unitRoundoff(DeclaredPrecision::Float64);
 }
 
 ValidationResult validateFurnace(const ModelHandle& model, const ValidatorConfig& config);

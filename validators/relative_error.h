@@ -13,7 +13,7 @@
 namespace shadecheck {
 
 // The unit roundoff of float: a correctly rounded float operation has relative error ≤ 2^-24.
-inline constexpr double kFloatUnitRoundoff = 0x1p-24;
+inline constexpr double kFloatUnitRoundoff = unitRoundoff(DeclaredPrecision::Float32);
 
 // A value below a millionth of the largest reference value over the compared directions (of
 // one parameter setting) is "near zero": its error is measured against that floor instead of its
