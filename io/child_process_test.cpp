@@ -54,10 +54,12 @@ TEST(ChildProcess, ASignalATimeoutAndAMissingExecutableAreToldApart) {
     EXPECT_EQ(killed.shellStatus(), 128 + SIGSEGV);
     EXPECT_NE(killed.describe().find("SIGSEGV"), std::string::npos) << killed.describe();
 
-    const ChildExit hung = shell("sleep 30", {.timeout = 200ms});
+    // The shell prints its PID and becomes the sleep: killed at its time limit, it is gone.
+    const ChildExit hung = shell("echo $$; exec sleep 30", {.timeout = 200ms});
     EXPECT_EQ(hung.kind, ChildExit::Kind::TimedOut);
     EXPECT_EQ(hung.shellStatus(), 124);
-    EXPECT_LT(hung.seconds, 20.0) << "the child was not killed at its time limit";
+    ASSERT_EQ(hung.outputLines().size(), 1u);
+    EXPECT_FALSE(stillRuns(std::atoi(hung.outputLines()[0].c_str()))) << "the child was not killed at its time limit";
 
     const ChildExit missing = runChild({.argv = {"/nonexistent/tool"}});
     EXPECT_EQ(missing.kind, ChildExit::Kind::SpawnFailed);
@@ -66,13 +68,13 @@ TEST(ChildProcess, ASignalATimeoutAndAMissingExecutableAreToldApart) {
 }
 
 TEST(ChildProcess, WhatTheChildForksDiesWithIt) {
-    // The grandchild would hold the output pipe open for 30 s; killing the group ends it at once.
+    // The grandchild would hold the output pipe open for 30 s, past the 20 s limit (the run would
+    // end TimedOut); killing the group when the shell exits ends it at once.
     const ChildExit child = shell("sleep 30 & echo $!", {.timeout = 20s});
     ASSERT_EQ(child.kind, ChildExit::Kind::Exited) << child.describe();
     ASSERT_EQ(child.outputLines().size(), 1u);
     const pid_t grandchild = std::atoi(child.outputLines()[0].c_str());
     ASSERT_GT(grandchild, 0);
-    EXPECT_LT(child.seconds, 20.0);
     EXPECT_FALSE(stillRuns(grandchild)) << "the grandchild " << grandchild << " outlived its parent";
 }
 
