@@ -6,7 +6,6 @@
 
 #include "models/rng.h"
 #include "validators/directions.h"
-#include "validators/evaluation_error.h"
 #include "validators/relative_error.h"
 
 namespace shadecheck {
@@ -45,21 +44,14 @@ ValidationResult validateIsotropy(const ModelHandle& model, const ValidatorConfi
             Vec3<double> wiRotated = rotateAboutNormal(wi, angle), woRotated = rotateAboutNormal(wo, angle);
             Rgb<double> g = model.eval(wiRotated, woRotated);
             ++r.samples;
+            SymmetryExcess excess(model, wi, wo, f, wiRotated, woRotated, g);
             for (int c = 0; c < 3; ++c) {
                 double scale = std::max(std::abs(f[c]), std::abs(g[c]));
                 double error = 0.0;
                 if (!std::isfinite(f[c]) || !std::isfinite(g[c])) error = std::numeric_limits<double>::infinity();
                 else if (scale > kIsotropyFloor * peak && scale > 0.0)
                     error = std::abs(f[c] - g[c]) / scale;
-                if (error > kIsotropyTolerance && std::isfinite(error)) {
-                    // Only now pay for the long double reference: the model's own evaluation error.
-                    double allowance = evaluationError(model, wi, wo, f)[c] +
-                                       evaluationError(model, wiRotated, woRotated, g)[c];
-                    error = std::max(0.0, error - allowance);
-                    // And what rounding in the model's declared precision explains.
-                    if (error > kIsotropyTolerance)
-                        error = std::max(0.0, error - roundingAllowance(model, wi, wo, f, wiRotated, woRotated, g, c));
-                }
+                error = excess.of(error, c, kIsotropyTolerance);
                 if (error > worst) {
                     worst = error;
                     std::ostringstream what;

@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "validators/directions.h"
-#include "validators/evaluation_error.h"
 #include "validators/relative_error.h"
 
 namespace shadecheck {
@@ -37,6 +36,8 @@ ValidationResult validateReciprocity(const ModelHandle& model, const ValidatorCo
     std::size_t worstIndex = 0, compared = 0;
     for (std::size_t i = 0; i < pairs.size(); ++i) {
         const bool gated = wellConditioned(pairs[i]);
+        const auto& [wi, wo] = pairs[i];
+        SymmetryExcess excess(model, wi, wo, values[i].first, wo, wi, values[i].second);
         for (int c = 0; c < 3; ++c) {
             double a = values[i].first[c], b = values[i].second[c];
             double scale = std::max(std::abs(a), std::abs(b));
@@ -55,17 +56,7 @@ ValidationResult validateReciprocity(const ModelHandle& model, const ValidatorCo
                 continue;
             }
             ++compared;
-            if (error > kReciprocityTolerance && std::isfinite(error)) {
-                // Only now pay for the long double reference: the model's own evaluation error.
-                const auto& [wi, wo] = pairs[i];
-                double allowance = evaluationError(model, wi, wo, values[i].first)[c] +
-                                   evaluationError(model, wo, wi, values[i].second)[c];
-                error = std::max(0.0, error - allowance);
-                // And what rounding in the model's declared precision explains.
-                if (error > kReciprocityTolerance)
-                    error = std::max(0.0, error - roundingAllowance(model, wi, wo, values[i].first, wo, wi,
-                                                                    values[i].second, c));
-            }
+            error = excess.of(error, c, kReciprocityTolerance);
             if (error > worstError) {
                 worstError = error;
                 worstIndex = i;

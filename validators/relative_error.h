@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "models/model_handle.h"
+#include "validators/evaluation_error.h"
 
 namespace shadecheck {
 
@@ -85,15 +87,45 @@ inline std::string roundingAllowanceText(DeclaredPrecision p) {
     return std::string(" beyond rounding, 64u(2 + k1 + k2) with u of ") + toString(p);
 }
 
-inline double roundingAllowance(const ModelHandle& model, const Vec3<double>& wi1, const Vec3<double>& wo1,
-                                const Rgb<double>& f1, const Vec3<double>& wi2, const Vec3<double>& wo2,
-                                const Rgb<double>& f2, int channel) {
+inline Rgb<double> roundingAllowance(const ModelHandle& model, const Vec3<double>& wi1, const Vec3<double>& wo1,
+                                     const Rgb<double>& f1, const Vec3<double>& wi2, const Vec3<double>& wo2,
+                                     const Rgb<double>& f2) {
     const double u = unitRoundoff(model.precision());
     const double floor = std::numeric_limits<double>::min();
-    const double kappa1 = evalCondition(model, wi1, wo1, f1, floor, 4.0 * u)[channel];
-    const double kappa2 = evalCondition(model, wi2, wo2, f2, floor, 4.0 * u)[channel];
-    return kSymmetryRoundings * u * (2.0 + kappa1 + kappa2);
+    const Rgb<double> kappa1 = evalCondition(model, wi1, wo1, f1, floor, 4.0 * u);
+    const Rgb<double> kappa2 = evalCondition(model, wi2, wo2, f2, floor, 4.0 * u);
+    Rgb<double> allowance;
+    for (int c = 0; c < 3; ++c) allowance[c] = kSymmetryRoundings * u * (2.0 + kappa1[c] + kappa2[c]);
+    return allowance;
 }
+
+// The relative difference of two evaluations of f that a symmetry check (reciprocity, isotropy)
+// holds against the model, channel by channel: what is left after the model's own error against
+// its long double instantiation (evaluation_error.h) and what rounding in its precision explains.
+// Both allowances cost extra evaluations, so each is computed only when a channel's difference
+// exceeds the tolerance, and once per pair of evaluations.
+class SymmetryExcess {
+public:
+    SymmetryExcess(const ModelHandle& model, const Vec3<double>& wi1, const Vec3<double>& wo1, const Rgb<double>& f1,
+                   const Vec3<double>& wi2, const Vec3<double>& wo2, const Rgb<double>& f2)
+        : model_(model), wi1_(wi1), wo1_(wo1), wi2_(wi2), wo2_(wo2), f1_(f1), f2_(f2) {}
+
+    double of(double difference, int channel, double tolerance) {
+        if (!(difference > tolerance) || !std::isfinite(difference)) return difference;
+        if (!modelError_)
+            modelError_ = evaluationError(model_, wi1_, wo1_, f1_) + evaluationError(model_, wi2_, wo2_, f2_);
+        const double excess = std::max(0.0, difference - (*modelError_)[channel]);
+        if (!(excess > tolerance)) return excess;
+        if (!rounding_) rounding_ = roundingAllowance(model_, wi1_, wo1_, f1_, wi2_, wo2_, f2_);
+        return std::max(0.0, excess - (*rounding_)[channel]);
+    }
+
+private:
+    const ModelHandle& model_;
+    Vec3<double> wi1_, wo1_, wi2_, wo2_;
+    Rgb<double> f1_, f2_;
+    std::optional<Rgb<double>> modelError_, rounding_;
+};
 
 // The same for pdf.
 inline double pdfCondition(const ModelHandle& model, const Vec3<double>& wi, const Vec3<double>& wo, double value,
