@@ -22,6 +22,17 @@ constexpr double unitRoundoff(DeclaredPrecision p) {
     return 0x1p-53;
 }
 
+// The smallest positive normal number: 2^-1022, 2^-126, 2^-14. Below it a format holds fewer
+// significant bits, so relative errors there are measured against it.
+constexpr double smallestNormal(DeclaredPrecision p) {
+    switch (p) {
+        case DeclaredPrecision::Float32: return 0x1p-126;
+        case DeclaredPrecision::Float16: return 0x1p-14;
+        case DeclaredPrecision::Float64: break;
+    }
+    return 0x1p-1022;
+}
+
 constexpr const char* toString(DeclaredPrecision p) {
     switch (p) {
         case DeclaredPrecision::Float32: return "float32";

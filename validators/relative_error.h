@@ -129,12 +129,15 @@ private:
 
 // The same for pdf.
 inline double pdfCondition(const ModelHandle& model, const Vec3<double>& wi, const Vec3<double>& wo, double value,
-                           double floor) {
+                           double floor, double step = kFloatUnitRoundoff) {
     double condition = 0.0;
-    forEachRoundingPerturbation(wi, wo, [&](const Vec3<double>& a, const Vec3<double>& b) {
-        double change = std::abs(model.pdf(a, b) - value);
-        condition += std::isfinite(change) ? change / (kFloatUnitRoundoff * std::max(std::abs(value), floor)) : 0.0;
-    });
+    forEachRoundingPerturbation(
+        wi, wo,
+        [&](const Vec3<double>& a, const Vec3<double>& b) {
+            double change = std::abs(model.pdf(a, b) - value);
+            condition += std::isfinite(change) ? change / (step * std::max(std::abs(value), floor)) : 0.0;
+        },
+        step);
     return condition;
 }
 

@@ -10,6 +10,7 @@
 #include "models/rng.h"
 #include "validators/directions.h"
 #include "validators/quadrature.h"
+#include "validators/relative_error.h"
 #include "validators/sphere_grid.h"
 #include "validators/statistics.h"
 
@@ -35,9 +36,11 @@ struct Mismatch {
     }
 };
 
-double relativeDifference(double a, double b) {
+// |a − b| relative to the larger, or to `floor` (the model's smallest normal number: below it
+// its format holds too few bits for a relative error to mean anything).
+double relativeDifference(double a, double b, double floor) {
     if (!std::isfinite(a) || !std::isfinite(b)) return std::numeric_limits<double>::infinity();
-    double scale = std::max({std::abs(a), std::abs(b), 1e-300});
+    double scale = std::max({std::abs(a), std::abs(b), floor});
     return std::abs(a - b) / scale;
 }
 
@@ -45,6 +48,9 @@ constexpr std::uint64_t kConsistencyStride = 4;
 
 struct Tally {
     std::vector<double> counts;
+    // Per cell: the sum and number of kPdfRoundings·u·(1 + κ) over the checked samples in it
+    // (sampling.h); not gathered in double, where it is below 1e-12.
+    std::vector<double> pdfRoundingSum, pdfRoundingCount;
     std::uint64_t none = 0, delta = 0, continuous = 0, nonFinite = 0;
     double pdfMax = 0.0;
     Mismatch pdf, f, weight, deltaDirection, deltaWeight;
@@ -53,10 +59,15 @@ struct Tally {
 Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_t seed,
                   std::uint64_t samples, const SphereGrid& grid) {
     constexpr std::uint64_t kBlocks = 32;
+    const double floor = std::max(1e-300, smallestNormal(model.precision()));
+    const double roundoff = unitRoundoff(model.precision()), normal = smallestNormal(model.precision());
+    const bool gatherPdfRounding = model.precision() != DeclaredPrecision::Float64;
     std::vector<Tally> parts(kBlocks);
     tbb::parallel_for(std::uint64_t(0), kBlocks, [&](std::uint64_t block) {
         Tally& t = parts[block];
         t.counts.assign(grid.cells(), 0.0);
+        t.pdfRoundingSum.assign(grid.cells(), 0.0);
+        t.pdfRoundingCount.assign(grid.cells(), 0.0);
         std::uint64_t begin = samples * block / kBlocks, end = samples * (block + 1) / kBlocks;
         for (std::uint64_t i = begin; i < end; ++i) {
             CounterRng rng(seed, i);
@@ -78,23 +89,33 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
                 double off = length(s->wi - mirror);
                 t.deltaDirection.offer(off, s->wi, "delta direction distance from the mirror of wo", off, 0.0);
                 for (int c = 0; c < 3; ++c)
-                    t.deltaWeight.offer(relativeDifference(s->weight[c], s->f[c] * s->wi.z / s->pdf), s->wi,
+                    t.deltaWeight.offer(relativeDifference(s->weight[c], s->f[c] * s->wi.z / s->pdf, floor), s->wi,
                                         "delta weight vs f cos/pdf", s->weight[c], s->f[c] * s->wi.z / s->pdf);
                 continue;
             }
             ++t.continuous;
-            t.counts[grid.cellOf(s->wi)] += 1.0;
+            const int cell = grid.cellOf(s->wi);
+            t.counts[cell] += 1.0;
             t.pdfMax = std::max(t.pdfMax, s->pdf);
             // The record is checked against eval and pdf on every kConsistencyStride-th sample:
             // still tens of thousands of directions per incidence, spread like the lobe.
             if (i % kConsistencyStride != 0) continue;
             double pdf = model.pdf(s->wi, wo);
-            t.pdf.offer(relativeDifference(s->pdf, pdf), s->wi, "pdf", s->pdf, pdf);
+            if (gatherPdfRounding && std::isfinite(pdf) && pdf > 0.0) {
+                const double kappa = pdfCondition(model, s->wi, wo, pdf, normal, 4.0 * roundoff);
+                t.pdfRoundingSum[cell] += kPdfRoundings * roundoff * (1.0 + kappa);
+                t.pdfRoundingCount[cell] += 1.0;
+            }
+            t.pdf.offer(relativeDifference(s->pdf, pdf, floor), s->wi, "pdf", s->pdf, pdf);
             Rgb<double> f = model.eval(s->wi, wo);
+            // Whichever order the model forms f·cosθi/pdf in, an intermediate below the smallest
+            // normal n of its format is held only to u·n absolutely: f·cosθi so (u·n/pdf in the
+            // weight), or cosθi/pdf so (u·n·f in the weight).
             for (int c = 0; c < 3; ++c) {
-                t.f.offer(relativeDifference(s->f[c], f[c]), s->wi, "f", s->f[c], f[c]);
+                const double weightFloor = std::max({floor, pdf > 0.0 ? normal / pdf : 0.0, normal * std::abs(f[c])});
+                t.f.offer(relativeDifference(s->f[c], f[c], floor), s->wi, "f", s->f[c], f[c]);
                 double expected = pdf > 0.0 ? f[c] * s->wi.z / pdf : std::numeric_limits<double>::infinity();
-                t.weight.offer(relativeDifference(s->weight[c], expected), s->wi, "weight vs eval cos/pdf",
+                t.weight.offer(relativeDifference(s->weight[c], expected, weightFloor), s->wi, "weight vs eval cos/pdf",
                                s->weight[c], expected);
             }
         }
@@ -102,7 +123,11 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
     Tally total = std::move(parts[0]);
     for (std::uint64_t b = 1; b < kBlocks; ++b) {
         const Tally& t = parts[b];
-        for (int c = 0; c < grid.cells(); ++c) total.counts[c] += t.counts[c];
+        for (int c = 0; c < grid.cells(); ++c) {
+            total.counts[c] += t.counts[c];
+            total.pdfRoundingSum[c] += t.pdfRoundingSum[c];
+            total.pdfRoundingCount[c] += t.pdfRoundingCount[c];
+        }
         total.none += t.none;
         total.delta += t.delta;
         total.continuous += t.continuous;
@@ -189,6 +214,17 @@ struct IncidenceOutcome {
     std::string topCells;
 };
 
+// The share of cell (i, ·)'s mass that rounding in precision u may move across its edges
+// (kSampleRoundings in sampling.h).
+double roundingShareOfCell(int i, const SphereGrid& grid, double u) {
+    const double dTheta = kPi<double> / grid.thetaBins, dPhi = 2.0 * kPi<double> / grid.phiBins;
+    const double theta = (i + 0.5) * dTheta, sinTheta = std::sin(theta);
+    const double ku = kSampleRoundings * u, resolution = std::sqrt(ku);
+    const double rTheta = ku / std::max(std::abs(sinTheta * std::cos(theta)), resolution);
+    const double rPhi = ku / std::max(sinTheta, resolution);
+    return std::min(1.0, rTheta / dTheta + rPhi / (sinTheta * dPhi));
+}
+
 IncidenceOutcome runIncidence(const ModelHandle& model, const Vec3<double>& wo, std::uint64_t seed,
                               std::uint64_t samples, const SphereGrid& grid, double alpha) {
     IncidenceOutcome out;
@@ -199,12 +235,28 @@ IncidenceOutcome runIncidence(const ModelHandle& model, const Vec3<double>& wo, 
     const double n = static_cast<double>(samples);
     std::vector<double> expected(grid.cells()), expectedVariance(grid.cells());
     double integralUncertainty = 0.0;
+    const double u = unitRoundoff(model.precision());
+    // The pdf's rounding per cell: the mean over the cell's checked samples, or over all of them
+    // in a cell that holds none.
+    const Tally& t = out.tally;
+    double roundingSum = 0.0, roundingCount = 0.0;
+    for (int c = 0; c < grid.cells(); ++c) {
+        roundingSum += t.pdfRoundingSum[c];
+        roundingCount += t.pdfRoundingCount[c];
+    }
+    std::vector<double> pdfRounding(grid.cells(), roundingCount > 0.0 ? roundingSum / roundingCount : 0.0);
+    for (int c = 0; c < grid.cells(); ++c)
+        if (t.pdfRoundingCount[c] > 0.0) pdfRounding[c] = t.pdfRoundingSum[c] / t.pdfRoundingCount[c];
+    double integralRounding = 0.0;
     for (int c = 0; c < grid.cells(); ++c) {
         expected[c] = out.table.probability[c] * n;
-        expectedVariance[c] = sqr(out.table.uncertainty[c] * n);
+        const double sampleRounding = roundingShareOfCell(c / grid.phiBins, grid, u) * expected[c];
+        expectedVariance[c] = sqr(out.table.uncertainty[c] * n) + sqr(sampleRounding) + sqr(pdfRounding[c] * expected[c]);
         out.pdfIntegral += out.table.probability[c];
         integralUncertainty += out.table.uncertainty[c];
+        integralRounding += std::min(1.0, pdfRounding[c]) * out.table.probability[c];
     }
+    integralUncertainty += integralRounding;
     out.sampledFraction = static_cast<double>(out.tally.continuous) / n;
     // One more category for the draws that are not continuous samples (none, delta): the table
     // is then the full multinomial of the N draws, and a pdf that does not integrate to the
@@ -306,10 +358,10 @@ ValidationResult validateSampling(const ModelHandle& model, const ValidatorConfi
             const Mismatch* mismatch;
             double tolerance;
         };
-        for (Check check : {Check{&t.pdf, kConsistencyTolerance}, Check{&t.f, kConsistencyTolerance},
-                            Check{&t.weight, kConsistencyTolerance},
+        const double consistency = consistencyTolerance(model.precision());
+        for (Check check : {Check{&t.pdf, consistency}, Check{&t.f, consistency}, Check{&t.weight, consistency},
                             Check{&t.deltaDirection, kDeltaDirectionRoundings * unitRoundoff(model.precision())},
-                            Check{&t.deltaWeight, kConsistencyTolerance}}) {
+                            Check{&t.deltaWeight, consistency}}) {
             if (check.mismatch->error > check.tolerance) {
                 if (deterministicOk) r.worst = {check.mismatch->wi, wos[k], "", check.mismatch->what};
                 deterministicOk = false;

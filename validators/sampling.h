@@ -22,11 +22,18 @@ namespace shadecheck {
 // 0.01, Šidák-corrected per incidence.
 inline constexpr double kSamplingSignificance = 0.01;
 
-// The sample record and eval/pdf compute the same formulas along different paths in double;
-// their rounding differs by a few ulps amplified by the lobe's condition number (≤ 1e8, see
-// kReciprocityTolerance): ≤ 1e-7 relative. Real bugs (a missing cosθ, swapped arguments) are
-// O(1e-2) or more.
-inline constexpr double kConsistencyTolerance = 1e-6;
+// The sample record and eval/pdf compute the same formulas along different paths; their
+// rounding differs by a few ulps amplified by the lobe's condition number (≤ 1e8, see
+// kReciprocityTolerance): ≤ 1e-7 relative in double. In a narrower precision the weight
+// f·cosθi/pdf is rounded by the model (two operations, ≤ 2u) and recomputed here in double, and a
+// record formed by another path than eval and pdf differs by its own few roundings:
+// kConsistencyRoundings·u covers both with a factor 8 to spare. Real bugs (a missing cosθ, swapped
+// arguments) are O(1e-2) or more; in binary16, 16u is 0.8 %.
+inline constexpr double kConsistencyRoundings = 16.0;
+constexpr double consistencyTolerance(DeclaredPrecision p) {
+    const double rounding = kConsistencyRoundings * unitRoundoff(p);
+    return rounding > 1e-6 ? rounding : 1e-6;
+}
 
 // The sampled delta direction must be the mirror of wo to within kDeltaDirectionRoundings·u of the
 // model's precision: the model holds wo rounded to its precision (each component within u), and
@@ -34,6 +41,35 @@ inline constexpr double kConsistencyTolerance = 1e-6;
 // the mirror of the double wo is within about 4u. 64u leaves room; a wrong mirror (the half
 // vector, a flipped x) is off by 1e-2 or more. Measured: 0.54u in float32 (mirror, sign flips).
 inline constexpr double kDeltaDirectionRoundings = 64.0;
+
+// A model that samples in precision u holds each sampled direction, and the random numbers it
+// is drawn from, to within a few u per component. Near a cell's edge that decides the cell: a
+// direction at polar angle θ moves by about δz/sin θ in θ and δ(x, y)/sin θ in φ, and a sampler
+// that forms cos θ as √(1 − sin²θ) (the concentric disk map) rounds cos θ by u/(2 cos θ). So
+// rounding moves up to the mass within r of a cell's edges into a neighbour, with
+//   r_θ = k·u / max(sin θ cos θ, √(k·u)),  r_φ = k·u / max(sin θ, √(k·u)),
+// where k = kSampleRoundings counts the roundings of a warp (random number in, two or three
+// operations, direction out) and the floor √(k·u) is the resolution at the pole and the horizon,
+// where 1 − cos θ and cos²θ are held to k·u. That mass, p·(r_θ/Δθ + r_φ/(sin θ Δφ)) of a cell
+// with probability p (at most p), is added as a standard deviation of its expected count. On the
+// 80×160 grid it is below 1e-12 of a cell's mass in double; in float, 2.4e-5 at 45° and 1.6 % in
+// the cells at the pole, whose mass is small; in binary16, where a direction is resolved to about
+// 2.5° at the pole, it keeps the grid from judging structure finer than the format holds.
+// Measured (10 seeds, N = 1e3 to 1e5, 10 to 80 θ bins): the float16 Lambert sampler is rejected
+// 5 to 10 times in 10 from N = 3e3 without it, Blinn-Phong from N = 1e4; with it, 1 rejection in
+// 600 runs. A pdf that integrates to 0.9 still fails.
+inline constexpr double kSampleRoundings = 4.0;
+
+// The expected counts come from the model's own pdf, which in precision u is off by its rounded
+// constants (1/π, a normalization: about u each) and by the rounding of its inputs amplified by
+// its condition κ (relative_error.h). Those errors are correlated over neighbouring directions
+// (the Jensen bias of a sharp cos^n on inputs held to u), so they do not average out in a cell:
+// kPdfRoundings·u·(1 + κ), κ averaged over the checked samples that fall in the cell (so taken
+// where the lobe is), is added as a standard deviation of the cell's expected count, and summed
+// over the cells into the allowance on ∫pdf. In double it is below 1e-12 and not computed; in
+// binary16 it is 0.1 % of a flat lobe and, for a cos^1000 lobe, whose value half precision cannot
+// hold to better than tens of percent, the whole expected count.
+inline constexpr double kPdfRoundings = 2.0;
 
 // Quadrature error allowed in ∫pdf on top of the binomial bound on the sampled fraction: the
 // cells are integrated with Gauss-Legendre at a quarter of the lobe width, accurate to 1e-5

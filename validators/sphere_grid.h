@@ -17,12 +17,15 @@ struct SphereGrid {
 
     int cells() const { return thetaBins * phiBins; }
 
-    // The cell index of unit direction w, row-major in θ then φ.
+    // The cell index of unit direction w, row-major in θ then φ. A direction on the horizon
+    // (z = 0, which a sampler in a narrow precision returns where sin θ rounds to 1) belongs to the
+    // row above it: a reflection lobe's support is the closed upper hemisphere.
     int cellOf(const Vec3<double>& w) const {
         const double theta = std::acos(std::clamp(w.z, -1.0, 1.0));
         double phi = std::atan2(w.y, w.x);
         if (phi < 0.0) phi += 2.0 * kPi<double>;
-        const int i = std::min(static_cast<int>(theta / kPi<double> * thetaBins), thetaBins - 1);
+        const int row = w.z == 0.0 ? thetaBins / 2 - 1 : static_cast<int>(theta / kPi<double> * thetaBins);
+        const int i = std::min(row, thetaBins - 1);
         const int j = std::min(static_cast<int>(phi / (2.0 * kPi<double>) * phiBins), phiBins - 1);
         return i * phiBins + j;
     }

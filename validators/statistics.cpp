@@ -103,7 +103,7 @@ ChiSquareResult chiSquareTest(const std::vector<double>& observed, const std::ve
             ++r.cellsUsed;
         }
     }
-    if (pooledExpected > 0.0) {
+    if (pooledExpected > 0.0 || pooledVariance > 0.0) {
         ++r.cellsUsed;
         r.statistic += (pooledObserved - pooledExpected) * (pooledObserved - pooledExpected) /
                        (pooledExpected + pooledVariance);

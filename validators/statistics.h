@@ -30,8 +30,10 @@ double normalUpperQuantile(double p);
 
 // Pearson's chi-square of observed counts against expected counts (same length). Cells whose
 // expected count is below `minExpected` are pooled into one cell (Cochran's rule, as pbrt-v4 and
-// Mitsuba do). A cell expected to be empty (expected 0) that holds more than `zeroCellTolerance`
-// of all samples rejects outright: no statistic can excuse samples where the pdf is zero.
+// Mitsuba do). A cell expected to be empty (expected 0 with no variance) that holds more than
+// `zeroCellTolerance` of all samples rejects outright: no statistic can excuse samples where the
+// pdf is zero. An expected count that is 0 only within its variance (the rounding of a pdf that
+// integrates to 1 + u, leaving nothing for the draws it declines) is an estimate like any other.
 struct ChiSquareResult {
     double statistic = 0.0;
     int dof = 0;
