@@ -129,14 +129,19 @@ TEST_F(Precision, ShardsJudgedAtDifferentPrecisionsDoNotMerge) {
     EXPECT_FALSE(std::filesystem::exists(dir_ / "merged"));
 }
 
-TEST_F(Precision, AnUnknownPrecisionOrFloat16ForBuiltInModelsIsBadUsage) {
+// float16 is refused, naming the model, for a built-in model that has no binary16 instantiation,
+// and judges the models that have one.
+TEST_F(Precision, AnUnknownPrecisionOrFloat16WithoutAnInstantiationIsBadUsage) {
     const ChildOutcome unknown = runShadecheck({"validate", "--model", "lambert", "--precision", "float8"});
     EXPECT_EQ(unknown.exitCode, 2);
     EXPECT_NE(unknown.errorOutput.find("--precision: 'float8' is not float64, float32 or float16"), std::string::npos)
         << unknown.errorOutput;
-    const ChildOutcome half = runShadecheck({"validate", "--model", "lambert", "--precision", "float16"});
+    const ChildOutcome half = runShadecheck({"validate", "--model", "ward", "--precision", "float16"});
     EXPECT_EQ(half.exitCode, 2);
-    EXPECT_NE(half.errorOutput.find("no float16 instantiation yet"), std::string::npos) << half.errorOutput;
+    EXPECT_NE(half.errorOutput.find("no float16 instantiation (ward)"), std::string::npos) << half.errorOutput;
+    const ChildOutcome lambert = runShadecheck({"validate", "--model", "lambert", "--preset", "typical", "--precision", "float16"});
+    EXPECT_EQ(lambert.exitCode, 0) << lambert.output << lambert.errorOutput;
+    EXPECT_NE(lambert.output.find("[float16]"), std::string::npos) << lambert.output;
 }
 
 }  // namespace

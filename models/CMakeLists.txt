@@ -21,6 +21,7 @@ if(SHADECHECK_BUILD_TESTS)
       warps_test.cpp
       parameters_test.cpp
       precision_test.cpp
+      half_test.cpp
       fresnel_test.cpp
       lambert_test.cpp
       mirror_test.cpp

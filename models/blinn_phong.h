@@ -60,16 +60,31 @@ struct BlinnPhongModel {
     static std::vector<ParameterSpec> schema() { return PhongModel<T, Form, Pow>::schema(); }
     static std::vector<Preset> presets() { return PhongModel<T, Form, Pow>::presets(); }
 
+    // ke at most half of T's largest value, so that ke + 8 stays finite: 32752 in binary16, a
+    // no-op in float and double.
     static BlinnPhongModel fromParameters(const ParameterSet& p) {
-        return {rgbCast<T>(p.color("ks")), convertScalar<T>(p.scalar("ke"))};
+        using std::min;
+        const double largest = static_cast<double>(std::numeric_limits<LaneType<T>>::max()) / 2.0;
+        return {rgbCast<T>(p.color("ks")), convertScalar<T>(min(p.scalar("ke"), largest))};
     }
 
     // cos^ke θH = (cos²θH)^(ke/2) with cos²θH = sum.z²/|sum|², sum = wi + wo: no square root.
     // sum.z > 0 wherever the lobe is not masked to zero (wi.z > 0 and wo.z > 0).
     T lobe(const Vec3<T>& wi, const Vec3<T>& wo) const {
         Vec3<T> sum = wi + wo;
-        T cos2ThetaH = sum.z * sum.z / mulAdd(sum.x, sum.x, mulAdd(sum.y, sum.y, sum.z * sum.z));
-        T value = Pow::pow(cos2ThetaH, T(0.5) * ke);
+        T value;
+        if constexpr (std::numeric_limits<LaneType<T>>::max_exponent <= 16) {
+            // binary16: |sum|² may underflow (see length()) and cos²θH rounds to 1 near the peak,
+            // so (cos²θH)^(ke/2) is formed from sin²θH, which stays exact (cosinePowerLobePdf).
+            using std::exp;
+            using std::log1p;
+            using std::min;
+            const Vec3<T> h = sum / length(sum);
+            value = exp(T(0.5) * ke * log1p(-min(h.x * h.x + h.y * h.y, belowOneOf<T>())));
+        } else {
+            T cos2ThetaH = sum.z * sum.z / mulAdd(sum.x, sum.x, mulAdd(sum.y, sum.y, sum.z * sum.z));
+            value = Pow::pow(cos2ThetaH, T(0.5) * ke);
+        }
         if constexpr (Form == LobeForm::Lecture) value = value / wi.z;
         // 1/(8π) formed in the lane type: a constant, so for batches the whole factor is computed
         // once per loop, not reloaded and recomputed per evaluation.
@@ -87,7 +102,7 @@ struct BlinnPhongModel {
         Vec3<T> h = halfVector(wi, wo);
         T woDotH = dot(wo, h);
         if (!(woDotH > T(0))) return T(0);
-        return cosinePowerLobePdf(h.z, ke) / (T(4) * woDotH);
+        return saturateToFormat(cosinePowerLobePdf(h, ke) / (T(4) * woDotH));
     }
 
     std::optional<BrdfSample<T>> sample(const Vec3<T>& wo, Vec2<T> u, T) const {

@@ -89,9 +89,12 @@ struct CookTorranceModel {
         Vec3<T> sum = wi + wo;
         T sumLength = length(sum);
         Mask<T> valid = (wi.z > T(0)) & (wo.z > T(0)) & (sumLength > T(0));
-        Vec3<T> h = sum * (T(1) / select(valid, sumLength, T(1)));
+        const T divisor = select(valid, sumLength, T(1));
+        Vec3<T> h;
+        if constexpr (std::numeric_limits<LaneType<T>>::max_exponent <= 16) h = sum / divisor;  // 1/|sum| may overflow
+        else h = sum * (T(1) / divisor);
         T cosThetaD = select(valid, T(0.5) * sumLength, T(1));
-        T value = distribution.D(h) * Masking::visibility(distribution, wi, wo, h, cosThetaD);
+        T value = saturateToFormat(distribution.D(h) * Masking::visibility(distribution, wi, wo, h, cosThetaD));
         return fresnel(cosThetaD) * select(valid, value, T(0));
     }
 
@@ -102,7 +105,7 @@ struct CookTorranceModel {
         Vec3<T> h = halfVector(wi, wo);
         T woDotH = dot(wo, h);
         if (!(woDotH > T(0))) return T(0);
-        return microfacetNormalPdf(distribution, wo, h) / (T(4) * woDotH);
+        return saturateToFormat(microfacetNormalPdf(distribution, wo, h) / (T(4) * woDotH));
     }
 
     std::optional<BrdfSample<T>> sample(const Vec3<T>& wo, Vec2<T> u, T) const {

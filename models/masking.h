@@ -91,7 +91,7 @@ struct SmithCorrelatedMasking {
             Mask<T> visible = (cosThetaD > T(0)) & (wi.z > T(0)) & (wo.z > T(0));
             // Both products rounded alike (no fused multiply-add): symmetric in wi and wo to the bit.
             T sum = distribution.smithRoot(wi) * wo.z + distribution.smithRoot(wo) * wi.z;
-            return select(visible, T(0.5) / sum, T(0));
+            return select(visible, saturateToFormat(T(0.5) / sum), T(0));
         } else {
             return G(distribution, wi, wo, h, cosThetaD) / (T(4) * wi.z * wo.z);
         }

@@ -32,16 +32,23 @@ struct GgxDistribution {
         return {{"alpha", ParameterKind::Scalar, 1e-4, 1.0, Rgb<double>(0.3),
                  "GGX roughness alpha (D(n) = 1/(pi alpha^2))"}};
     }
+    // α at least √(smallest normal) of T, so that α² is a normal number: 2⁻⁷ in binary16
+    // (Filament's mediump limit, 0.089² ≈ 2⁻⁷, for the same reason), far below 1e-4 in float.
     static GgxDistribution fromParameters(const ParameterSet& p) {
-        return {convertScalar<T>(p.scalar("alpha"))};
+        using std::max;
+        using std::sqrt;
+        const T smallest = sqrt(T(std::numeric_limits<LaneType<T>>::min()));
+        return {max(convertScalar<T>(p.scalar("alpha")), smallest)};
     }
 
     // Walter eq. 33: D = α²/(π cos⁴θ (α² + tan²θ)²) = α²/(π (sin²θ + α² cos²θ)²) for a unit h,
-    // written with x² + y² for sin²θ so that no 1 − cos² cancels near the normal.
+    // written with x² + y² for sin²θ so that no 1 − cos² cancels near the normal, and as (α/s)²/π
+    // so that s² (α⁴ at the peak) never underflows (Filament's D_GGX does the same).
     T D(const Vec3<T>& h) const {
         T a2 = alpha * alpha;
         T s = h.x * h.x + h.y * h.y + a2 * h.z * h.z;
-        return select(h.z > T(0), a2 / (kPi<T> * s * s), T(0));
+        T k = alpha / s;
+        return select(h.z > T(0), saturateToFormat(k * k * kInvPi<T>), T(0));
     }
 
     // Walter eq. 34 as Λ (Heitz 2014, JCGT 3(2), §5.3): Λ = (−1 + sqrt(1 + α² tan²θ))/2. For a

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "models/half.h"
 #include "models/model.h"
 #include "models/precision.h"
 
@@ -14,13 +15,17 @@ namespace shadecheck {
 
 enum class Precision { Float, Double, LongDouble };
 
+// Whether a built-in model is also instantiated in binary16 (models/half.h). A model opts in:
+// half's largest value is 65504 and its unit roundoff 2⁻¹¹, which only some formulas fit.
+enum class HalfInstantiation { Absent, Built };
+
 const char* toString(Precision p);
 
 class ModelHandle {
 public:
-    // Builds the float, double and long double instantiations of model template M from values
-    // already validated against M's schema.
-    template <template <typename> class M>
+    // Builds the float, double and long double instantiations of model template M (and the
+    // binary16 one where built) from values already validated against M's schema.
+    template <template <typename> class M, HalfInstantiation H = HalfInstantiation::Absent>
     static ModelHandle make(const ParameterSet& values);
 
     const ModelInfo& info() const { return impl_->info; }
@@ -72,7 +77,7 @@ private:
         virtual bool hasPrecision(Precision) const = 0;
     };
 
-    template <template <typename> class M>
+    template <template <typename> class M, HalfInstantiation H>
     struct Concrete;
 
 public:
@@ -86,54 +91,72 @@ private:
     DeclaredPrecision precision_ = DeclaredPrecision::Float64;
 };
 
-template <template <typename> class M>
+template <template <typename> class M, HalfInstantiation H>
 struct ModelHandle::Concrete final : ModelHandle::Interface {
     static_assert(ReflectionModel<M<float>> && ReflectionModel<M<double>> &&
                   ReflectionModel<M<long double>>);
+    static constexpr bool kHalfBuilt = H == HalfInstantiation::Built;
+    struct NoInstantiation {};
 
     M<float> single;
     M<double> dbl;
     M<long double> extended;
+    [[no_unique_address]] std::conditional_t<kHalfBuilt, M<Half>, NoInstantiation> half;
+    DeclaredPrecision precision = DeclaredPrecision::Float64;
 
     explicit Concrete(const ParameterSet& v)
         : single(M<float>::fromParameters(v)),
           dbl(M<double>::fromParameters(v)),
           extended(M<long double>::fromParameters(v)) {
+        if constexpr (kHalfBuilt) half = M<Half>::fromParameters(v);
         info = M<double>::info();
         schema = M<double>::schema();
         values = v;
     }
 
     std::shared_ptr<const Interface> withPrecision(DeclaredPrecision p) const override {
-        if (p == DeclaredPrecision::Float16)
-            throw std::invalid_argument("built-in models have no float16 instantiation yet (float64 and float32 are built)");
+        if (p == DeclaredPrecision::Float16 && !kHalfBuilt)
+            throw std::invalid_argument("model '" + info.name +
+                                        "' has no float16 instantiation (float64 and float32 are built)");
         auto copy = std::make_shared<Concrete>(*this);
         copy->precision = p;
         return copy;
     }
 
-    DeclaredPrecision precision = DeclaredPrecision::Float64;
+    // Calls f(instantiation, scalar tag) for the instantiation of `precision`.
+    template <typename F>
+    decltype(auto) inPrecision(F&& f) const {
+        if constexpr (kHalfBuilt)
+            if (precision == DeclaredPrecision::Float16) return f(half, Half{});
+        if (precision == DeclaredPrecision::Float32) return f(single, float{});
+        return f(dbl, double{});
+    }
 
-    // In float32, directions and random numbers are rounded to float first, as a float caller
-    // holds them; a random number stays below 1 (1 − 2⁻⁵³ would round to 1).
-    bool inFloat() const { return precision == DeclaredPrecision::Float32; }
-    static float floatBelowOne(double u) { return std::min(static_cast<float>(u), 0x1.fffffep-1f); }
+    // Directions and random numbers are rounded to the model's scalar type first, as a caller in
+    // that precision holds them; a random number stays below 1 (1 − 2⁻⁵³ may round to 1).
+    template <typename S>
+    static S belowOne(double u) {
+        using std::min;
+        return min(static_cast<S>(u), belowOneOf<S>());
+    }
     Rgb<double> eval(const Vec3<double>& wi, const Vec3<double>& wo) const override {
-        if (inFloat()) return rgbCast<double>(single.eval(vecCast<float>(wi), vecCast<float>(wo)));
-        return dbl.eval(wi, wo);
+        return inPrecision([&]<typename S>(const auto& m, S) {
+            return rgbCast<double>(m.eval(vecCast<S>(wi), vecCast<S>(wo)));
+        });
     }
     double pdf(const Vec3<double>& wi, const Vec3<double>& wo) const override {
-        if (inFloat()) return static_cast<double>(single.pdf(vecCast<float>(wi), vecCast<float>(wo)));
-        return dbl.pdf(wi, wo);
+        return inPrecision([&]<typename S>(const auto& m, S) {
+            return static_cast<double>(m.pdf(vecCast<S>(wi), vecCast<S>(wo)));
+        });
     }
     std::optional<BrdfSample<double>> sample(const Vec3<double>& wo, Vec2<double> u,
                                              double uLobe) const override {
-        if (!inFloat()) return dbl.sample(wo, u, uLobe);
-        const auto s = single.sample(vecCast<float>(wo), Vec2<float>{floatBelowOne(u.x), floatBelowOne(u.y)},
-                                     floatBelowOne(uLobe));
-        if (!s) return std::nullopt;
-        return BrdfSample<double>{vecCast<double>(s->wi), rgbCast<double>(s->f), static_cast<double>(s->pdf),
-                                  rgbCast<double>(s->weight), s->lobe};
+        return inPrecision([&]<typename S>(const auto& m, S) -> std::optional<BrdfSample<double>> {
+            const auto s = m.sample(vecCast<S>(wo), Vec2<S>{belowOne<S>(u.x), belowOne<S>(u.y)}, belowOne<S>(uLobe));
+            if (!s) return std::nullopt;
+            return BrdfSample<double>{vecCast<double>(s->wi), rgbCast<double>(s->f), static_cast<double>(s->pdf),
+                                      rgbCast<double>(s->weight), s->lobe};
+        });
     }
     Rgb<long double> evalAt(Precision p, const Vec3<long double>& wi,
                             const Vec3<long double>& wo) const override {
@@ -150,10 +173,10 @@ struct ModelHandle::Concrete final : ModelHandle::Interface {
     bool hasPrecision(Precision) const override { return true; }
 };
 
-template <template <typename> class M>
+template <template <typename> class M, HalfInstantiation H>
 ModelHandle ModelHandle::make(const ParameterSet& values) {
     validateParameters(M<double>::schema(), values);
-    return ModelHandle(std::make_shared<const Concrete<M>>(values));
+    return ModelHandle(std::make_shared<const Concrete<M, H>>(values));
 }
 
 }  // namespace shadecheck

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "models/cook_torrance.h"
 #include "models/lambert.h"
@@ -49,7 +50,37 @@ TEST(Precision, AFloat32HandleEvaluatesTheFloatInstantiation) {
     const auto edge = asFloat.sample(wo, {0.5, 1.0 - 0x1p-53}, 1.0 - 0x1p-53);
     ASSERT_TRUE(edge.has_value());
     EXPECT_TRUE(std::isfinite(edge->weight.r) && std::isfinite(edge->pdf));
-    EXPECT_THROW(asDouble.judgedAt(DeclaredPrecision::Float16), std::invalid_argument);
+}
+
+// judgedAt(float16) evaluates the binary16 instantiation where one is built, and is refused, naming
+// the model, where none is.
+TEST(Precision, AFloat16HandleEvaluatesTheHalfInstantiation) {
+    const ModelEntry* entry = findModel("cook-torrance-ggx-smith-correlated-schlick");
+    ASSERT_NE(entry, nullptr);
+    ASSERT_TRUE(entry->float16Built);
+    const ParameterSet& values = entry->presets.front().values;
+    const ModelHandle asHalf = entry->create(values).judgedAt(DeclaredPrecision::Float16);
+    EXPECT_EQ(asHalf.precision(), DeclaredPrecision::Float16);
+    const auto half = CookTorranceGgxSmithCorrelatedSchlick<Half>::fromParameters(values);
+    const Vec3<double> wi = normalize(Vec3<double>{0.3, -0.2, 0.8}), wo = normalize(Vec3<double>{-0.1, 0.4, 0.7});
+    const Rgb<Half> expected = half.eval(vecCast<Half>(wi), vecCast<Half>(wo));
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(asHalf.eval(wi, wo)[c], static_cast<double>(expected[c]));
+    const double exact = entry->create(values).eval(wi, wo).r;
+    EXPECT_NE(asHalf.eval(wi, wo).r, exact);
+    EXPECT_NEAR(asHalf.eval(wi, wo).r, exact, 32.0 * 0x1p-11 * exact) << "half rounding, not a different formula";
+    const auto edge = asHalf.sample(wo, {0.5, 1.0 - 0x1p-53}, 1.0 - 0x1p-53);
+    ASSERT_TRUE(edge.has_value()) << "a random number just below 1 stays below 1 in half";
+    EXPECT_NEAR(length(edge->wi), 1.0, 64.0 * 0x1p-11);
+
+    const ModelEntry* ward = findModel("ward");
+    ASSERT_NE(ward, nullptr);
+    EXPECT_FALSE(ward->float16Built);
+    try {
+        (void)ward->create(ward->presets.front().values).judgedAt(DeclaredPrecision::Float16);
+        ADD_FAILURE() << "ward has no float16 instantiation";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("'ward'"), std::string::npos) << e.what();
+    }
 }
 
 // A C++ model registered for the scalar type it ships in is judged at that type's precision.

@@ -50,9 +50,19 @@ std::vector<Preset> withRangeEndPresets(std::vector<Preset> named,
     return named;
 }
 
+namespace {
+
+// A built-in model that is also judged in binary16 (--precision float16).
+template <template <typename> class M>
+ModelEntry alsoInHalf() {
+    return makeEntry<M, double, HalfInstantiation::Built>();
+}
+
+}  // namespace
+
 const std::vector<ModelEntry>& builtinModels() {
     static const std::vector<ModelEntry> models = {
-        makeEntry<Lambert>(),
+        alsoInHalf<Lambert>(),
         makeEntry<Mirror>(),
         makeEntry<MirrorFresnel>(),
         makeEntry<PhongLecture>(),
@@ -60,7 +70,7 @@ const std::vector<ModelEntry>& builtinModels() {
         makeEntry<PhongNormalized>(),
         makeEntry<BlinnPhongLecture>(),
         makeEntry<BlinnPhong>(),
-        makeEntry<BlinnPhongNormalized>(),
+        alsoInHalf<BlinnPhongNormalized>(),
         makeEntry<Blinn>(),
         makeEntry<CookTorranceBeckmannVCavityDielectric>(),
         makeEntry<CookTorranceBeckmannVCavityConductor>(),
@@ -79,7 +89,7 @@ const std::vector<ModelEntry>& builtinModels() {
         makeEntry<CookTorranceGgxSmithSeparableSchlick>(),
         makeEntry<CookTorranceGgxSmithCorrelatedDielectric>(),
         makeEntry<CookTorranceGgxSmithCorrelatedConductor>(),
-        makeEntry<CookTorranceGgxSmithCorrelatedSchlick>(),
+        alsoInHalf<CookTorranceGgxSmithCorrelatedSchlick>(),
         makeEntry<GgxKullaContyModel>(),
         makeEntry<PhongNormalizedPolyPow35>(),
         makeEntry<BlinnPhongNormalizedPolyPow24>(),

@@ -34,10 +34,10 @@ inline constexpr T kInvPi = std::numbers::inv_pi_v<T>;
 // are built from their lane type, so the narrowing is explicit and happens once.
 template <typename T, typename From>
 constexpr T convertScalar(From x) {
-    if constexpr (std::is_arithmetic_v<T>) {
-        return static_cast<T>(x);
-    } else {
+    if constexpr (requires { typename T::value_type; }) {
         return T(static_cast<typename T::value_type>(x));
+    } else {
+        return static_cast<T>(x);
     }
 }
 
@@ -64,7 +64,10 @@ T selectComputed(const M& condition, F&& ifTrue, T ifFalse) {
 // round alike, so their results still agree to the bit.
 template <typename T>
 struct FusedMultiplyAdd {
-    static T apply(T a, T b, T c) { return std::fma(a, b, c); }
+    static T apply(T a, T b, T c) {
+        using std::fma;
+        return fma(a, b, c);
+    }
 };
 template <typename T>
 T mulAdd(T a, T b, T c) {
@@ -101,12 +104,35 @@ constexpr T powInt(T x, unsigned n) {
     return result;
 }
 
+// x capped at T's largest finite value where T is a narrow format (binary16): shading code in
+// half precision caps what its format cannot hold (Filament's saturateMediump) rather than let an
+// overflow become inf, and inf·0 a NaN. Float and double hold every value a BRDF reaches, so
+// there x is returned unchanged (an inf stays inf for the finiteness validator to see).
+template <typename T>
+T saturateToFormat(T x) {
+    using Lane = LaneType<T>;
+    if constexpr (std::numeric_limits<Lane>::max_exponent > 16) {
+        return x;
+    } else {
+        const T largest(std::numeric_limits<Lane>::max());
+        return select(x > largest, largest, x);
+    }
+}
+
+// The largest T below 1: 1 − ε/2.
+template <typename T>
+constexpr T belowOneOf() {
+    return T(1) - std::numeric_limits<T>::epsilon() / T(2);
+}
+
 // How far below zero (or beyond ±1 for acos/asin) an argument may fall and still count as
 // rounding. The arguments these helpers see are built from unit vectors (1 - cos², dot products),
 // whose rounding error is a few ulps; a thousand ulps is far beyond rounding and far below any
-// real bug.
+// real bug. In binary16 a thousand ulps is 1, so there the slack is 2⁻⁶ (16 ulps).
 template <typename T>
-inline constexpr T kDomainSlack = T(1024) * std::numeric_limits<T>::epsilon();
+inline constexpr T kDomainSlack = std::numeric_limits<T>::digits > 11
+                                      ? T(1024) * std::numeric_limits<T>::epsilon()
+                                      : T(16) * std::numeric_limits<T>::epsilon();
 
 // sqrt that clamps tiny negative rounding residue to 0 and reports a gross domain error as NaN,
 // so it propagates to the finiteness validator instead of being hidden.

@@ -42,10 +42,21 @@ constexpr Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
+// In a narrow format (binary16, whose smallest normal is 2⁻¹⁴) the squares of a short vector's
+// components underflow: a is scaled by its largest component first. Wider formats square as is.
 template <typename T>
 T length(const Vec3<T>& a) {
     using std::sqrt;
-    return sqrt(dot(a, a));
+    if constexpr (std::numeric_limits<LaneType<T>>::max_exponent <= 16) {
+        using std::abs;
+        using std::max;
+        const T largest = max(abs(a.x), max(abs(a.y), abs(a.z)));
+        if (!(largest > T(0))) return largest;
+        const Vec3<T> b = a / largest;
+        return largest * sqrt(dot(b, b));
+    } else {
+        return sqrt(dot(a, a));
+    }
 }
 
 template <typename T>

@@ -36,13 +36,14 @@ constexpr T uniformSpherePdf() { return T(0.25) * kInvPi<T>; }
 // Shirley & Chiu 1997, "A Low Distortion Map Between Disk and Square" (concentric map).
 template <typename T>
 Vec2<T> sampleConcentricDisk(Vec2<T> u) {
+    using std::abs;
     using std::cos;
     using std::sin;
     T ox = T(2) * u.x - T(1);
     T oy = T(2) * u.y - T(1);
     if (ox == T(0) && oy == T(0)) return {T(0), T(0)};
     T r, theta;
-    if (std::abs(ox) > std::abs(oy)) {
+    if (abs(ox) > abs(oy)) {
         r = ox;
         theta = kPi<T> / T(4) * (oy / ox);
     } else {
@@ -64,13 +65,19 @@ template <typename T>
 constexpr T cosineHemispherePdf(T cosTheta) { return std::max(cosTheta, T(0)) * kInvPi<T>; }
 
 // Cosine-power lobe about +z: pdf = (n+1)/(2π) cos^n θ over the hemisphere.
-// cosθ = (1−u)^(1/(n+1)) keeps full precision near the axis for huge n.
+// cosθ = (1−u)^(1/(n+1)) = e^t with t = ln(1−u)/(n+1) keeps full precision near the axis for huge
+// n; in a narrow format (binary16) cosθ rounds to 1 there, so sinθ is formed from
+// sin²θ = −expm1(2t) instead of 1 − cos²θ, and the direction keeps its offset from the axis.
 template <typename T>
 Vec3<T> sampleCosinePowerLobe(Vec2<T> u, T exponent) {
-    using std::log1p;
     using std::exp;
-    T cosTheta = exp(log1p(-u.x) / (exponent + T(1)));
-    T sinTheta = safeSqrt(T(1) - cosTheta * cosTheta);
+    using std::expm1;
+    using std::log1p;
+    T t = log1p(-u.x) / (exponent + T(1));
+    T cosTheta = exp(t);
+    T sinTheta;
+    if constexpr (std::numeric_limits<LaneType<T>>::max_exponent <= 16) sinTheta = safeSqrt(-expm1(T(2) * t));
+    else sinTheta = safeSqrt(T(1) - cosTheta * cosTheta);
     return sphericalDirection(sinTheta, cosTheta, T(2) * kPi<T> * u.y);
 }
 
@@ -79,6 +86,22 @@ T cosinePowerLobePdf(T cosTheta, T exponent) {
     using std::pow;
     if (cosTheta <= T(0)) return T(0);
     return (exponent + T(1)) * T(0.5) * kInvPi<T> * pow(cosTheta, exponent);
+}
+
+// The same pdf at a unit direction w: in a narrow format (binary16) w.z rounds to 1 near the axis
+// while w.x² + w.y² = sin²θ stays exact, so cos^n θ is formed as exp((n/2)·ln(1 − sin²θ)) there.
+template <typename T>
+T cosinePowerLobePdf(const Vec3<T>& w, T exponent) {
+    if constexpr (std::numeric_limits<LaneType<T>>::max_exponent <= 16) {
+        using std::exp;
+        using std::log1p;
+        using std::min;
+        if (w.z <= T(0)) return T(0);
+        const T sin2Theta = min(w.x * w.x + w.y * w.y, belowOneOf<T>());
+        return (exponent + T(1)) * T(0.5) * kInvPi<T> * exp(T(0.5) * exponent * log1p(-sin2Theta));
+    } else {
+        return cosinePowerLobePdf(w.z, exponent);
+    }
 }
 
 }  // namespace shadecheck

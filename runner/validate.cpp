@@ -1,5 +1,6 @@
 #include "runner/validate.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <optional>
@@ -36,9 +37,6 @@ CheckedRequest checkRequest(const ValidateOptions& options, const std::filesyste
         request.precision = parseDeclaredPrecision(options.precision);
         if (!request.precision)
             throw std::invalid_argument("--precision: '" + options.precision + "' is not float64, float32 or float16");
-        if (options.plugin.empty() && *request.precision == DeclaredPrecision::Float16)
-            throw std::invalid_argument("--precision float16: the built-in models have no float16 instantiation yet "
-                                        "(float64 and float32 are built); a plugin may declare float16");
     }
     std::ostringstream problem;
     // A day bounds the conversion to milliseconds, and one millisecond (the resolution it is kept
@@ -86,6 +84,26 @@ CheckedRequest checkRequest(const ValidateOptions& options, const std::filesyste
     return request;
 }
 
+// Only some built-in models are instantiated in binary16 (models/half.h); a selection that
+// holds any other is refused rather than judged in part.
+void requireFloat16Instantiations(const std::vector<SuiteCase>& cases) {
+    std::vector<std::string> lacking;
+    for (const SuiteCase& c : cases)
+        if (!c.model->float16Built && std::find(lacking.begin(), lacking.end(), c.model->info.name) == lacking.end())
+            lacking.push_back(c.model->info.name);
+    if (lacking.empty()) return;
+    std::string built;
+    for (const ModelEntry& m : builtinModels())
+        if (m.float16Built) built += (built.empty() ? "" : ", ") + m.info.name;
+    constexpr std::size_t kNamesShown = 4;
+    std::string names;
+    for (std::size_t i = 0; i < lacking.size() && i < kNamesShown; ++i) names += (i == 0 ? "" : ", ") + lacking[i];
+    if (lacking.size() > kNamesShown) names += ", ...";
+    throw std::invalid_argument("--precision float16: " + std::to_string(lacking.size()) +
+                                " selected model(s) have no float16 instantiation (" + names +
+                                "); those with one carry the tag float16: " + built);
+}
+
 // The property results of the selection: the plugin's cases, or this shard's built-in ones (with
 // the enumeration of the whole selection, which a merge of shards must cover).
 std::vector<ValidationResult> propertyResults(const ValidateOptions& options, const CheckedRequest& request,
@@ -99,6 +117,7 @@ std::vector<ValidationResult> propertyResults(const ValidateOptions& options, co
     std::string error;
     const auto cases = selectBuiltinCases(options.selection, error);
     if (!cases) throw std::invalid_argument(error);
+    if (request.precision == DeclaredPrecision::Float16) requireFloat16Instantiations(*cases);
     enumeration = enumerationOfCases(*cases);
     return runCases(shardCases(*cases, request.shard), request.tier, options.seed, request.precision, progress,
                     progressWanted());

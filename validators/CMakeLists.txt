@@ -53,4 +53,8 @@ if(SHADECHECK_BUILD_TESTS)
   add_test(NAME validators.Precision.EveryBuiltInModelPassesTheQuickSuiteInFloat32
     COMMAND shadecheck validate --precision float32 --json ${CMAKE_CURRENT_BINARY_DIR}/float32-suite.json)
   set_tests_properties(validators.Precision.EveryBuiltInModelPassesTheQuickSuiteInFloat32 PROPERTIES LABELS quick)
+  # The same for the models with a binary16 instantiation (tag float16), in half precision.
+  add_test(NAME validators.Precision.EveryFloat16ModelPassesTheQuickSuiteInFloat16
+    COMMAND shadecheck validate --precision float16 --tag float16 --json ${CMAKE_CURRENT_BINARY_DIR}/float16-suite.json)
+  set_tests_properties(validators.Precision.EveryFloat16ModelPassesTheQuickSuiteInFloat16 PROPERTIES LABELS quick)
 endif()
