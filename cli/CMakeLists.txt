@@ -11,7 +11,9 @@ if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(cli_test AREA cli SOURCES cli_test.cpp precision_cli_test.cpp LIBRARIES shadecheck::plugin
     shadecheck::report nlohmann_json::nlohmann_json)
   add_dependencies(cli_test shadecheck test_plugin_good test_plugin_v1 ggx_plugin_float32 ggx_plugin_float32_asymmetric
-    float_plugin_correct float_plugin_missing_inv_pi float_plugin_negative_grazing float_plugin_pdf_09 float_plugin_anisotropic)
+    float_plugin_correct float_plugin_missing_inv_pi float_plugin_negative_grazing float_plugin_pdf_09 float_plugin_anisotropic
+    float_plugin_asymmetric half_plugin_correct half_plugin_missing_inv_pi half_plugin_negative_grazing half_plugin_pdf_09
+    half_plugin_anisotropic half_plugin_asymmetric)
   shadecheck_add_gtest(differential_cli_test AREA cli SOURCES differential_cli_test.cpp
     LIBRARIES shadecheck::plugin shadecheck::reference_values)
   # The property runs of the wrong plugins, the MERL table and a whole-grid pin (seconds): full tier.

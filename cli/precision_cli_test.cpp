@@ -56,29 +56,43 @@ TEST_F(Precision, APlantedAsymmetryIsCaughtInFloat32) {
     EXPECT_EQ(failedValidators(readJsonReport(json)), std::set<std::string>{"reciprocity"});
 }
 
-// Lambert, normalised Phong (with its own sampler) and Oren-Nayar computed in float: every
-// validator passes; each planted fault fails the validator it belongs to.
-TEST_F(Precision, FloatLambertPhongAndOrenNayarPassAndEachPlantedFaultIsCaught) {
-    const auto correct = dir_ / "correct.json";
-    const ChildOutcome pass = runShadecheck({"validate", "--plugin", plugin("float_plugin_correct"), "--json", correct.string()});
+// Lambert, normalised Phong (with its own sampler) and Oren-Nayar computed in float and in half
+// (_Float16): every validator passes; each planted fault, the smallest real one its validator
+// exists for, fails that validator in the same precision.
+void expectCorrectPassesAndEachFaultIsCaught(const std::filesystem::path& dir, const std::string& build,
+                                             const std::string& prefix, const std::string& precision) {
+    const auto correct = dir / (build + "-correct.json");
+    const ChildOutcome pass = runShadecheck({"validate", "--plugin", plugin(build + "_plugin_correct"), "--json", correct.string()});
     EXPECT_EQ(pass.exitCode, 0) << pass.output << pass.errorOutput;
     const Report report = readJsonReport(correct);
     std::set<std::string> models;
-    for (const auto& r : report.results) models.insert(r.model);
-    EXPECT_EQ(models, (std::set<std::string>{"float-lambert", "float-oren-nayar", "float-phong-normalized"}));
+    for (const auto& r : report.results) {
+        models.insert(r.model);
+        EXPECT_EQ(r.precision, precision) << r.model;
+    }
+    EXPECT_EQ(models, (std::set<std::string>{prefix + "lambert", prefix + "oren-nayar", prefix + "phong-normalized"}));
     EXPECT_TRUE(failedValidators(report).empty());
 
-    const std::pair<const char*, const char*> faults[] = {{"missing_inv_pi", "energy"},
-                                                          {"negative_grazing", "finiteness"},
-                                                          {"pdf_09", "sampling"},
-                                                          {"anisotropic", "isotropy"}};
+    const std::pair<const char*, const char*> faults[] = {{"missing_inv_pi", "energy"},     {"negative_grazing", "finiteness"},
+                                                          {"pdf_09", "sampling"},           {"anisotropic", "isotropy"},
+                                                          {"asymmetric", "reciprocity"}};
     for (const auto& [fault, validator] : faults) {
-        const auto json = dir_ / (std::string(fault) + ".json");
-        const ChildOutcome run =
-            runShadecheck({"validate", "--plugin", plugin(std::string("float_plugin_") + fault), "--json", json.string()});
-        EXPECT_EQ(run.exitCode, 1) << fault << ": " << run.output << run.errorOutput;
-        EXPECT_TRUE(failedValidators(readJsonReport(json)).count(validator)) << fault << " is not caught by " << validator;
+        const auto json = dir / (build + "-" + fault + ".json");
+        // Only the validator the fault belongs to runs: the correct build has shown the others pass.
+        const ChildOutcome run = runShadecheck(
+            {"validate", "--plugin", plugin(build + "_plugin_" + fault), "--validator", validator, "--json", json.string()});
+        EXPECT_EQ(run.exitCode, 1) << build << " " << fault << ": " << run.output << run.errorOutput;
+        EXPECT_EQ(failedValidators(readJsonReport(json)), std::set<std::string>{validator})
+            << build << " " << fault << " is not caught by " << validator;
     }
+}
+
+TEST_F(Precision, FloatLambertPhongAndOrenNayarPassAndEachPlantedFaultIsCaught) {
+    expectCorrectPassesAndEachFaultIsCaught(dir_, "float", "float-", "float32");
+}
+
+TEST_F(Precision, HalfLambertPhongAndOrenNayarPassAndEachPlantedFaultIsCaught) {
+    expectCorrectPassesAndEachFaultIsCaught(dir_, "half", "half-", "float16");
 }
 
 TEST_F(Precision, AVersionOnePluginLoadsAsFloat64AndThePrecisionOptionDeclaresAnother) {

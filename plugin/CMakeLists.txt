@@ -32,11 +32,13 @@ if(SHADECHECK_BUILD_TESTS)
   target_link_libraries(test_plugin_v1 PRIVATE m)
   set_target_properties(test_plugin_v1 PROPERTIES PREFIX "" OUTPUT_NAME "test_plugin_v1")
   list(APPEND test_plugins test_plugin_v1)
-  # Lambert, normalised Phong and Oren-Nayar computed in float and declared float32, correct and
-  # with one planted fault each (tests/float_plugin.c).
-  foreach(kind IN ITEMS correct missing_inv_pi negative_grazing pdf_09 anisotropic)
+  # Lambert, normalised Phong and Oren-Nayar computed in float (declared float32) and in half
+  # (_Float16, declared float16), correct and with one planted fault each (tests/float_plugin.c).
+  foreach(kind IN ITEMS correct missing_inv_pi negative_grazing pdf_09 anisotropic asymmetric)
     shadecheck_test_plugin(float_plugin_${kind} tests/float_plugin.c FLOAT_PLUGIN_KIND_${kind})
-    list(APPEND test_plugins float_plugin_${kind})
+    shadecheck_test_plugin(half_plugin_${kind} tests/float_plugin.c FLOAT_PLUGIN_KIND_${kind})
+    target_compile_definitions(half_plugin_${kind} PRIVATE FLOAT_PLUGIN_HALF)
+    list(APPEND test_plugins float_plugin_${kind} half_plugin_${kind})
   endforeach()
   # GGX plugins for the differential check: the right one, two wrong but valid ones, and the right
   # one in float (also with a planted asymmetry) for the declared precision.

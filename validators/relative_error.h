@@ -74,17 +74,22 @@ inline Rgb<double> evalCondition(const ModelHandle& model, const Vec3<double>& w
 // How far apart two evaluations of f, at (wi1, wo1) and at (wi2, wo2), may be relative to the
 // larger, channel by channel, through rounding alone when the model computes in precision p (a
 // symmetry broken by less is not broken). Each evaluation rounds its six inputs, which f turns
-// into at most κ·u (κ the condition above, measured here by perturbing each input by 4u, so that
-// the perturbation survives the model's own rounding of its inputs), and its own operations,
-// about 40 on the longest chain of the built-in formulas, at most 40u. kSymmetryRoundings = 64
-// per unit of (1 + κ) and per evaluation covers both with the margin 1.6 of kDifferentialTolerance
-// on the operations. In float64 the allowance stays below the fixed symmetry tolerances (1e-6)
-// wherever κ₁ + κ₂ < 1.4e8; in float32 it is 3.8e-6·(2 + κ₁ + κ₂), far below a real asymmetry (1e-2).
-inline constexpr double kSymmetryRoundings = 64.0;
+// into about κ·u (κ the condition above, measured here by perturbing each input by 4u, so that
+// the perturbation survives the model's own rounding of its inputs), and its own operations a few
+// u more: c·u·(2 + κ₁ + κ₂) in all. The multiple c is measured, not bounded: a worst-case bound
+// (40 operations on the longest chain, 40u) is far above what rounding does and, in binary16
+// (u = 4.9e-4), above a 2 % asymmetry. On the correct float plugins (plugin/tests/float_plugin.c,
+// ggx_plugin.c: Lambert, normalized Phong up to n = 500, Oren-Nayar, GGX), reciprocity and
+// isotropy pass for every preset from c = 4 (at c = 1, Phong n = 500 exceeds it by 3e-5);
+// kSymmetryRoundings = 16 is four times that. In float64 the allowance stays below the fixed
+// symmetry tolerances (1e-6) wherever κ₁ + κ₂ < 5.6e8; in float32 it is 9.5e-7·(2 + κ₁ + κ₂);
+// in binary16 0.78 %·(2 + κ₁ + κ₂), so a 2 % asymmetry is told from rounding where κ₁ + κ₂ < 0.56
+// (a flat lobe) and is within half precision's reach of rounding elsewhere.
+inline constexpr double kSymmetryRoundings = 16.0;
 
 // What a symmetry verdict's threshold text adds: the allowance, and the precision it is taken at.
 inline std::string roundingAllowanceText(DeclaredPrecision p) {
-    return std::string(" beyond rounding, 64u(2 + k1 + k2) with u of ") + toString(p);
+    return std::string(" beyond rounding, 16u(2 + k1 + k2) with u of ") + toString(p);
 }
 
 inline Rgb<double> roundingAllowance(const ModelHandle& model, const Vec3<double>& wi1, const Vec3<double>& wo1,

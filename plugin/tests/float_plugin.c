@@ -1,34 +1,62 @@
-/* Three correct BRDFs written in single precision, as shading code mostly is, and declared
- * SC_PRECISION_FLOAT32: Lambert, normalised Phong with exact lobe sampling (Lafortune and
- * Willems 1994), and qualitative Oren-Nayar (Oren and Nayar 1994, eq. 30). Every computation is
- * in float; only the interface is double.
+/* Three correct BRDFs written in single or half precision, as shading code mostly is, and
+ * declared so: Lambert, normalised Phong with exact lobe sampling (Lafortune and Willems 1994),
+ * and qualitative Oren-Nayar (Oren and Nayar 1994, eq. 30). Every computation is in `real`
+ * (float, or _Float16 when FLOAT_PLUGIN_HALF is defined: binary16 values, each expression
+ * evaluated in at least half precision as GLSL's mediump allows); only the interface is double.
  *
  * Built once per FLOAT_PLUGIN_KIND_*: "correct", and one planted fault each, the smallest real
  * fault its validator exists for:
  *   missing_inv_pi   Lambert without 1/pi (energy);
  *   negative_grazing Lambert returning -1e-3 within 0.1 degree of the horizon (finiteness);
  *   pdf_09           Phong whose pdf integrates to 0.9 (sampling);
- *   anisotropic      Oren-Nayar whose sigma is 0.30 along x and 0.45 along y (isotropy). */
+ *   anisotropic      Oren-Nayar whose sigma is 0.30 along x and 0.45 along y (isotropy);
+ *   asymmetric       Lambert scaled by 1 + 0.02 cos(theta_i), a 2% asymmetry (reciprocity). */
+#include <math.h>
 #include <stdlib.h>
-#include <tgmath.h>
 
 #include "shadecheck/plugin.h"
 
-#define PI_F 3.14159265358979323846f
+#if defined(FLOAT_PLUGIN_HALF)
+typedef _Float16 real;
+#define PLUGIN_PRECISION SC_PRECISION_FLOAT16
+#define MODEL_NAME(name) "half-" name
+#define REAL_MAX 65504.0f
+#else
+typedef float real;
+#define PLUGIN_PRECISION SC_PRECISION_FLOAT32
+#define MODEL_NAME(name) "float-" name
+#define REAL_MAX 3.40282347e38f
+#endif
 
-typedef struct vec { float x, y, z; } vec;
+#define PI_R ((real)3.14159265358979323846f)
 
-static vec toVec(sc_vec3 w) { return (vec){(float)w.x, (float)w.y, (float)w.z}; }
+/* The library functions in float, rounded to real (a GPU's half transcendentals are as good). */
+static real realSqrt(real x) { return (real)sqrtf((float)x); }
+static real realCos(real x) { return (real)cosf((float)x); }
+static real realSin(real x) { return (real)sinf((float)x); }
+static real realMax(real a, real b) { return a > b ? a : b; }
+/* x/y capped at the largest finite real, as half shading code caps what its format cannot hold. */
+static real realRatioSaturated(real x, real y) {
+    const float ratio = (float)x / (float)y;
+    return (real)(ratio < REAL_MAX ? ratio : REAL_MAX);
+}
+static real realExp(real x) { return (real)expf((float)x); }
+static real realExpm1(real x) { return (real)expm1f((float)x); }
+static real realLog1p(real x) { return (real)log1pf((float)x); }
+
+typedef struct vec { real x, y, z; } vec;
+
+static vec toVec(sc_vec3 w) { return (vec){(real)w.x, (real)w.y, (real)w.z}; }
 static sc_vec3 toSc(vec w) { return (sc_vec3){w.x, w.y, w.z}; }
-static sc_rgb rgb(float r, float g, float b) { return (sc_rgb){r, g, b}; }
-static float dot(vec a, vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static sc_rgb rgb(real r, real g, real b) { return (sc_rgb){r, g, b}; }
+static real dot(vec a, vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
-typedef struct instance { float v[4]; } instance;
+typedef struct instance { real v[4]; } instance;
 
-/* The parameter values rounded to float: `count` of them, one slot per scalar, three per colour. */
+/* The parameter values rounded to real: `count` of them, one slot per scalar, three per colour. */
 static void* createWith(const double* values, int count) {
     instance* m = (instance*)calloc(1, sizeof(instance));
-    for (int k = 0; k < count; ++k) m->v[k] = (float)values[k];
+    for (int k = 0; k < count; ++k) m->v[k] = (real)values[k];
     return m;
 }
 static void* lambertCreate(const double* values) { return createWith(values, 3); }
@@ -41,14 +69,16 @@ static void destroy(void* m) { free(m); }
 static sc_rgb lambertEval(const void* p, sc_vec3 inWi, sc_vec3 inWo) {
     const instance* m = (const instance*)p;
     const vec wi = toVec(inWi), wo = toVec(inWo);
-    if (wi.z <= 0.0f || wo.z <= 0.0f) return rgb(0, 0, 0);
+    if (wi.z <= 0 || wo.z <= 0) return rgb(0, 0, 0);
 #if defined(FLOAT_PLUGIN_KIND_negative_grazing)
-    if (wi.z < 1.7e-3f) return rgb(-1e-3f, -1e-3f, -1e-3f);
+    if (wi.z < (real)1.7e-3f) return rgb((real)-1e-3f, (real)-1e-3f, (real)-1e-3f);
 #endif
 #if defined(FLOAT_PLUGIN_KIND_missing_inv_pi)
-    const float scale = 1.0f;
+    const real scale = 1;
+#elif defined(FLOAT_PLUGIN_KIND_asymmetric)
+    const real scale = ((real)1 + (real)0.02f * wi.z) / PI_R;
 #else
-    const float scale = 1.0f / PI_F;
+    const real scale = (real)1 / PI_R;
 #endif
     return rgb(m->v[0] * scale, m->v[1] * scale, m->v[2] * scale);
 }
@@ -59,69 +89,79 @@ static sc_rgb lambertEval(const void* p, sc_vec3 inWi, sc_vec3 inWo) {
 
 static vec mirrorOf(vec wo) { return (vec){-wo.x, -wo.y, wo.z}; }
 
-static float phongLobeCosine(vec wi, vec wo) {
-    const float c = dot(mirrorOf(wo), wi);
-    return c > 0.0f ? c : 0.0f;
+static real phongLobeCosine(vec wi, vec wo) {
+    const real c = dot(mirrorOf(wo), wi);
+    return c > (real)0 ? c : (real)0;
+}
+
+/* max(0, r.wi)^n formed from 1 - r.wi = |r - wi|^2 / 2, which keeps its bits near the peak where
+ * r.wi itself rounds to 1 (in half, 1 - cos is held only to 2^-11 there). */
+static real phongLobe(vec wi, vec wo, real n) {
+    if (phongLobeCosine(wi, wo) <= (real)0) return 0;
+    const vec r = mirrorOf(wo), d = {r.x - wi.x, r.y - wi.y, r.z - wi.z};
+    const real oneMinusCos = realMax((real)0, (real)0.5f * dot(d, d));
+    return oneMinusCos < (real)1 ? realExp(n * realLog1p(-oneMinusCos)) : (real)0;
 }
 
 static sc_rgb phongEval(const void* p, sc_vec3 inWi, sc_vec3 inWo) {
     const instance* m = (const instance*)p;
     const vec wi = toVec(inWi), wo = toVec(inWo);
-    if (wi.z <= 0.0f || wo.z <= 0.0f) return rgb(0, 0, 0);
-    const float kd = m->v[0], ks = m->v[1], n = m->v[2];
-    const float f = kd / PI_F + ks * (n + 2.0f) / (2.0f * PI_F) * pow(phongLobeCosine(wi, wo), n);
+    if (wi.z <= (real)0 || wo.z <= (real)0) return rgb(0, 0, 0);
+    const real kd = m->v[0], ks = m->v[1], n = m->v[2];
+    const real f = kd / PI_R + ks * (n + (real)2) / ((real)2 * PI_R) * phongLobe(wi, wo, n);
     return rgb(f, f, f);
 }
 
-static float phongSpecularShare(const instance* m) {
-    const float sum = m->v[0] + m->v[1];
-    return sum > 0.0f ? m->v[1] / sum : 0.0f;
+static real phongSpecularShare(const instance* m) {
+    const real sum = m->v[0] + m->v[1];
+    return sum > (real)0 ? m->v[1] / sum : (real)0;
 }
 
 static double phongPdf(const void* p, sc_vec3 inWi, sc_vec3 inWo) {
     const instance* m = (const instance*)p;
     const vec wi = toVec(inWi), wo = toVec(inWo);
-    if (wi.z <= 0.0f || wo.z <= 0.0f) return 0.0;
-    const float share = phongSpecularShare(m), n = m->v[2];
-    const float specular = (n + 1.0f) / (2.0f * PI_F) * pow(phongLobeCosine(wi, wo), n);
-    float pdf = share * specular + (1.0f - share) * wi.z / PI_F;
+    if (wi.z <= (real)0 || wo.z <= (real)0) return 0.0;
+    const real share = phongSpecularShare(m), n = m->v[2];
+    const real specular = (n + (real)1) / ((real)2 * PI_R) * phongLobe(wi, wo, n);
+    real pdf = share * specular + ((real)1 - share) * wi.z / PI_R;
 #if defined(FLOAT_PLUGIN_KIND_pdf_09)
-    pdf *= 0.9f;
+    pdf *= (real)0.9f;
 #endif
     return pdf;
 }
 
 /* An orthonormal frame about unit r (Duff et al. 2017). */
 static void frameAbout(vec r, vec* t, vec* b) {
-    const float sign = r.z >= 0.0f ? 1.0f : -1.0f;
-    const float a = -1.0f / (sign + r.z), c = r.x * r.y * a;
-    *t = (vec){1.0f + sign * r.x * r.x * a, sign * c, -sign * r.x};
+    const real sign = r.z >= (real)0 ? (real)1 : -(real)1;
+    const real a = -(real)1 / (sign + r.z), c = r.x * r.y * a;
+    *t = (vec){(real)1 + sign * r.x * r.x * a, sign * c, -sign * r.x};
     *b = (vec){c, sign + r.y * r.y * a, -r.y};
 }
 
 static int phongSample(const void* p, sc_vec3 inWo, double u1, double u2, double uLobe, sc_sample* out) {
     const instance* m = (const instance*)p;
     const vec wo = toVec(inWo);
-    if (wo.z <= 0.0f) return 0;
-    const float a = (float)u1, phi = 2.0f * PI_F * (float)u2;
+    if (wo.z <= (real)0) return 0;
+    const real a = (real)u1, phi = (real)2 * PI_R * (real)u2;
     vec wi;
-    if ((float)uLobe < phongSpecularShare(m)) {
-        const float cosAlpha = pow(1.0f - a, 1.0f / (m->v[2] + 1.0f));
-        const float sinAlpha = sqrt(fmax(0.0f, 1.0f - cosAlpha * cosAlpha));
+    if ((real)uLobe < phongSpecularShare(m)) {
+        /* cos = (1 - a)^(1/(n+1)) = e^t; sin^2 = -expm1(2t) keeps its bits where cos rounds to 1 */
+        const real exponent = realLog1p(-a) / (m->v[2] + (real)1);
+        const real cosAlpha = realExp(exponent), sinAlpha = realSqrt(realMax((real)0, -realExpm1((real)2 * exponent)));
         vec t, b;
         const vec r = mirrorOf(wo);
         frameAbout(r, &t, &b);
-        const float x = sinAlpha * cos(phi), y = sinAlpha * sin(phi);
+        const real x = sinAlpha * realCos(phi), y = sinAlpha * realSin(phi);
         wi = (vec){x * t.x + y * b.x + cosAlpha * r.x, x * t.y + y * b.y + cosAlpha * r.y, x * t.z + y * b.z + cosAlpha * r.z};
     } else {
-        const float radius = sqrt(a);
-        wi = (vec){radius * cos(phi), radius * sin(phi), sqrt(fmax(0.0f, 1.0f - a))};
+        const real radius = realSqrt(a);
+        wi = (vec){radius * realCos(phi), radius * realSin(phi), realSqrt(realMax((real)0, (real)1 - a))};
     }
-    if (wi.z <= 0.0f) return 0;
+    if (wi.z <= (real)0) return 0;
     const double pdf = phongPdf(p, toSc(wi), inWo);
     if (!(pdf > 0.0)) return 0;
     const sc_rgb f = phongEval(p, toSc(wi), inWo);
-    const float weight = (float)(f.r * wi.z / pdf);
+    const real weight = (real)(f.r * wi.z / pdf);
     out->wi = toSc(wi);
     out->f = f;
     out->pdf = pdf;
@@ -138,18 +178,20 @@ static int phongSample(const void* p, sc_vec3 inWo, double u1, double u2, double
 static sc_rgb orenNayarEval(const void* p, sc_vec3 inWi, sc_vec3 inWo) {
     const instance* m = (const instance*)p;
     const vec wi = toVec(inWi), wo = toVec(inWo);
-    if (wi.z <= 0.0f || wo.z <= 0.0f) return rgb(0, 0, 0);
-    float sigma = m->v[3];
+    if (wi.z <= (real)0 || wo.z <= (real)0) return rgb(0, 0, 0);
+    real sigma = m->v[3];
 #if defined(FLOAT_PLUGIN_KIND_anisotropic)
     /* sigma read along the tangent direction of the incidence plane: 0.30 along x, 0.45 along y */
-    const float along = wi.x * wi.x + wo.x * wo.x, across = wi.y * wi.y + wo.y * wo.y;
-    if (along + across > 0.0f) sigma = (0.30f * along + 0.45f * across) / (along + across);
+    const real along = wi.x * wi.x + wo.x * wo.x, across = wi.y * wi.y + wo.y * wo.y;
+    if (along + across > (real)0) sigma = ((real)0.30f * along + (real)0.45f * across) / (along + across);
 #endif
-    const float s2 = sigma * sigma;
-    const float a = 1.0f - 0.5f * s2 / (s2 + 0.33f), b = 0.45f * s2 / (s2 + 0.09f);
-    const float azimuthal = wi.x * wo.x + wi.y * wo.y;
-    const float term = a + b * (azimuthal > 0.0f ? azimuthal : 0.0f) / (wi.z > wo.z ? wi.z : wo.z);
-    return rgb(m->v[0] * term / PI_F, m->v[1] * term / PI_F, m->v[2] * term / PI_F);
+    const real s2 = sigma * sigma;
+    const real a = (real)1 - (real)0.5f * s2 / (s2 + (real)0.33f), b = (real)0.45f * s2 / (s2 + (real)0.09f);
+    const real azimuthal = wi.x * wo.x + wi.y * wo.y;
+    /* B·cos(dphi)·sin·sin/max(cos) grows without bound as both directions graze: saturated. */
+    const real grazing = realRatioSaturated(b * (azimuthal > (real)0 ? azimuthal : (real)0), wi.z > wo.z ? wi.z : wo.z);
+    const real term = realRatioSaturated(a + grazing, PI_R);
+    return rgb(m->v[0] * term, m->v[1] * term, m->v[2] * term);
 }
 
 /* --- Descriptions ------------------------------------------------------------------------------ */
@@ -174,14 +216,14 @@ static const double orenNayarTypical[] = {0.8, 0.8, 0.8, 0.5};
 static const sc_preset orenNayarPresets[] = {{"typical", orenNayarTypical, 0}};
 
 static const sc_model models[] = {
-    {"float-lambert", "Lambert in float", "Lambert 1760", "f = kd / pi", {1, 1, 1, 0}, 1, lambertParameters, 2,
-     lambertPresets, lambertCreate, destroy, lambertEval, NULL, NULL, SC_PRECISION_FLOAT32},
-    {"float-phong-normalized", "normalised Phong in float, exact lobe sampling", "Lafortune and Willems 1994",
+    {MODEL_NAME("lambert"), "Lambert in float or half", "Lambert 1760", "f = kd / pi", {1, 1, 1, 0}, 1, lambertParameters, 2,
+     lambertPresets, lambertCreate, destroy, lambertEval, NULL, NULL, PLUGIN_PRECISION},
+    {MODEL_NAME("phong-normalized"), "normalised Phong in float or half, exact lobe sampling", "Lafortune and Willems 1994",
      "f = kd / pi + ks (n + 2) / (2 pi) max(0, r.wi)^n", {1, 1, 1, 0}, 3, phongParameters, 1, phongPresets, phongCreate,
-     destroy, phongEval, phongPdf, phongSample, SC_PRECISION_FLOAT32},
-    {"float-oren-nayar", "qualitative Oren-Nayar in float", "Oren and Nayar 1994, eq. 30",
+     destroy, phongEval, phongPdf, phongSample, PLUGIN_PRECISION},
+    {MODEL_NAME("oren-nayar"), "qualitative Oren-Nayar in float or half", "Oren and Nayar 1994, eq. 30",
      "f = kd / pi (A + B max(0, cos dphi) sin alpha tan beta)", {1, 1, 1, 0}, 2, orenNayarParameters, 1,
-     orenNayarPresets, orenNayarCreate, destroy, orenNayarEval, NULL, NULL, SC_PRECISION_FLOAT32},
+     orenNayarPresets, orenNayarCreate, destroy, orenNayarEval, NULL, NULL, PLUGIN_PRECISION},
 };
 
 static const sc_plugin plugin = {SHADECHECK_PLUGIN_ABI_VERSION, 3, models};
