@@ -62,6 +62,45 @@ TradeAxis fresnelGlass(TradeSize size) {
     return axis;
 }
 
+// Light inside glass (eta = 1/1.5): the exact dielectric Fresnel, Schlick at cosθi (the naive
+// form, blind to the critical angle) and Schlick at the transmitted cosine with total internal
+// reflection.
+TradeAxis fresnelInsideGlass(TradeSize size) {
+    constexpr double eta = 1.0 / 1.5;
+    const double f0 = (eta - 1.0) * (eta - 1.0) / ((eta + 1.0) * (eta + 1.0));
+    ParameterSet dielectric = typicalValues<CookTorranceGgxSmithCorrelatedDielectric>();
+    dielectric.set("eta", eta);  // below the model's declared range [1, 4]: the exact form holds there too
+    ParameterSet naive = typicalValues<CookTorranceGgxSmithCorrelatedSchlick>();
+    naive.set("f0", Rgb<double>(f0));
+    ParameterSet transmitted = typicalValues<CookTorranceGgxSmithCorrelatedSchlickDielectric>();
+    transmitted.set("eta", eta);
+    EvalBench bench(size, longDoubleReference<CookTorranceGgxSmithCorrelatedDielectric>(dielectric));
+    TradeAxis axis{"fresnel-inside-glass",
+                   "GGX smith-correlated alpha 0.3, light inside glass (eta 1/1.5, critical angle 41.8 deg): exact "
+                   "dielectric Fresnel vs Schlick at cos(theta_i) vs Schlick at the transmitted cosine (float)",
+                   "the exact dielectric Fresnel model in long double", kGridMetric, "ns per evaluation", {}};
+    axis.variants.push_back(scalarVariant<CookTorranceGgxSmithCorrelatedDielectric>("exact dielectric", bench, dielectric));
+    axis.variants.push_back(scalarVariant<CookTorranceGgxSmithCorrelatedSchlick>("schlick at cos theta_i", bench, naive));
+    axis.variants.push_back(
+        scalarVariant<CookTorranceGgxSmithCorrelatedSchlickDielectric>("schlick at cos theta_t", bench, transmitted));
+    return axis;
+}
+
+// The Blinn-Phong lobe at ke = 32 normalized by the real-time (ke+8)/(8π) and by the exact
+// factor; the reference is the exact one in long double, so the real-time variant's error is
+// its overshoot of the albedo at normal incidence.
+TradeAxis blinnPhongNormalizationAxis(TradeSize size) {
+    const ParameterSet values = typicalValues<BlinnPhongNormalizedExact>();  // ks 0.5, ke 32
+    EvalBench bench(size, longDoubleReference<BlinnPhongNormalizedExact>(values));
+    TradeAxis axis{"blinn-phong-normalization",
+                   "blinn-phong ks 0.5, ke 32: real-time (ke+8)/(8pi) vs exact (ke+2)(ke+4)/(8pi(2^(-ke/2)+ke)) "
+                   "normalization (float)",
+                   "blinn-phong-normalized-exact in long double", kGridMetric, "ns per evaluation", {}};
+    axis.variants.push_back(scalarVariant<BlinnPhongNormalized>("(ke+8)/(8pi)", bench, values));
+    axis.variants.push_back(scalarVariant<BlinnPhongNormalizedExact>("exact", bench, values));
+    return axis;
+}
+
 TradeAxis powAxis(TradeSize size) {
     const ParameterSet values = typicalValues<BlinnPhongNormalized>();  // ks 0.5, ke 32
     EvalBench bench(size, longDoubleReference<BlinnPhongNormalized>(values));
@@ -118,7 +157,8 @@ TradeAxis simdAxis(TradeSize size) {
 }  // namespace
 
 std::vector<TradeAxis> brdfAxes(TradeSize size) {
-    return {fresnelGold(size), fresnelGlass(size), powAxis(size), precisionAxis(size), simdAxis(size)};
+    return {fresnelGold(size), fresnelGlass(size), fresnelInsideGlass(size), blinnPhongNormalizationAxis(size),
+            powAxis(size),     precisionAxis(size), simdAxis(size)};
 }
 
 }  // namespace shadecheck::trade

@@ -17,7 +17,7 @@ struct AxisGroup {
 
 std::vector<AxisGroup> axisGroups() {
     return {
-        {{"fresnel-gold", "fresnel-glass", "pow", "precision", "simd"},
+        {{"fresnel-gold", "fresnel-glass", "fresnel-inside-glass", "blinn-phong-normalization", "pow", "precision", "simd"},
          [](const TradeOptions& o) { return brdfAxes(o.size); }},
         {{"render-path", "render-path-spheres"}, [](const TradeOptions& o) { return renderAxes(o.size, o.references); }},
         {{"albedo-samples", "furnace-samples"}, [](const TradeOptions& o) { return monteCarloAxes(o.size); }},

@@ -90,7 +90,8 @@ TradeRun* QuickTradeRun::run_ = nullptr;
 void QuickTradeRun::checkHasEveryAxisWithTwoOrMoreTimedVariantsAndAFront() {
     std::vector<std::string> names;
     for (const auto& a : run_->axes) names.push_back(a.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"fresnel-gold", "fresnel-glass", "pow", "precision", "simd", "render-path",
+    EXPECT_EQ(names, (std::vector<std::string>{"fresnel-gold", "fresnel-glass", "fresnel-inside-glass",
+                                               "blinn-phong-normalization", "pow", "precision", "simd", "render-path",
                                                "render-path-spheres", "albedo-samples", "furnace-samples", "table-plain",
                                                "table-merl", "sh-order"}));
     for (const auto& a : run_->axes) {
@@ -117,7 +118,7 @@ constexpr double kPowRoundingUlps = 32.0 * 3.0 + kRoundingUlps;
 void QuickTradeRun::checkExactVariantsAreRoundingAndApproximationsAreWorse() {
     for (const auto& [axisName, exact, approximate] :
          {std::tuple{"fresnel-gold", "exact conductor", "schlick"}, std::tuple{"fresnel-glass", "exact dielectric", "schlick"},
-          std::tuple{"pow", "std::pow", "polypow24"}}) {
+          std::tuple{"blinn-phong-normalization", "exact", "(ke+8)/(8pi)"}, std::tuple{"pow", "std::pow", "polypow24"}}) {
         const TradeVariant& e = variant(axisName, exact);
         const TradeVariant& a = variant(axisName, approximate);
         ASSERT_TRUE(e.errorUlps.has_value());
@@ -125,6 +126,15 @@ void QuickTradeRun::checkExactVariantsAreRoundingAndApproximationsAreWorse() {
             << axisName << ": " << e.worstCase;
         EXPECT_GT(a.error, 10.0 * e.error) << axisName;
     }
+    // Inside glass the exact Fresnel's slope is infinite at the critical angle (cosθt = √(1 −
+    // sin²θi/η²) → 0), so float's rounding of the inputs (u = 6e-8) moves F by up to about √u =
+    // 2.4e-4 there, not a few ulps. Just past the critical angle F = 1, and Schlick at cosθi gives
+    // at most f0 + (1 − f0)(1 − cos 41.8°)⁵ = 0.041: an error of at least 0.95, where Schlick at
+    // the transmitted cosine is exact; elsewhere it keeps Schlick's own error.
+    EXPECT_LE(variant("fresnel-inside-glass", "exact dielectric").error, std::sqrt(0x1p-24));
+    EXPECT_GE(variant("fresnel-inside-glass", "schlick at cos theta_i").error, 0.95);
+    EXPECT_LT(variant("fresnel-inside-glass", "schlick at cos theta_t").error,
+              0.5 * variant("fresnel-inside-glass", "schlick at cos theta_i").error);
     // Higher polynomial degree, smaller error.
     EXPECT_LT(variant("pow", "polypow35").error, variant("pow", "polypow24").error);
     EXPECT_LT(variant("pow", "polypow47").error, variant("pow", "polypow35").error);

@@ -45,6 +45,29 @@ TEST(BlinnPhongNormalized, AlbedoMatchesTabulatedValuesAndExceedsOne) {
     EXPECT_FALSE(BlinnPhongNormalized<double>::info().claims.energyConserving);
 }
 
+// The exact normalization's albedo is ks at normal incidence for every exponent (the closed
+// form's derivation, checked by quadrature), and falls below it at oblique incidence; the
+// real-time (ke+8)/(8π) one overshoots by the tabulated amount (ke = 10: 7.5 %).
+TEST(BlinnPhongNormalizedExact, AlbedoIsKsAtNormalIncidenceAndBelowElsewhere) {
+    for (double ke : {0.0, 1.0, 10.0, 100.0, 1000.0}) {
+        BlinnPhongNormalizedExact<double> m = BlinnPhongNormalizedExact<double>::fromParameters(
+            ParameterSet{}.set("ks", Rgb<double>(0.7)).set("ke", ke));
+        EXPECT_NEAR(albedo(m, directionAt(0, 0), 0, 1024, 1024), 0.7, 2e-5 * 0.7) << "ke " << ke;
+        // ke = 0 is Lambert (normalization 1/π), whose albedo is ks at every angle.
+        for (double theta : {30.0, 60.0, 85.0}) {
+            const double oblique = albedo(m, directionAt(theta, 0), 0, 512, 1024);
+            if (ke == 0.0) EXPECT_NEAR(oblique, 0.7, 2e-5 * 0.7) << "theta " << theta;
+            else EXPECT_LT(oblique, 0.7) << "ke " << ke << " theta " << theta;
+        }
+    }
+    BlinnPhongNormalized<double> approximate{Rgb<double>(1.0), 10.0};
+    BlinnPhongNormalizedExact<double> exact = BlinnPhongNormalizedExact<double>::fromParameters(
+        ParameterSet{}.set("ks", Rgb<double>(1.0)).set("ke", 10.0));
+    EXPECT_NEAR(approximate.eval(directionAt(0, 0), directionAt(0, 0)).r / exact.eval(directionAt(0, 0), directionAt(0, 0)).r,
+                1.07478, 2e-5);
+    EXPECT_TRUE(BlinnPhongNormalizedExact<double>::info().claims.energyConserving);
+}
+
 TEST(BlinnPhong, SampleAgreesWithEvalAndPdf) {
     testing::expectSampleAgreesWithEvalAndPdf(BlinnPhongLecture<double>{Rgb<double>(0.5), 20.0});
     testing::expectSampleAgreesWithEvalAndPdf(BlinnPhong<double>{Rgb<double>(0.5), 3.0});

@@ -74,6 +74,8 @@ struct CookTorranceModel {
                 p.push_back(q);
             }
         }
+        if constexpr (requires { Fresnel<T>::otherPresets(); })
+            for (const Preset& other : Fresnel<T>::otherPresets()) p.push_back(other);
         return p;
     }
 
@@ -135,5 +137,6 @@ template <typename T> using CookTorranceGgxSmithSeparableSchlick = CookTorranceM
 template <typename T> using CookTorranceGgxSmithCorrelatedDielectric = CookTorranceModel<T, GgxDistribution, SmithCorrelatedMasking, DielectricFresnel>;
 template <typename T> using CookTorranceGgxSmithCorrelatedConductor = CookTorranceModel<T, GgxDistribution, SmithCorrelatedMasking, ConductorFresnel>;
 template <typename T> using CookTorranceGgxSmithCorrelatedSchlick = CookTorranceModel<T, GgxDistribution, SmithCorrelatedMasking, SchlickFresnel>;
+template <typename T> using CookTorranceGgxSmithCorrelatedSchlickDielectric = CookTorranceModel<T, GgxDistribution, SmithCorrelatedMasking, SchlickDielectricFresnel>;
 
 }  // namespace shadecheck

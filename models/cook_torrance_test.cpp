@@ -204,7 +204,9 @@ std::vector<const ModelEntry*> microfacetEntries() {
     return entries;
 }
 
-TEST(CookTorrance, AllEighteenCombinationsAreRegistered) {
+// The 2 × 3 × 3 combinations of D, G and F, and GGX smith-correlated with Schlick at the
+// transmitted cosine (the trade's Fresnel-inside-glass variant).
+TEST(CookTorrance, AllEighteenCombinationsAndTheDielectricSchlickAreRegistered) {
     int cookTorrance = 0;
     for (const ModelEntry* m : microfacetEntries()) {
         EXPECT_TRUE(m->info.claims.reciprocal && m->info.claims.energyConserving && m->info.claims.isotropic);
@@ -213,7 +215,10 @@ TEST(CookTorrance, AllEighteenCombinationsAreRegistered) {
         // Single scattering: nothing is lossless.
         for (const auto& p : m->presets) EXPECT_FALSE(p.lossless) << m->info.name << "/" << p.name;
     }
-    EXPECT_EQ(cookTorrance, 18);
+    EXPECT_EQ(cookTorrance, 19);
+    const ModelEntry* dielectricSchlick = findModel("cook-torrance-ggx-smith-correlated-schlick-dielectric");
+    ASSERT_NE(dielectricSchlick, nullptr);
+    EXPECT_NE(dielectricSchlick->findPreset("inside-glass"), nullptr);
     EXPECT_NE(findModel("cook-torrance-ggx-smith-correlated-schlick"), nullptr);
     EXPECT_NE(findModel("cook-torrance-beckmann-v-cavity-dielectric"), nullptr);
     ASSERT_NE(findModel("cook-torrance-ggx-smith-correlated-schlick")->findPreset("white"), nullptr);

@@ -73,6 +73,23 @@ T fresnelSchlick(T cosThetaI, T f0) {
     return f0 + (T(1) - f0) * (m2 * m2 * m);
 }
 
+// Schlick's approximation done right for a dielectric seen from either side (relative IOR eta =
+// n_transmitted / n_incident, f0 = ((eta − 1)/(eta + 1))², the same from both sides). Fresnel's
+// reflectance is unchanged when the media and the angles θi, θt swap (Born & Wolf §1.5.2), so it
+// is one function of the angle in the optically thinner medium, the one Schlick's curve fits:
+// light inside the denser medium (eta < 1) uses the transmitted cosine, cosθt =
+// √(1 − sin²θi/eta²), and total internal reflection (sin²θt ≥ 1) gives 1. The naive form,
+// Schlick at cosθi, misses the critical angle entirely.
+template <typename T>
+T fresnelSchlickDielectric(T cosThetaI, T eta, T f0) {
+    const T c = clampTo(cosThetaI, T(0), T(1));
+    const T sin2ThetaT = (T(1) - c * c) / (eta * eta);
+    const Mask<T> inside = eta < T(1);
+    const Mask<T> totalInternalReflection = inside & (sin2ThetaT >= T(1));
+    const T cosine = select(inside, safeSqrt(T(1) - select(totalInternalReflection, T(0), sin2ThetaT)), c);
+    return select(totalInternalReflection, T(1), fresnelSchlick(cosine, f0));
+}
+
 // Reflectance at normal incidence of a conductor: ((n−1)² + k²)/((n+1)² + k²).
 template <typename T>
 constexpr T conductorF0(T n, T k) {

@@ -91,4 +91,36 @@ struct SchlickFresnel {
     }
 };
 
+// Schlick with the transmitted cosine and total internal reflection (fresnelSchlickDielectric),
+// for a relative IOR eta ∈ [0.25, 4]: eta < 1 is the inside of a denser medium (glass seen from
+// within is eta = 1/1.5).
+template <typename T>
+struct SchlickDielectricFresnel {
+    static constexpr std::string_view kName = "schlick-dielectric";
+    static constexpr std::string_view kCitation =
+        "Schlick 1994 eq. 15 at the cosine in the thinner medium, 1 beyond the critical angle";
+    T eta = T(1.5);
+    T f0 = normalIncidence(T(1.5));
+
+    static constexpr T normalIncidence(T relativeIor) {
+        return (relativeIor - T(1)) * (relativeIor - T(1)) / ((relativeIor + T(1)) * (relativeIor + T(1)));
+    }
+    static std::vector<ParameterSpec> schema() {
+        return {{"eta", ParameterKind::Scalar, 0.25, 4.0, Rgb<double>(1.5),
+                 "relative index of refraction n_t/n_i (below 1: inside the denser medium)"}};
+    }
+    static SchlickDielectricFresnel fromParameters(const ParameterSet& p) {
+        const T eta = convertScalar<T>(p.scalar("eta"));
+        return {eta, normalIncidence(eta)};
+    }
+    static ParameterSet typical() { return ParameterSet{}.set("eta", 1.5); }
+    static std::vector<Preset> whitePresets() { return {}; }
+    static std::vector<Preset> otherPresets() {
+        return {{"inside-glass", ParameterSet{}.set("eta", 1.0 / 1.5).set("alpha", 0.3), false,
+                 "light inside glass: total internal reflection beyond 41.8 degrees"}};
+    }
+
+    Rgb<T> operator()(T cosThetaD) const { return Rgb<T>(fresnelSchlickDielectric(cosThetaD, eta, f0)); }
+};
+
 }  // namespace shadecheck

@@ -80,5 +80,27 @@ TEST(FresnelSchlick, EndpointsAndTheKnownErrorForAluminium) {
     EXPECT_NEAR(fresnelSchlick(c, f0) - fresnelConductor(c, n, k), 0.078, 2e-3);
 }
 
+// From outside (eta > 1) the dielectric form is Schlick at cosθi. From inside glass (eta = 1/1.5)
+// it is 1 beyond the critical angle asin(1/1.5) = 41.81°, as the exact dielectric Fresnel, while
+// the naive form stays near f0 there; below it, it follows the exact curve to within Schlick's
+// own error outside (the swap symmetry of Fresnel's equations, see fresnel.h).
+TEST(FresnelSchlickDielectric, OutsideIsSchlickAndInsideFollowsTheCriticalAngle) {
+    const double f0 = 0.04;
+    for (double c : {0.0, 0.3, 0.7, 1.0}) EXPECT_DOUBLE_EQ(fresnelSchlickDielectric(c, 1.5, f0), fresnelSchlick(c, f0));
+    const double eta = 1.0 / 1.5, critical = std::asin(eta);
+    EXPECT_EQ(fresnelSchlickDielectric(std::cos(critical + 1e-6), eta, f0), 1.0);
+    EXPECT_EQ(fresnelDielectric(std::cos(critical + 1e-6), eta), 1.0);
+    EXPECT_LT(fresnelSchlick(std::cos(critical + 1e-6), f0), 0.06) << "the naive form misses total internal reflection";
+    double insideError = 0.0, outsideError = 0.0;
+    for (double theta = 0.0; theta < critical; theta += 1e-4) {
+        const double cosThetaT = std::sqrt(1.0 - std::sin(theta) * std::sin(theta) / (eta * eta));
+        insideError = std::max(insideError, std::abs(fresnelSchlickDielectric(std::cos(theta), eta, f0) -
+                                                     fresnelDielectric(std::cos(theta), eta)));
+        outsideError = std::max(outsideError, std::abs(fresnelSchlick(cosThetaT, f0) - fresnelDielectric(cosThetaT, 1.5)));
+    }
+    EXPECT_NEAR(insideError, outsideError, 1e-3) << "inside, Schlick errs as it does at the matching outside angle";
+    EXPECT_LT(insideError, 0.05);
+}
+
 }  // namespace
 }  // namespace shadecheck

@@ -28,7 +28,9 @@
 
 namespace shadecheck {
 
-enum class LobeForm { Lecture, Reciprocal, Normalized };
+// Normalized is Phong's (ke+2)/(2π) and Blinn-Phong's real-time (ke+8)/(8π); NormalizedExact is
+// Blinn-Phong's exact normal-incidence normalization (blinn_phong.h), for Blinn-Phong only.
+enum class LobeForm { Lecture, Reciprocal, Normalized, NormalizedExact };
 
 // Sampling shared by the Phong forms: a cosine-power lobe about the mirror direction of wo.
 template <typename T>
@@ -45,6 +47,7 @@ T phongLobePdf(const Vec3<T>& wi, const Vec3<T>& wo, T exponent) {
 
 template <typename T, LobeForm Form, typename Pow = LibraryPow>
 struct PhongModel {
+    static_assert(Form != LobeForm::NormalizedExact, "the exact normalization is Blinn-Phong's");
     using Scalar = T;
     Rgb<T> ks{T(0.5)};
     T ke = T(32);
