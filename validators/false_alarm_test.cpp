@@ -77,5 +77,27 @@ TEST(FalseAlarm, ChiSquareOnFloat32NormalizedPhongAtGrazingIsCalibrated) {
     expectCalibrated(measure("phong-normalized", directionFromCosine(0.01, 1.1), DeclaredPrecision::Float32));
 }
 
+// In binary16 the chi-square carries the sampler's and the pdf's rounding as variance of the
+// expected counts (validators/sampling.h), which makes it conservative by construction: it must
+// still reject no more often than its level, but is not expected to reach it (the lower bound
+// and the uniformity of the p-values are not asserted).
+void expectNoMoreThanTheLevel(const Rate& r) {
+    EXPECT_LE(r.rejectedAt001, binomialUpperCount(kSeeds, 0.01, kBoundLevel));
+    EXPECT_LE(r.rejectedAt01, binomialUpperCount(kSeeds, 0.1, kBoundLevel));
+}
+
+TEST(FalseAlarm, ChiSquareOnFloat16LambertRejectsNoMoreThanItsLevel) {
+    expectNoMoreThanTheLevel(measure("lambert", directionAtDegrees(37, 20), DeclaredPrecision::Float16));
+}
+
+TEST(FalseAlarm, ChiSquareOnFloat16GgxSchlickRejectsNoMoreThanItsLevel) {
+    expectNoMoreThanTheLevel(measure("cook-torrance-ggx-smith-correlated-schlick", directionAtDegrees(37, 20),
+                                     DeclaredPrecision::Float16));
+}
+
+TEST(FalseAlarm, ChiSquareOnFloat16BlinnPhongAtGrazingRejectsNoMoreThanItsLevel) {
+    expectNoMoreThanTheLevel(measure("blinn-phong-normalized", directionFromCosine(0.01, 1.1), DeclaredPrecision::Float16));
+}
+
 }  // namespace
 }  // namespace shadecheck
