@@ -42,23 +42,25 @@ constexpr double consistencyTolerance(DeclaredPrecision p) {
 // vector, a flipped x) is off by 1e-2 or more. Measured: 0.54u in float32 (mirror, sign flips).
 inline constexpr double kDeltaDirectionRoundings = 64.0;
 
-// A model that samples in precision u holds each sampled direction, and the random numbers it
-// is drawn from, to within a few u per component. Near a cell's edge that decides the cell: a
-// direction at polar angle θ moves by about δz/sin θ in θ and δ(x, y)/sin θ in φ, and a sampler
-// that forms cos θ as √(1 − sin²θ) (the concentric disk map) rounds cos θ by u/(2 cos θ). So
-// rounding moves up to the mass within r of a cell's edges into a neighbour, with
+// A model that samples in precision u holds each sampled direction on a lattice of spacing about
+// u per component (its random numbers are rounded to it too). Which cell a direction falls in is
+// then decided by that lattice near each cell edge: a direction at polar angle θ is resolved to
+// δz/sin θ in θ and δ(x, y)/sin θ in φ, and a sampler that forms cos θ as √(1 − sin²θ) (the
+// concentric disk map) holds cos θ only to u/(2 cos θ). A cell's count is off by up to one
+// lattice step's mass at each edge, with
 //   r_θ = k·u / max(sin θ cos θ, √(k·u)),  r_φ = k·u / max(sin θ, √(k·u)),
-// where k = kSampleRoundings counts the roundings of a warp (random number in, two or three
-// operations, direction out) and the floor √(k·u) is the resolution at the pole and the horizon,
-// where 1 − cos θ and cos²θ are held to k·u. That mass, p·(r_θ/Δθ + r_φ/(sin θ Δφ)) of a cell
-// with probability p (at most p), is added as a standard deviation of its expected count. On the
-// 80×160 grid it is below 1e-12 of a cell's mass in double; in float, 2.4e-5 at 45° and 1.6 % in
-// the cells at the pole, whose mass is small; in binary16, where a direction is resolved to about
-// 2.5° at the pole, it keeps the grid from judging structure finer than the format holds.
-// Measured (10 seeds, N = 1e3 to 1e5, 10 to 80 θ bins): the float16 Lambert sampler is rejected
-// 5 to 10 times in 10 from N = 3e3 without it, Blinn-Phong from N = 1e4; with it, 1 rejection in
-// 600 runs. A pdf that integrates to 0.9 still fails.
-inline constexpr double kSampleRoundings = 4.0;
+// k = kSampleRoundings = 1 (one rounding of the direction), and the floor √(k·u) the resolution at
+// the pole and the horizon, where 1 − cos θ and cos²θ are held to u. That mass, p·(r_θ/Δθ +
+// r_φ/(sin θ Δφ)) of a cell with probability p (at most p), is added as a standard deviation of
+// its expected count. On the 80×160 grid it is below 1e-12 of a cell's mass in double; in float,
+// 6e-6 at 45° and 0.4 % in the cells at the pole, whose mass is small; in binary16, 5 % at 45° and
+// the whole cell at the pole, where a direction is resolved only to about 1.3°. It makes the
+// binary16 chi-square conservative (its p-values of correct samplers sit near 1: 0 rejections in
+// 100 seeds at 0.1, validators/false_alarm_test.cpp), the price of not judging structure finer
+// than the format holds. Measured without it (10 seeds, N = 1e3 to 1e5, 10 to 80 θ bins): the
+// float16 Lambert sampler is rejected 5 to 10 times in 10 from N = 3e3, Blinn-Phong from N = 1e4.
+// A pdf that integrates to 0.9 still fails.
+inline constexpr double kSampleRoundings = 1.0;
 
 // The expected counts come from the model's own pdf, which in precision u is off by its rounded
 // constants (1/π, a normalization: about u each) and by the rounding of its inputs amplified by
