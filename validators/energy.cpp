@@ -14,7 +14,7 @@ ValidationResult validateEnergy(const ModelHandle& model, const ValidatorConfig&
     r.validator = "energy";
     r.claimed = model.info().claims.energyConserving;
     r.figureName = "max directional albedo (lower confidence bound decides)";
-    r.threshold = 1.0 + kEnergyTolerance;
+    r.threshold = energyThreshold(model.precision());
     r.thresholdText = thresholdText("lower bound <=", r.threshold);
 
     const std::vector<double> thetas = albedoSweepDegrees(config.tier);
@@ -47,7 +47,7 @@ ValidationResult validateEnergy(const ModelHandle& model, const ValidatorConfig&
                     best = b;
                     maxChannel = c;
                 }
-                if (b.lower > 1.0 + kEnergyTolerance) holds = false;
+                if (b.lower > r.threshold) holds = false;
                 if (b.lower > worstLower) worstLower = b.lower;
             }
             curve.x.push_back(thetas[i]);
