@@ -37,10 +37,18 @@ std::string name(const Node& node) {
     return text;
 }
 
+// Every coordinate and vector component of a scene lies within ±kMaxCoordinate: POV-Ray discards
+// intersections farther than its MAX_DISTANCE = 1e7 (shared/reference/povray-3.7-shading.md), so a
+// scene reaching beyond it renders differently there by construction, and Embree, which
+// intersects in float, still holds positions at 1e7 to one unit. Beyond it (1e300, or a mesh
+// vertex at 1e39 that float rounds to infinity) Embree's BVH builder and POV-Ray's parser fail.
+constexpr double kMaxCoordinate = 1e7;
+
 Vec3d vec3(const Node& node) {
     if (!node.value().is_array() || node.value().size() != 3)
         node.fail("expected an array of three numbers, got " + JsonNode::shortDump(node.value()));
-    return {node.at(0).number(), node.at(1).number(), node.at(2).number()};
+    return {node.at(0).numberIn(-kMaxCoordinate, kMaxCoordinate), node.at(1).numberIn(-kMaxCoordinate, kMaxCoordinate),
+            node.at(2).numberIn(-kMaxCoordinate, kMaxCoordinate)};
 }
 
 Vec3d nonZeroVec3(const Node& node) {
@@ -81,7 +89,15 @@ CameraSpec parseCamera(const Node& node, double aspect) {
     if (node.has("up")) c.up = nonZeroVec3(node.at("up"));
     if (node.has("direction")) c.direction = nonZeroVec3(node.at("direction"));
     if (node.has("sky")) c.sky = nonZeroVec3(node.at("sky"));
-    if (node.has("angle")) c.angle = node.at("angle").numberIn(0.0, 180.0, true, true);
+    if (node.has("angle")) {
+        c.angle = node.at("angle").numberIn(0.0, 180.0, true, true);
+        // The angle sets the distance to the image plane, |right|/(2 tan(angle/2)) (POV-Ray's
+        // camera); it too must stay within kMaxCoordinate, or the primary rays' directions overflow.
+        const double planeDistance = length(c.right) / (2.0 * std::tan(*c.angle * kPi<double> / 360.0));
+        if (!(planeDistance <= kMaxCoordinate))
+            node.at("angle").fail("value " + formatValue(*c.angle) + " puts the image plane " + formatValue(planeDistance) +
+                                  " away (|right| / (2 tan(angle/2))), beyond " + formatValue(kMaxCoordinate));
+    }
     if (c.lookAt && !(length(*c.lookAt - c.location) > 1e-10))
         node.at("look_at").fail("look_at equals location");
     return c;
@@ -328,7 +344,7 @@ Object parseObject(const Node& node, const std::filesystem::path& baseDir) {
         case ShapeType::Plane:
             node.requireKey("normal");
             o.normal = normalize(nonZeroVec3(node.at("normal")));
-            optional(node, "distance", o.distance, &Node::number);
+            if (node.has("distance")) o.distance = node.at("distance").numberIn(-kMaxCoordinate, kMaxCoordinate);
             break;
         case ShapeType::Box:
             node.requireKey("corner1");
