@@ -59,6 +59,17 @@ TEST_F(SceneCommands, CompareAgainstAWrongRenderFails) {
     EXPECT_NE(run.output.find("FAIL"), std::string::npos) << run.output;
 }
 
+// A PNG is written sRGB-encoded and read back decoded, so our own PNG render compares with our
+// render (the 8-bit quantization stays within the scene's threshold); an EXR is linear both ways.
+TEST_F(SceneCommands, OurOwnPngAndExrRendersPassAgainstOurRender) {
+    for (const char* extension : {".png", ".exr"}) {
+        const fs::path image = dir_ / (std::string("sphere") + extension);
+        ASSERT_EQ(runShadecheck({"render", (kScene / "scene.json").string(), image.string()}).exitCode, 0) << extension;
+        ChildOutcome run = runShadecheck({"compare", (kScene / "scene.json").string(), "--reference-image", image.string()});
+        EXPECT_EQ(run.exitCode, 0) << extension << ": " << run.output << run.errorOutput;
+    }
+}
+
 TEST_F(SceneCommands, CompareWithoutAPovrayRenderIsBadInput) {
     fs::copy_file(kScene / "scene.json", dir_ / "scene.json");
     ChildOutcome run = runShadecheck({"compare", dir_.string()});

@@ -42,4 +42,16 @@ float roundToHalf(float x) {
     return float(std::copysign(std::nearbyint(a / step) * step, double(x)));
 }
 
+float srgbEncode(float linear) {
+    float x = std::clamp(linear, 0.0f, 1.0f);
+    return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+}
+
+float srgbDecode(float encoded) {
+    float x = std::clamp(encoded, 0.0f, 1.0f);
+    return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
+}
+
+float roundToSrgb8(float x) { return srgbDecode(std::floor(srgbEncode(x) * 255.0f + 0.5f) / 255.0f); }
+
 }  // namespace shadecheck::render

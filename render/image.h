@@ -40,9 +40,14 @@ struct DefaultInitAllocator : std::allocator<T> {
     }
 };
 
+// How an image file held its pixels: linear floats (EXR, rounded to half by POV-Ray) or 8-bit
+// sRGB codes (PNG). A comparison rounds our render the same way before it compares.
+enum class PixelStorage { LinearHalf, Srgb8 };
+
 struct Image {
     int width = 0, height = 0;
     std::vector<float, DefaultInitAllocator<float>> pixels;  // RGB, row 0 at the top
+    PixelStorage storage = PixelStorage::LinearHalf;  // of the file it was read from
 
     Image() = default;
     Image(int w, int h) : width(w), height(h), pixels(std::size_t(w) * h * 3, 0.0f) {}
@@ -62,5 +67,13 @@ struct Image {
 
 // IEEE binary16 rounding (round to nearest even), returned as float: how POV-Ray's EXR stores x.
 float roundToHalf(float x);
+
+// The sRGB transfer function (IEC 61966-2-1) and its inverse, on [0, 1].
+float srgbEncode(float linear);
+float srgbDecode(float encoded);
+
+// Linear x as an 8-bit sRGB code would hold it: encoded, rounded to the nearest of 255 steps,
+// decoded.
+float roundToSrgb8(float x);
 
 }  // namespace shadecheck::render

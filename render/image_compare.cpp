@@ -53,7 +53,8 @@ ImageComparison compareImages(const std::string& name, const Image& ours, const 
             PixelDifference d{x, y, {}, {}, 0.0};
             bool over = false;
             for (int k = 0; k < 3; ++k) {
-                d.ours[k] = roundToHalf(ours.at(x, y)[k]);
+                const float value = ours.at(x, y)[k];
+                d.ours[k] = reference.storage == PixelStorage::Srgb8 ? roundToSrgb8(value) : roundToHalf(value);
                 d.reference[k] = reference.at(x, y)[k];
                 const double e = std::abs(double(d.ours[k]) - double(d.reference[k]));
                 sum += e;

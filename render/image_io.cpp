@@ -1,6 +1,7 @@
 #include "render/image_io.h"
 
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,19 +13,55 @@
 
 namespace shadecheck::render {
 
+namespace {
+
+// The name of a channel without its layer ("diffuse.R" is "R").
+std::string channelBaseName(const std::string& name) {
+    const auto dot = name.rfind('.');
+    return dot == std::string::npos ? name : name.substr(dot + 1);
+}
+
+}  // namespace
+
 Image readImage(const std::filesystem::path& file) {
     auto in = OIIO::ImageInput::open(file.string());
     if (!in) throw std::runtime_error(file.string() + ": cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
-    if (spec.nchannels < 3) throw std::runtime_error(file.string() + ": expected at least 3 channels");
+    if (spec.nchannels < 3)
+        throw std::runtime_error(file.string() + ": " + std::to_string(spec.nchannels) +
+                                 " channel(s); expected R, G, B (at least 3 channels)");
+    // The first three channels are compared as R, G, B: anything else (X, Y, Z; a layer's A, B, G)
+    // would be compared as colour without being colour.
+    const char* const rgb[] = {"R", "G", "B"};
+    for (int c = 0; c < 3; ++c) {
+        const std::string name = c < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[c] : "";
+        const std::string base = channelBaseName(name);
+        if (!name.empty() && base != rgb[c] && base != std::string(1, static_cast<char>(rgb[c][0] + 'a' - 'A')))
+            throw std::runtime_error(file.string() + ": channel " + std::to_string(c) + " is '" + name +
+                                     "'; expected R, G, B as the first three channels");
+    }
     if (spec.width < 1 || spec.height < 1 || spec.width > kMaxImageSide || spec.height > kMaxImageSide)
         throw std::runtime_error(file.string() + ": image size " + std::to_string(spec.width) + " x " +
                                  std::to_string(spec.height) + " is outside [1, " + std::to_string(kMaxImageSide) +
                                  "] per side");
+    // Pixels are compared as linear radiance. An image that says it is sRGB-encoded (PNG, as the
+    // scene tool writes it, and JPEG) is decoded; linear ones (EXR) are read as they are; any other
+    // encoding is refused rather than compared as if it were linear.
+    const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
+    const bool srgb = OIIO::Strutil::iequals(colorSpace, "sRGB");
+    const bool linear = colorSpace.empty() || OIIO::Strutil::iequals(colorSpace, "Linear") ||
+                        OIIO::Strutil::iequals(colorSpace, "scene_linear") || OIIO::Strutil::iequals(colorSpace, "lin_srgb");
+    if (!srgb && !linear)
+        throw std::runtime_error(file.string() + ": colour encoding '" + colorSpace +
+                                 "'; expected linear (EXR) or sRGB (PNG)");
     Image image(spec.width, spec.height);
     if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, image.pixels.data()))
         throw std::runtime_error(file.string() + ": " + in->geterror());
     in->close();
+    if (srgb) {
+        for (float& value : image.pixels) value = srgbDecode(value);
+        if (spec.format == OIIO::TypeDesc::UINT8) image.storage = PixelStorage::Srgb8;
+    }
     return image;
 }
 
@@ -39,11 +76,6 @@ void write(const Image& image, const std::filesystem::path& file, OIIO::TypeDesc
     if (!out->open(file.string(), spec) || !out->write_image(dataType, data))
         throw std::runtime_error(file.string() + ": " + out->geterror());
     out->close();
-}
-
-float srgbEncode(float linear) {
-    float x = std::clamp(linear, 0.0f, 1.0f);
-    return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
 }
 
 }  // namespace

@@ -122,7 +122,7 @@ struct GlobalSettings {
 
 // How a render of this scene is compared with its POV-Ray reference (image_compare.h).
 struct ComparisonThresholds {
-    double absolute = 1e-3;          // per channel, after rounding our value to half
+    double absolute = 1e-3;          // per channel, after rounding our value as the reference is stored (half, or 8-bit sRGB)
     double maxShareOver = 0.0005;    // share of pixels allowed above `absolute`
 };
 

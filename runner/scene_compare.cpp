@@ -75,6 +75,7 @@ SceneRun compareScene(const SceneInput& scene, const fs::path& tool, const fs::p
                                       .timeout = std::chrono::minutes(5)});
     if (!fs::exists(result)) {
         run.result = sceneError(scene, "the scene tool " + child.describe() + ": " + child.errorOutput);
+        if (child.kind == ChildExit::Kind::Exited && child.exitCode == 2) run.badInput = child.errorOutput;
         return run;
     }
     std::ifstream in(result);

@@ -17,6 +17,9 @@ struct SceneRun {
     std::string name;
     ValidationResult result;          // validator "povray-reference", model "scene:<name>"
     std::vector<ReportImage> images;  // ours, POV-Ray's and the difference, when the tool wrote them
+    // The scene tool refused its input (exit 2: a malformed scene or reference image), with its
+    // message; the result is then an ERROR naming it.
+    std::optional<std::string> badInput;
 };
 
 // A scene and the POV-Ray render to compare ours with.

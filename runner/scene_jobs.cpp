@@ -87,7 +87,20 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
     const fs::path work = fs::temp_directory_path() / ("shadecheck-compare-" + std::to_string(::getpid()));
     std::vector<ValidationResult> results;
     std::vector<ReportImage> images;
-    for (auto& run : compareScenes(scenes, sceneTool(options.sceneTool), work)) {
+    std::vector<SceneRun> runs = compareScenes(scenes, sceneTool(options.sceneTool), work);
+    // A scene or reference image the user named that the scene tool cannot use (malformed, a
+    // truncated image, channels other than R, G, B, another size) is bad input: exit 2 with the
+    // tool's message, nothing written. In the references folder it stays an ERROR of the run.
+    if (!options.scenes.empty())
+        for (const SceneRun& run : runs)
+            if (run.badInput) {
+                std::error_code ignored;
+                fs::remove_all(work, ignored);
+                err << "shadecheck compare: " << *run.badInput;
+                if (!run.badInput->empty() && run.badInput->back() != '\n') err << "\n";
+                return 2;
+            }
+    for (auto& run : runs) {
         out << summaryLine(run.result) << "\n    reproduce: " << run.result.reproduce << "\n";
         if (!run.result.message.empty() && run.result.verdict != Verdict::Pass) out << "    " << run.result.message << "\n";
         results.push_back(std::move(run.result));

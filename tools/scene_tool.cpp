@@ -224,6 +224,11 @@ int main(int argc, char** argv) {
             } catch (const std::exception& e) {
                 throw UsageError(std::string("reference image: ") + e.what());
             }
+            // A reference of another size has no pixel to compare: bad input, not a failed comparison.
+            if (reference.width != scene.width || reference.height != scene.height)
+                throw UsageError("reference image: " + args[2] + " is " + std::to_string(reference.width) + " x " +
+                                 std::to_string(reference.height) + ", the scene (" + args[1] + ", /image) renders " +
+                                 std::to_string(scene.width) + " x " + std::to_string(scene.height));
             const Image ours = renderWith(scene, options);
             ImageComparison c = compareImages(scene.name, ours, reference, scene.thresholds);
             c.reproduce = shadecheck::CommandLine("shadecheck_scene")
