@@ -50,7 +50,8 @@ Image readImage(const std::filesystem::path& file) {
     const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
     const bool srgb = OIIO::Strutil::iequals(colorSpace, "sRGB");
     const bool linear = colorSpace.empty() || OIIO::Strutil::iequals(colorSpace, "Linear") ||
-                        OIIO::Strutil::iequals(colorSpace, "scene_linear") || OIIO::Strutil::iequals(colorSpace, "lin_srgb");
+                        OIIO::Strutil::iequals(colorSpace, "scene_linear") || OIIO::Strutil::iequals(colorSpace, "lin_srgb") ||
+                        OIIO::Strutil::iequals(colorSpace, "lin_rec709");  // Rec. 709 primaries are sRGB's
     if (!srgb && !linear)
         throw std::runtime_error(file.string() + ": colour encoding '" + colorSpace +
                                  "'; expected linear (EXR) or sRGB (PNG)");
