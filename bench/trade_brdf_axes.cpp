@@ -48,7 +48,7 @@ TradeAxis fresnelGold(TradeSize size) {
 TradeAxis fresnelGlass(TradeSize size) {
     const ParameterSet dielectric = typicalValues<CookTorranceGgxSmithCorrelatedDielectric>();
     const double eta = dielectric.scalar("eta");
-    const double f0 = (eta - 1.0) * (eta - 1.0) / ((eta + 1.0) * (eta + 1.0));  // Schlick 1994, eq. 15's F0
+    const double f0 = dielectricF0(eta);
     ParameterSet schlick = typicalValues<CookTorranceGgxSmithCorrelatedSchlick>();
     schlick.set("f0", Rgb<double>(f0));
     EvalBench bench(size, longDoubleReference<CookTorranceGgxSmithCorrelatedDielectric>(dielectric));
@@ -67,7 +67,7 @@ TradeAxis fresnelGlass(TradeSize size) {
 // reflection.
 TradeAxis fresnelInsideGlass(TradeSize size) {
     constexpr double eta = 1.0 / 1.5;
-    const double f0 = (eta - 1.0) * (eta - 1.0) / ((eta + 1.0) * (eta + 1.0));
+    const double f0 = dielectricF0(eta);
     ParameterSet dielectric = typicalValues<CookTorranceGgxSmithCorrelatedDielectric>();
     dielectric.set("eta", eta);  // below the model's declared range [1, 4]: the exact form holds there too
     ParameterSet naive = typicalValues<CookTorranceGgxSmithCorrelatedSchlick>();

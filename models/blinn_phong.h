@@ -98,14 +98,11 @@ struct BlinnPhongModel {
     T lobe(const Vec3<T>& wi, const Vec3<T>& wo) const {
         Vec3<T> sum = wi + wo;
         T value;
-        if constexpr (std::numeric_limits<LaneType<T>>::max_exponent <= 16) {
+        if constexpr (kNarrowFormat<T>) {
             // binary16: |sum|² may underflow (see length()) and cos²θH rounds to 1 near the peak,
-            // so (cos²θH)^(ke/2) is formed from sin²θH, which stays exact (cosinePowerLobePdf).
-            using std::exp;
-            using std::log1p;
-            using std::min;
+            // so cos^ke θH is formed from sin²θH, which stays exact (warps.h).
             const Vec3<T> h = sum / length(sum);
-            value = exp(T(0.5) * ke * log1p(-min(h.x * h.x + h.y * h.y, belowOneOf<T>())));
+            value = cosinePowerFromSine2(h.x * h.x + h.y * h.y, ke);
         } else {
             T cos2ThetaH = sum.z * sum.z / mulAdd(sum.x, sum.x, mulAdd(sum.y, sum.y, sum.z * sum.z));
             value = Pow::pow(cos2ThetaH, T(0.5) * ke);

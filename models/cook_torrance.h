@@ -93,7 +93,7 @@ struct CookTorranceModel {
         Mask<T> valid = (wi.z > T(0)) & (wo.z > T(0)) & (sumLength > T(0));
         const T divisor = select(valid, sumLength, T(1));
         Vec3<T> h;
-        if constexpr (std::numeric_limits<LaneType<T>>::max_exponent <= 16) h = sum / divisor;  // 1/|sum| may overflow
+        if constexpr (kNarrowFormat<T>) h = sum / divisor;  // 1/|sum| may overflow
         else h = sum * (T(1) / divisor);
         T cosThetaD = select(valid, T(0.5) * sumLength, T(1));
         T value = saturateToFormat(distribution.D(h) * Masking::visibility(distribution, wi, wo, h, cosThetaD));

@@ -90,6 +90,13 @@ T fresnelSchlickDielectric(T cosThetaI, T eta, T f0) {
     return select(totalInternalReflection, T(1), fresnelSchlick(cosine, f0));
 }
 
+// Reflectance at normal incidence of a dielectric of relative IOR eta: ((eta−1)/(eta+1))², the
+// same from either side (Schlick 1994, eq. 15's F0).
+template <typename T>
+constexpr T dielectricF0(T eta) {
+    return (eta - T(1)) * (eta - T(1)) / ((eta + T(1)) * (eta + T(1)));
+}
+
 // Reflectance at normal incidence of a conductor: ((n−1)² + k²)/((n+1)² + k²).
 template <typename T>
 constexpr T conductorF0(T n, T k) {

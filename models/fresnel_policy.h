@@ -100,18 +100,15 @@ struct SchlickDielectricFresnel {
     static constexpr std::string_view kCitation =
         "Schlick 1994 eq. 15 at the cosine in the thinner medium, 1 beyond the critical angle";
     T eta = T(1.5);
-    T f0 = normalIncidence(T(1.5));
+    T f0 = dielectricF0(T(1.5));
 
-    static constexpr T normalIncidence(T relativeIor) {
-        return (relativeIor - T(1)) * (relativeIor - T(1)) / ((relativeIor + T(1)) * (relativeIor + T(1)));
-    }
     static std::vector<ParameterSpec> schema() {
         return {{"eta", ParameterKind::Scalar, 0.25, 4.0, Rgb<double>(1.5),
                  "relative index of refraction n_t/n_i (below 1: inside the denser medium)"}};
     }
     static SchlickDielectricFresnel fromParameters(const ParameterSet& p) {
         const T eta = convertScalar<T>(p.scalar("eta"));
-        return {eta, normalIncidence(eta)};
+        return {eta, dielectricF0(eta)};
     }
     static ParameterSet typical() { return ParameterSet{}.set("eta", 1.5); }
     static std::vector<Preset> whitePresets() { return {}; }

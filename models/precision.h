@@ -11,36 +11,31 @@ namespace shadecheck {
 
 enum class DeclaredPrecision { Float64, Float32, Float16 };
 
-// u = 2^-p for a format with p significand bits: 2^-53 (binary64), 2^-24 (binary32), 2^-11
-// (binary16).
-constexpr double unitRoundoff(DeclaredPrecision p) {
+// What a format is, for the tolerances: its name, its unit roundoff u = 2^-p for p significand
+// bits, and its smallest positive normal number (below it a format holds fewer significant bits,
+// so relative errors there are measured against it).
+struct FormatFacts {
+    const char* name;
+    double unitRoundoff;
+    double smallestNormal;
+};
+
+constexpr FormatFacts formatFacts(DeclaredPrecision p) {
     switch (p) {
-        case DeclaredPrecision::Float32: return 0x1p-24;
-        case DeclaredPrecision::Float16: return 0x1p-11;
+        case DeclaredPrecision::Float32: return {"float32", 0x1p-24, 0x1p-126};
+        case DeclaredPrecision::Float16: return {"float16", 0x1p-11, 0x1p-14};
         case DeclaredPrecision::Float64: break;
     }
-    return 0x1p-53;
+    return {"float64", 0x1p-53, 0x1p-1022};
 }
 
-// The smallest positive normal number: 2^-1022, 2^-126, 2^-14. Below it a format holds fewer
-// significant bits, so relative errors there are measured against it.
-constexpr double smallestNormal(DeclaredPrecision p) {
-    switch (p) {
-        case DeclaredPrecision::Float32: return 0x1p-126;
-        case DeclaredPrecision::Float16: return 0x1p-14;
-        case DeclaredPrecision::Float64: break;
-    }
-    return 0x1p-1022;
-}
+// 2^-53 (binary64), 2^-24 (binary32), 2^-11 (binary16).
+constexpr double unitRoundoff(DeclaredPrecision p) { return formatFacts(p).unitRoundoff; }
 
-constexpr const char* toString(DeclaredPrecision p) {
-    switch (p) {
-        case DeclaredPrecision::Float32: return "float32";
-        case DeclaredPrecision::Float16: return "float16";
-        case DeclaredPrecision::Float64: break;
-    }
-    return "float64";
-}
+// 2^-1022, 2^-126, 2^-14.
+constexpr double smallestNormal(DeclaredPrecision p) { return formatFacts(p).smallestNormal; }
+
+constexpr const char* toString(DeclaredPrecision p) { return formatFacts(p).name; }
 
 // "float64", "float32" or "float16"; nullopt for anything else.
 constexpr std::optional<DeclaredPrecision> parseDeclaredPrecision(std::string_view text) {

@@ -104,18 +104,22 @@ constexpr T powInt(T x, unsigned n) {
     return result;
 }
 
-// x capped at T's largest finite value where T is a narrow format (binary16): shading code in
-// half precision caps what its format cannot hold (Filament's saturateMediump) rather than let an
-// overflow become inf, and inf·0 a NaN. Float and double hold every value a BRDF reaches, so
-// there x is returned unchanged (an inf stays inf for the finiteness validator to see).
+// Whether T's lanes are a narrow format (binary16: 5 exponent bits, largest 65504, smallest normal
+// 2⁻¹⁴), for which the models take the paths that keep their values in range (models/half.h).
+template <typename T>
+inline constexpr bool kNarrowFormat = std::numeric_limits<LaneType<T>>::max_exponent <= 16;
+
+// x capped at T's largest finite value where T is a narrow format: shading code in half precision
+// caps what its format cannot hold (Filament's saturateMediump) rather than let an overflow become
+// inf, and inf·0 a NaN. Float and double hold every value a BRDF reaches, so there x is returned
+// unchanged (an inf stays inf for the finiteness validator to see).
 template <typename T>
 T saturateToFormat(T x) {
-    using Lane = LaneType<T>;
-    if constexpr (std::numeric_limits<Lane>::max_exponent > 16) {
-        return x;
-    } else {
-        const T largest(std::numeric_limits<Lane>::max());
+    if constexpr (kNarrowFormat<T>) {
+        const T largest(std::numeric_limits<LaneType<T>>::max());
         return select(x > largest, largest, x);
+    } else {
+        return x;
     }
 }
 
@@ -130,9 +134,8 @@ constexpr T belowOneOf() {
 // whose rounding error is a few ulps; a thousand ulps is far beyond rounding and far below any
 // real bug. In binary16 a thousand ulps is 1, so there the slack is 2⁻⁶ (16 ulps).
 template <typename T>
-inline constexpr T kDomainSlack = std::numeric_limits<T>::digits > 11
-                                      ? T(1024) * std::numeric_limits<T>::epsilon()
-                                      : T(16) * std::numeric_limits<T>::epsilon();
+inline constexpr T kDomainSlack = kNarrowFormat<T> ? T(16) * std::numeric_limits<T>::epsilon()
+                                                   : T(1024) * std::numeric_limits<T>::epsilon();
 
 // sqrt that clamps tiny negative rounding residue to 0 and reports a gross domain error as NaN,
 // so it propagates to the finiteness validator instead of being hidden.

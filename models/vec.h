@@ -47,7 +47,7 @@ constexpr Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
 template <typename T>
 T length(const Vec3<T>& a) {
     using std::sqrt;
-    if constexpr (std::numeric_limits<LaneType<T>>::max_exponent <= 16) {
+    if constexpr (kNarrowFormat<T>) {
         using std::abs;
         using std::max;
         const T largest = max(abs(a.x), max(abs(a.y), abs(a.z)));

@@ -76,7 +76,7 @@ Vec3<T> sampleCosinePowerLobe(Vec2<T> u, T exponent) {
     T t = log1p(-u.x) / (exponent + T(1));
     T cosTheta = exp(t);
     T sinTheta;
-    if constexpr (std::numeric_limits<LaneType<T>>::max_exponent <= 16) sinTheta = safeSqrt(-expm1(T(2) * t));
+    if constexpr (kNarrowFormat<T>) sinTheta = safeSqrt(-expm1(T(2) * t));
     else sinTheta = safeSqrt(T(1) - cosTheta * cosTheta);
     return sphericalDirection(sinTheta, cosTheta, T(2) * kPi<T> * u.y);
 }
@@ -88,17 +88,24 @@ T cosinePowerLobePdf(T cosTheta, T exponent) {
     return (exponent + T(1)) * T(0.5) * kInvPi<T> * pow(cosTheta, exponent);
 }
 
-// The same pdf at a unit direction w: in a narrow format (binary16) w.z rounds to 1 near the axis
-// while w.x² + w.y² = sin²θ stays exact, so cos^n θ is formed as exp((n/2)·ln(1 − sin²θ)) there.
+// cos^n θ from sin²θ, as exp((n/2)·ln(1 − sin²θ)): for a narrow format (binary16), in which cos θ
+// rounds to 1 near the axis while sin²θ = x² + y² keeps its bits. sin²θ is kept below 1, so n = 0
+// gives 1 at the horizon too.
+template <typename T>
+T cosinePowerFromSine2(T sin2Theta, T exponent) {
+    using std::exp;
+    using std::log1p;
+    using std::min;
+    return exp(T(0.5) * exponent * log1p(-min(sin2Theta, belowOneOf<T>())));
+}
+
+// The same pdf at a unit direction w; in a narrow format cos^n θ is formed from sin²θ
+// (cosinePowerFromSine2).
 template <typename T>
 T cosinePowerLobePdf(const Vec3<T>& w, T exponent) {
-    if constexpr (std::numeric_limits<LaneType<T>>::max_exponent <= 16) {
-        using std::exp;
-        using std::log1p;
-        using std::min;
+    if constexpr (kNarrowFormat<T>) {
         if (w.z <= T(0)) return T(0);
-        const T sin2Theta = min(w.x * w.x + w.y * w.y, belowOneOf<T>());
-        return (exponent + T(1)) * T(0.5) * kInvPi<T> * exp(T(0.5) * exponent * log1p(-sin2Theta));
+        return (exponent + T(1)) * T(0.5) * kInvPi<T> * cosinePowerFromSine2(w.x * w.x + w.y * w.y, exponent);
     } else {
         return cosinePowerLobePdf(w.z, exponent);
     }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -35,8 +36,7 @@ Image readImage(const std::filesystem::path& file) {
     const char* const rgb[] = {"R", "G", "B"};
     for (int c = 0; c < 3; ++c) {
         const std::string name = c < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[c] : "";
-        const std::string base = channelBaseName(name);
-        if (!name.empty() && base != rgb[c] && base != std::string(1, static_cast<char>(rgb[c][0] + 'a' - 'A')))
+        if (!name.empty() && !OIIO::Strutil::iequals(channelBaseName(name), rgb[c]))
             throw std::runtime_error(file.string() + ": channel " + std::to_string(c) + " is '" + name +
                                      "'; expected R, G, B as the first three channels");
     }
@@ -49,9 +49,10 @@ Image readImage(const std::filesystem::path& file) {
     // encoding is refused rather than compared as if it were linear.
     const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
     const bool srgb = OIIO::Strutil::iequals(colorSpace, "sRGB");
-    const bool linear = colorSpace.empty() || OIIO::Strutil::iequals(colorSpace, "Linear") ||
-                        OIIO::Strutil::iequals(colorSpace, "scene_linear") || OIIO::Strutil::iequals(colorSpace, "lin_srgb") ||
-                        OIIO::Strutil::iequals(colorSpace, "lin_rec709");  // Rec. 709 primaries are sRGB's
+    // Linear with sRGB's primaries (Rec. 709's are the same), under the names OpenImageIO uses.
+    constexpr const char* kLinearNames[] = {"", "Linear", "scene_linear", "lin_srgb", "lin_rec709"};
+    const bool linear = std::any_of(std::begin(kLinearNames), std::end(kLinearNames),
+                                    [&](const char* n) { return OIIO::Strutil::iequals(colorSpace, n); });
     if (!srgb && !linear)
         throw std::runtime_error(file.string() + ": colour encoding '" + colorSpace +
                                  "'; expected linear (EXR) or sRGB (PNG)");

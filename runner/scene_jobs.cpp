@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -91,15 +92,14 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
     // A scene or reference image the user named that the scene tool cannot use (malformed, a
     // truncated image, channels other than R, G, B, another size) is bad input: exit 2 with the
     // tool's message, nothing written. In the references folder it stays an ERROR of the run.
-    if (!options.scenes.empty())
-        for (const SceneRun& run : runs)
-            if (run.badInput) {
-                std::error_code ignored;
-                fs::remove_all(work, ignored);
-                err << "shadecheck compare: " << *run.badInput;
-                if (!run.badInput->empty() && run.badInput->back() != '\n') err << "\n";
-                return 2;
-            }
+    const auto refused = std::find_if(runs.begin(), runs.end(), [](const SceneRun& run) { return run.badInput.has_value(); });
+    if (!options.scenes.empty() && refused != runs.end()) {
+        std::error_code ignored;
+        fs::remove_all(work, ignored);
+        err << "shadecheck compare: " << *refused->badInput;
+        if (!refused->badInput->empty() && refused->badInput->back() != '\n') err << "\n";
+        return 2;
+    }
     for (auto& run : runs) {
         out << summaryLine(run.result) << "\n    reproduce: " << run.result.reproduce << "\n";
         if (!run.result.message.empty() && run.result.verdict != Verdict::Pass) out << "    " << run.result.message << "\n";

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "models/model_handle.h"
+#include "models/parameters.h"
 #include "validators/evaluation_error.h"
 
 namespace shadecheck {
@@ -89,7 +90,7 @@ inline constexpr double kSymmetryRoundings = 16.0;
 
 // What a symmetry verdict's threshold text adds: the allowance, and the precision it is taken at.
 inline std::string roundingAllowanceText(DeclaredPrecision p) {
-    return std::string(" beyond rounding, 16u(2 + k1 + k2) with u of ") + toString(p);
+    return " beyond rounding, " + shortestNumber(kSymmetryRoundings) + "u(2 + k1 + k2) with u of " + toString(p);
 }
 
 inline Rgb<double> roundingAllowance(const ModelHandle& model, const Vec3<double>& wi1, const Vec3<double>& wo1,

@@ -59,8 +59,8 @@ struct Tally {
 Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_t seed,
                   std::uint64_t samples, const SphereGrid& grid) {
     constexpr std::uint64_t kBlocks = 32;
-    const double floor = std::max(1e-300, smallestNormal(model.precision()));
     const double roundoff = unitRoundoff(model.precision()), normal = smallestNormal(model.precision());
+    const double floor = std::max(1e-300, normal);
     const bool gatherPdfRounding = model.precision() != DeclaredPrecision::Float64;
     std::vector<Tally> parts(kBlocks);
     tbb::parallel_for(std::uint64_t(0), kBlocks, [&](std::uint64_t block) {
@@ -214,15 +214,19 @@ struct IncidenceOutcome {
     std::string topCells;
 };
 
-// The share of cell (i, ·)'s mass that rounding in precision u may move across its edges
-// (kSampleRoundings in sampling.h).
-double roundingShareOfCell(int i, const SphereGrid& grid, double u) {
+// Per θ row of the grid, the share of a cell's mass that rounding in precision u may move across
+// its edges (kSampleRoundings in sampling.h).
+std::vector<double> roundingSharePerRow(const SphereGrid& grid, double u) {
     const double dTheta = kPi<double> / grid.thetaBins, dPhi = 2.0 * kPi<double> / grid.phiBins;
-    const double theta = (i + 0.5) * dTheta, sinTheta = std::sin(theta);
     const double ku = kSampleRoundings * u, resolution = std::sqrt(ku);
-    const double rTheta = ku / std::max(std::abs(sinTheta * std::cos(theta)), resolution);
-    const double rPhi = ku / std::max(sinTheta, resolution);
-    return std::min(1.0, rTheta / dTheta + rPhi / (sinTheta * dPhi));
+    std::vector<double> share(grid.thetaBins);
+    for (int i = 0; i < grid.thetaBins; ++i) {
+        const double theta = (i + 0.5) * dTheta, sinTheta = std::sin(theta);
+        const double rTheta = ku / std::max(std::abs(sinTheta * std::cos(theta)), resolution);
+        const double rPhi = ku / std::max(sinTheta, resolution);
+        share[i] = std::min(1.0, rTheta / dTheta + rPhi / (sinTheta * dPhi));
+    }
+    return share;
 }
 
 IncidenceOutcome runIncidence(const ModelHandle& model, const Vec3<double>& wo, std::uint64_t seed,
@@ -235,7 +239,7 @@ IncidenceOutcome runIncidence(const ModelHandle& model, const Vec3<double>& wo, 
     const double n = static_cast<double>(samples);
     std::vector<double> expected(grid.cells()), expectedVariance(grid.cells());
     double integralUncertainty = 0.0;
-    const double u = unitRoundoff(model.precision());
+    const std::vector<double> sampleRoundingShare = roundingSharePerRow(grid, unitRoundoff(model.precision()));
     // The pdf's rounding per cell: the mean over the cell's checked samples, or over all of them
     // in a cell that holds none.
     const Tally& t = out.tally;
@@ -250,7 +254,7 @@ IncidenceOutcome runIncidence(const ModelHandle& model, const Vec3<double>& wo, 
     double integralRounding = 0.0;
     for (int c = 0; c < grid.cells(); ++c) {
         expected[c] = out.table.probability[c] * n;
-        const double sampleRounding = roundingShareOfCell(c / grid.phiBins, grid, u) * expected[c];
+        const double sampleRounding = sampleRoundingShare[c / grid.phiBins] * expected[c];
         expectedVariance[c] = sqr(out.table.uncertainty[c] * n) + sqr(sampleRounding) + sqr(pdfRounding[c] * expected[c]);
         out.pdfIntegral += out.table.probability[c];
         integralUncertainty += out.table.uncertainty[c];
