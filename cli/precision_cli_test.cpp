@@ -2,7 +2,8 @@
 // and fails when judged as float64; a 2% asymmetry planted in it is still caught in float32;
 // float Lambert, Phong and Oren-Nayar pass, and each with a planted fault fails its validator; a
 // plugin built against ABI version 1 loads as float64 and --precision declares another; every
-// record, and its reproduce line, says the precision it was judged at.
+// record, and its reproduce line, says the precision it was judged at; the differential check's
+// tolerance is the candidate's format's.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -54,6 +55,37 @@ TEST_F(Precision, APlantedAsymmetryIsCaughtInFloat32) {
         runShadecheck({"validate", "--plugin", plugin("ggx_plugin_float32_asymmetric"), "--json", json.string()});
     EXPECT_EQ(run.exitCode, 1) << run.output << run.errorOutput;
     EXPECT_EQ(failedValidators(readJsonReport(json)), std::set<std::string>{"reciprocity"});
+}
+
+// The differential check allows 64 roundings of the candidate's format per unit of condition: a
+// correct GGX in half (Filament's mediump formulation) passes against the double reference at
+// half's 64·2⁻¹¹, and fails at float32's 64·2⁻²⁴ (what was applied to every candidate before);
+// the same code with α = r instead of r² still fails in half. It also passes every validator.
+TEST_F(Precision, TheDifferentialToleranceIsTheCandidatesAndAHalfGgxIsJudgedByIt) {
+    const auto against = [&](const std::string& kind, const std::string& json, std::vector<std::string> extra = {}) {
+        std::vector<std::string> args = {"validate", "--plugin", plugin("ggx_plugin_" + kind), "--reference",
+                                         "cook-torrance-ggx-smith-correlated-schlick", "--map", "alpha=roughness^2",
+                                         "--validator", "differential", "--diff-eval-only", "--json", (dir_ / json).string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return runShadecheck(args);
+    };
+    const ChildOutcome right = against("float16", "right.json");
+    EXPECT_EQ(right.exitCode, 0) << right.output << right.errorOutput;
+    const Report report = readJsonReport(dir_ / "right.json");
+    ASSERT_EQ(report.results.size(), 1u);
+    EXPECT_EQ(report.results[0].precision, "float16");
+    EXPECT_EQ(report.results[0].threshold, 64.0 * 0x1p-11);
+    EXPECT_GT(report.results[0].figure, 64.0 * 0x1p-24) << "a half GGX is not as close as float's tolerance";
+
+    const ChildOutcome atFloatTolerance = against("float16", "tight.json", {"--diff-tolerance", "3.814697265625e-06"});
+    EXPECT_EQ(atFloatTolerance.exitCode, 1) << atFloatTolerance.output;
+
+    const ChildOutcome unsquared = against("float16_unsquared", "unsquared.json");
+    EXPECT_EQ(unsquared.exitCode, 1) << unsquared.output << unsquared.errorOutput;
+    EXPECT_GT(readJsonReport(dir_ / "unsquared.json").results.at(0).figure, 1.0);
+
+    const ChildOutcome suite = runShadecheck({"validate", "--plugin", plugin("ggx_plugin_float16")});
+    EXPECT_EQ(suite.exitCode, 0) << suite.output << suite.errorOutput;
 }
 
 // Lambert, normalised Phong (with its own sampler) and Oren-Nayar computed in float and in half

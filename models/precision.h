@@ -12,21 +12,22 @@ namespace shadecheck {
 enum class DeclaredPrecision { Float64, Float32, Float16 };
 
 // What a format is, for the tolerances: its name, its unit roundoff u = 2^-p for p significand
-// bits, and its smallest positive normal number (below it a format holds fewer significant bits,
-// so relative errors there are measured against it).
+// bits, its smallest positive normal number (below it a format holds fewer significant bits,
+// so relative errors there are measured against it) and its largest finite number.
 struct FormatFacts {
     const char* name;
     double unitRoundoff;
     double smallestNormal;
+    double largestFinite;
 };
 
 constexpr FormatFacts formatFacts(DeclaredPrecision p) {
     switch (p) {
-        case DeclaredPrecision::Float32: return {"float32", 0x1p-24, 0x1p-126};
-        case DeclaredPrecision::Float16: return {"float16", 0x1p-11, 0x1p-14};
+        case DeclaredPrecision::Float32: return {"float32", 0x1p-24, 0x1p-126, 0x1.fffffep127};
+        case DeclaredPrecision::Float16: return {"float16", 0x1p-11, 0x1p-14, 65504.0};
         case DeclaredPrecision::Float64: break;
     }
-    return {"float64", 0x1p-53, 0x1p-1022};
+    return {"float64", 0x1p-53, 0x1p-1022, 0x1.fffffffffffffp1023};
 }
 
 // 2^-53 (binary64), 2^-24 (binary32), 2^-11 (binary16).
@@ -34,6 +35,9 @@ constexpr double unitRoundoff(DeclaredPrecision p) { return formatFacts(p).unitR
 
 // 2^-1022, 2^-126, 2^-14.
 constexpr double smallestNormal(DeclaredPrecision p) { return formatFacts(p).smallestNormal; }
+
+// 1.8e308, 3.4e38, 65504.
+constexpr double largestFinite(DeclaredPrecision p) { return formatFacts(p).largestFinite; }
 
 constexpr const char* toString(DeclaredPrecision p) { return formatFacts(p).name; }
 

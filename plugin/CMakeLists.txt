@@ -40,9 +40,9 @@ if(SHADECHECK_BUILD_TESTS)
     target_compile_definitions(half_plugin_${kind} PRIVATE FLOAT_PLUGIN_HALF)
     list(APPEND test_plugins float_plugin_${kind} half_plugin_${kind})
   endforeach()
-  # GGX plugins for the differential check: the right one, two wrong but valid ones, and the right
-  # one in float (also with a planted asymmetry) for the declared precision.
-  foreach(kind IN ITEMS right unsquared schlick4 float32 float32_asymmetric)
+  # GGX plugins for the differential check: the right one, two wrong but valid ones, the right one
+  # in float (also with a planted asymmetry) and in half (also unsquared) for the declared precision.
+  foreach(kind IN ITEMS right unsquared schlick4 float32 float32_asymmetric float16 float16_unsquared)
     shadecheck_test_plugin(ggx_plugin_${kind} tests/ggx_plugin.c GGX_PLUGIN_KIND_${kind})
   endforeach()
   add_executable(plugin_probe tests/plugin_probe.cpp)

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "models/half.h"
 #include "models/rng.h"
 #include "validators/directions.h"
 #include "validators/relative_error.h"
@@ -15,7 +16,12 @@
 namespace shadecheck {
 namespace {
 
-Vec3<double> roundedToFloat(const Vec3<double>& w) { return vecCast<double>(vecCast<float>(w)); }
+// w as the nearest direction a caller in `format` holds: float for float32 and float64 (the
+// reference's float rounding is measured there), half for float16.
+Vec3<double> roundedTo(DeclaredPrecision format, const Vec3<double>& w) {
+    if (format == DeclaredPrecision::Float16) return vecCast<double>(vecCast<Half>(w));
+    return vecCast<double>(vecCast<float>(w));
+}
 
 // Where a quantity was found, and how bad it was there.
 struct Location {
@@ -92,12 +98,29 @@ Rgb<double> referenceFloatRounding(const ModelHandle& reference, const Vec3<doub
     return out;
 }
 
+// What the candidate's format allows: the tolerance per unit of condition, how many of the
+// reference's float roundings (scaled to the format), and the largest value the format holds. A
+// reference value beyond that is compared as that value: the format cannot hold more, and
+// careful code in it saturates there (models/scalar.h, saturateToFormat).
+struct Allowance {
+    double tolerance;
+    double roundingFactor;
+    double ceiling;
+
+    static Allowance of(const DifferentialConfig& config, DeclaredPrecision format) {
+        return {toleranceFor(config, format), config.referenceRoundingFactor * referenceRoundingScale(format),
+                largestFinite(format)};
+    }
+    double held(double reference) const { return std::clamp(reference, -ceiling, ceiling); }
+};
+
 void compareEval(const Point& point, const std::vector<DirectionPair>& pairs, const DifferentialReference& reference,
-                 const DifferentialConfig& config, ErrorTally& tally) {
+                 const Allowance& allowance, ErrorTally& tally) {
     std::vector<Rgb<double>> values(pairs.size()), candidates(pairs.size());
     double peak = 0.0;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         values[k] = point.reference.eval(pairs[k].first, pairs[k].second);
+        for (int c = 0; c < 3; ++c) values[k][c] = allowance.held(values[k][c]);
         candidates[k] = point.candidate.eval(pairs[k].first, pairs[k].second);
         for (int c = 0; c < 3; ++c) {
             if (std::isfinite(values[k][c])) peak = std::max(peak, std::abs(values[k][c]));
@@ -113,8 +136,8 @@ void compareEval(const Point& point, const std::vector<DirectionPair>& pairs, co
         const Rgb<double> uncertainty = reference.uncertainty ? reference.uncertainty(wi, wo) : Rgb<double>(0.0);
         const Rgb<double> rounding = referenceFloatRounding(point.reference, wi, wo, want);
         for (int c = 0; c < 3; ++c) {
-            double allowed = allowedError(config.tolerance, condition[c], want[c], floor,
-                                          uncertainty[c] + config.referenceRoundingFactor * rounding[c]);
+            double allowed = allowedError(allowance.tolerance, condition[c], want[c], floor,
+                                          uncertainty[c] + allowance.roundingFactor * rounding[c]);
             double relative = relativeError(got[c], want[c], floor);
             double ratio = ratioOf(got[c], want[c], allowed);
             tally.offer(relative, ratio, {0, 0, wi, wo, point.candidateParameters, point.referenceParameters, ""}, [&] {
@@ -128,11 +151,12 @@ void compareEval(const Point& point, const std::vector<DirectionPair>& pairs, co
     }
 }
 
-void comparePdf(const Point& point, const std::vector<DirectionPair>& pairs, double tolerance, ErrorTally& tally) {
+void comparePdf(const Point& point, const std::vector<DirectionPair>& pairs, const Allowance& allowance,
+                ErrorTally& tally) {
     std::vector<double> values(pairs.size()), candidates(pairs.size());
     double peak = 0.0;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
-        values[k] = point.reference.pdf(pairs[k].first, pairs[k].second);
+        values[k] = allowance.held(point.reference.pdf(pairs[k].first, pairs[k].second));
         candidates[k] = point.candidate.pdf(pairs[k].first, pairs[k].second);
         if (std::isfinite(values[k])) peak = std::max(peak, std::abs(values[k]));
         if (std::isfinite(candidates[k])) peak = std::max(peak, std::abs(candidates[k]));
@@ -142,7 +166,7 @@ void comparePdf(const Point& point, const std::vector<DirectionPair>& pairs, dou
         const auto& [wi, wo] = pairs[k];
         const double want = values[k], got = candidates[k];
         const double condition = pdfCondition(point.reference, wi, wo, want, floor);
-        const double allowed = allowedError(tolerance, condition, want, floor, 0.0);
+        const double allowed = allowedError(allowance.tolerance, condition, want, floor, 0.0);
         const double relative = relativeError(got, want, floor), ratio = ratioOf(got, want, allowed);
         tally.offer(relative, ratio, {0, 0, wi, wo, point.candidateParameters, point.referenceParameters, ""}, [&] {
             std::ostringstream s;
@@ -215,7 +239,7 @@ std::vector<Vec3<double>> samplingIncidences(Tier tier) {
         wos.push_back(directionAtDegrees(0.0, 0.0));
         wos.push_back(directionAtDegrees(65.0, 200.0));
     }
-    for (auto& w : wos) w = roundedToFloat(w);
+    for (auto& w : wos) w = roundedTo(DeclaredPrecision::Float32, w);
     return wos;
 }
 
@@ -280,12 +304,17 @@ DifferentialReference builtinReference(const ModelEntry& model) {
     return reference;
 }
 
-std::vector<DirectionPair> differentialPairs(Tier tier, std::uint64_t seed) {
+double toleranceFor(const DifferentialConfig& config, DeclaredPrecision candidate) {
+    return config.tolerance.value_or(differentialTolerance(candidate));
+}
+
+std::vector<DirectionPair> differentialPairs(Tier tier, std::uint64_t seed, DeclaredPrecision format) {
     std::vector<DirectionPair> pairs;
     constexpr PerTier<int> kRandomPairs{64, 512};
+    const double resolvedCosine = std::sqrt(smallestNormal(format));
     for (const auto& [wi, wo] : validationPairs(seed, kRandomPairs(tier), false)) {
-        DirectionPair p{roundedToFloat(wi), roundedToFloat(wo)};
-        if (wellConditioned(p)) pairs.push_back(p);
+        DirectionPair p{roundedTo(format, wi), roundedTo(format, wo)};
+        if (wellConditioned(p) && std::min(p.first.z, p.second.z) >= resolvedCosine) pairs.push_back(p);
     }
     return pairs;
 }
@@ -301,7 +330,10 @@ ValidationResult compareWithReference(const ModelEntry& candidate, const std::ve
     r.seed = config.seed;
     r.tier = toString(config.tier);
     r.figureName = "max relative error";
-    r.threshold = config.tolerance;
+    r.precision = toString(candidate.precision);
+    const Allowance allowance = Allowance::of(config, candidate.precision);
+    const double tolerance = allowance.tolerance;
+    r.threshold = tolerance;
     const bool withPdf = config.comparePdf && reference.comparePdf;
     const bool withSampling = config.compareSampling && reference.compareSampling;
 
@@ -322,7 +354,7 @@ ValidationResult compareWithReference(const ModelEntry& candidate, const std::ve
     }
 
     std::vector<DirectionPair> pairs;
-    for (const auto& p : differentialPairs(config.tier, config.seed))
+    for (const auto& p : differentialPairs(config.tier, config.seed, candidate.precision))
         if (std::min(p.first.z, p.second.z) >= reference.minimumCosine) pairs.push_back(p);
     ErrorTally eval{"eval", {}, {}, 0.0, 0}, pdf{"pdf", {}, {}, 0.0, 0};
     SamplingOutcome sampling;
@@ -337,8 +369,8 @@ ValidationResult compareWithReference(const ModelEntry& candidate, const std::ve
             points.push_back({candidates[k], references[k], presets[k]->name + ": " + presets[k]->values.toString(),
                               reference.model.schema.empty() ? reference.model.info.name : referenceValues[k].toString()});
         for (const Point& point : points) {
-            compareEval(point, pairs, reference, config, eval);
-            if (withPdf) comparePdf(point, pairs, config.tolerance, pdf);
+            compareEval(point, pairs, reference, allowance, eval);
+            if (withPdf) comparePdf(point, pairs, allowance, pdf);
         }
         if (withSampling) {
             sampling = compareSampling(points, config.tier, config.seed, config.sampleScale);
@@ -375,7 +407,7 @@ ValidationResult compareWithReference(const ModelEntry& candidate, const std::ve
     r.figure = std::max(eval.largestRelative.relative, withPdf ? pdf.largestRelative.relative : 0.0);
     {
         std::ostringstream t;
-        t << "<= " << config.tolerance << " x max(1, condition) per value";
+        t << "<= " << tolerance << " x max(1, condition) per value (" << toString(candidate.precision) << ")";
         if (withSampling) t << "; sampling p >= " << alpha;
         r.thresholdText = t.str();
     }

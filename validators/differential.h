@@ -13,7 +13,9 @@
 // the reference parameters that took their default.
 #pragma once
 
+#include <algorithm>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,24 @@ namespace shadecheck {
 // by orders of magnitude (their relative errors are 1e-2 and more).
 inline constexpr double kDifferentialTolerance = 64.0 * unitRoundoff(DeclaredPrecision::Float32);
 
+// The default tolerance for a candidate computing in `p`: the same 64 roundings, of p's unit
+// roundoff, and never less than float32's (the compared directions are float values, and a
+// double candidate may order its operations differently from the reference): 3.8e-6 for float64
+// and float32, 64·2^-11 ≈ 0.031 for float16. Measured (cli/precision_cli_test.cpp): a correct
+// half GGX (plugin/tests/ggx_plugin.c) is off by at most 0.014 relative, and its largest
+// error/allowed ratio is 0.075; the faults the check exists for stay far outside even half's
+// tolerance (α = r instead of r² there: relative error 61).
+constexpr double differentialTolerance(DeclaredPrecision p) {
+    return 64.0 * std::max(unitRoundoff(p), unitRoundoff(DeclaredPrecision::Float32));
+}
+
+// How much larger the reference formula's rounding is in the candidate's format than in float,
+// where it is measured (DifferentialConfig::referenceRoundingFactor): to first order a formula's
+// rounding error is proportional to u, so u_p / u_float32 for a narrower format, 1 otherwise.
+constexpr double referenceRoundingScale(DeclaredPrecision p) {
+    return std::max(1.0, unitRoundoff(p) / unitRoundoff(DeclaredPrecision::Float32));
+}
+
 // Family-wise significance of the sampling comparison over all incidences and parameter points,
 // Šidák-corrected per test, as the sampling validator's.
 inline constexpr double kDifferentialSignificance = 0.01;
@@ -44,7 +64,8 @@ inline constexpr double kDifferentialSignificance = 0.01;
 struct DifferentialConfig {
     Tier tier = Tier::Quick;
     std::uint64_t seed = 0;
-    double tolerance = kDifferentialTolerance;  // per unit of condition
+    // Per unit of condition; empty: differentialTolerance(the candidate's precision).
+    std::optional<double> tolerance;
     // Also allowed: this many times the reference formula's own float rounding at each point
     // (|f_float − f_double| of the reference), when it has a float instantiation. It covers
     // rounding that the input condition does not see: cancellation inside the formula (exact
@@ -83,10 +104,18 @@ ValidationResult compareWithReference(const ModelEntry& candidate, const std::ve
                                       const DifferentialReference& reference, const ParameterMap& map,
                                       const DifferentialConfig& config);
 
-// The (wi, wo) pairs compared: validationPairs (grazing cosines down to 1e-7, azimuths, random
-// and near-mirror pairs) rounded to float, so a float candidate and a double reference see the
-// same inputs and only the formula's own rounding remains; without the pairs near wi = −wo whose
-// half vector is not defined to float precision (directions.h, kMinHalfVectorLength).
-std::vector<std::pair<Vec3<double>, Vec3<double>>> differentialPairs(Tier tier, std::uint64_t seed);
+// The tolerance per unit of condition the comparison of a candidate in `candidate` uses.
+double toleranceFor(const DifferentialConfig& config, DeclaredPrecision candidate);
+
+// The (wi, wo) pairs compared for a candidate computing in `format`: validationPairs (grazing
+// cosines down to 1e-7, azimuths, random and near-mirror pairs) rounded to float (to half for a
+// float16 candidate), so the candidate and the double reference see the same inputs and only the
+// formula's own rounding remains; without the pairs near wi = −wo whose half vector is not
+// defined to float precision (directions.h, kMinHalfVectorLength), and without cosines below the
+// square root of the format's smallest normal number (2^-7 in half, 2^-63 in float): below it
+// the product cosθi·cosθo that every BRDF's denominator holds is subnormal, with fewer
+// significant bits than the format has, and a correct formula in that format cannot resolve f.
+std::vector<std::pair<Vec3<double>, Vec3<double>>> differentialPairs(Tier tier, std::uint64_t seed,
+                                                                     DeclaredPrecision format);
 
 }  // namespace shadecheck

@@ -328,7 +328,7 @@ TEST(WrongButValid, BeckmannWhereGgxIsNamedIsCaughtInEvalAndSampling) {
 
 TEST(PinnedValues, PinCountPairsHalfOfThemGrazingSpreadOverTheGrid) {
     const std::uint64_t seed = 7;
-    const auto all = differentialPairs(Tier::Quick, seed);
+    const auto all = differentialPairs(Tier::Quick, seed, DeclaredPrecision::Float32);
     const auto pinned = pinnedPairs(Tier::Quick, seed, 64);
     ASSERT_EQ(pinned.size(), 64u);
     int grazing = 0;

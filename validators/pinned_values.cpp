@@ -22,7 +22,7 @@ void takeEvenlySpread(const std::vector<DirectionPair>& from, std::size_t count,
 }  // namespace
 
 std::vector<DirectionPair> pinnedPairs(Tier tier, std::uint64_t seed, std::size_t count) {
-    const std::vector<DirectionPair> all = differentialPairs(tier, seed);
+    const std::vector<DirectionPair> all = differentialPairs(tier, seed, DeclaredPrecision::Float32);
     if (count >= all.size()) return all;
     std::vector<DirectionPair> grazing, other;
     for (const auto& p : all) (std::min(p.first.z, p.second.z) <= kGrazingPinCosine ? grazing : other).push_back(p);
@@ -56,10 +56,13 @@ ValidationResult compareWithPinnedValues(const ModelEntry& candidate, const std:
     r.seed = config.seed;
     r.tier = toString(config.tier);
     r.figureName = "max relative error";
-    r.threshold = config.tolerance;
+    r.precision = toString(candidate.precision);
+    const double tolerance = toleranceFor(config, candidate.precision);
+    const double roundingFactor = config.referenceRoundingFactor * referenceRoundingScale(candidate.precision);
+    r.threshold = tolerance;
     {
         std::ostringstream t;
-        t << "<= " << config.tolerance << " x max(1, condition) per value";
+        t << "<= " << tolerance << " x max(1, condition) per value (" << toString(candidate.precision) << ")";
         r.thresholdText = t.str();
     }
 
@@ -117,9 +120,8 @@ ValidationResult compareWithPinnedValues(const ModelEntry& candidate, const std:
                 }
                 for (int c = 0; c < 3; ++c) {
                     double relative = relativeError(got[k][c], pin.value[c], floor);
-                    double allowed = config.tolerance * std::max(1.0, condition[c]) *
-                                         std::max(std::abs(pin.value[c]), floor) +
-                                     config.referenceRoundingFactor * rounding[c];
+                    double allowed = tolerance * std::max(1.0, condition[c]) * std::max(std::abs(pin.value[c]), floor) +
+                                     roundingFactor * rounding[c];
                     double error = std::abs(got[k][c] - pin.value[c]);
                     double ratio = !std::isfinite(error) ? std::numeric_limits<double>::infinity()
                                    : error == 0.0       ? 0.0
