@@ -30,5 +30,5 @@ if(SHADECHECK_BUILD_TESTS)
     LIBRARIES shadecheck::plugin shadecheck::report)
   add_dependencies(cli_commands_test shadecheck shadecheck_scene)
   target_compile_definitions(cli_commands_test PRIVATE SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"
-    SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
+    SHADECHECK_SCENE_EXE="$<TARGET_FILE:shadecheck_scene>" SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
 endif()

@@ -30,6 +30,10 @@ std::filesystem::path selfPath(const char* argv0) {
     return error ? std::filesystem::path(argv0) : exe;
 }
 
+// A count the user gives (jobs, samples, pins): 1 to 2^20, so that a refusal states a short range
+// (CLI11's PositiveNumber states one up to 1.8e308 in 300 digits).
+const CLI::Range kCount(1, 1 << 20);
+
 // --json, --junit, --markdown and --html: where a subcommand writes its reports.
 void addReportOutputs(CLI::App& command, shadecheck::runner::OutputOptions& outputs) {
     command.add_option("--json", outputs.json, "Write the JSON report here");
@@ -96,12 +100,12 @@ int main(int argc, char** argv) {
     validate->add_option("--pin-count", v.differential.pinCount,
                          "--write-reference-values: direction pairs per parameter setting, half of them grazing, "
                          "evenly spread over the grid (default 64; more than the grid's ~1100 writes all)")
-        ->check(CLI::PositiveNumber);
+        ->check(kCount);
     validate->add_option("--diff-tolerance", v.differential.tolerance,
                          "Relative tolerance of the differential check per unit of condition (default 64 float ulps, 3.8e-6)");
     validate->add_flag("--diff-eval-only", v.differential.evalOnly, "Differential check: compare eval only, not pdf and sampling");
 
-    validate->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(CLI::PositiveNumber);
+    validate->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(kCount);
 
     shadecheck::runner::RenderOptions renderOptions;
     CLI::App* render = app.add_subcommand(
@@ -112,7 +116,7 @@ int main(int argc, char** argv) {
     render->add_option("--size", renderOptions.size, "Width and height (default: the scene's)")->expected(2);
     render->add_option("--integrator", renderOptions.integrator, "povray (default), direct or furnace");
     render->add_option("--samples", renderOptions.samples, "Samples per pixel of the furnace integrator (default 256)")
-        ->check(CLI::PositiveNumber);
+        ->check(kCount);
     render->add_flag("--distant-approximation", renderOptions.distantApproximation,
                      "The lecture's distant light and viewer: one constant half vector H");
     render->add_option("--scene-tool", renderOptions.sceneTool, "The shadecheck_scene executable (default: the built one)");
@@ -129,7 +133,7 @@ int main(int argc, char** argv) {
     compare->add_option("--references", compareOptions.references, "Folder of reference scenes (default: the built-in ones)");
     compare->add_option("--scene-tool", compareOptions.sceneTool, "The shadecheck_scene executable (default: the built one)");
     addReportOutputs(*compare, compareOptions.outputs);
-    compare->add_option("--jobs", jobs, "Scenes compared at once (default: one per core)")->check(CLI::PositiveNumber);
+    compare->add_option("--jobs", jobs, "Scenes compared at once (default: one per core)")->check(kCount);
     shadecheck::cli::addIsaOption(*compare, isa);
 
     shadecheck::runner::BenchOptions benchOptions;
@@ -165,7 +169,7 @@ int main(int argc, char** argv) {
     report->add_option("--references", r.references, "Folder of reference scenes (default: the source tree's references/)");
     report->add_option("--scene-tool", r.sceneTool, "The shadecheck_scene executable (default: the built one)");
     report->add_option("--trade", r.trade, "Plot this speed/accuracy trade JSON (from shadecheck bench --trade --json FILE)");
-    report->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(CLI::PositiveNumber);
+    report->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(kCount);
     shadecheck::cli::addIsaOption(*report, isa);
     std::vector<std::filesystem::path> mergeFiles;
     report->add_option("--merge", mergeFiles,

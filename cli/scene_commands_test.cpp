@@ -39,6 +39,25 @@ TEST_F(SceneCommands, RenderOfAMissingSceneIsBadInputNamingIt) {
     EXPECT_NE(help.output.find("Example: shadecheck render"), std::string::npos) << help.output;
 }
 
+// A folder is a reference scene (whose scene.pov and povray.exr only the regeneration script
+// writes) when it holds scene.json and povray.exr; a user's folder holding a scene.json alone
+// may take its scene.pov.
+TEST_F(SceneCommands, ExportBesideAUsersSceneIsAllowedAndIntoAReferenceIsRefused) {
+    fs::copy_file(kScene / "scene.json", dir_ / "scene.json");
+    const auto exportTo = [&](const fs::path& pov) {
+        return runIsolated({SHADECHECK_SCENE_EXE, "export", (dir_ / "scene.json").string(), pov.string()},
+                           std::chrono::seconds(60));
+    };
+    ChildOutcome beside = exportTo(dir_ / "scene.pov");
+    EXPECT_EQ(beside.exitCode, 0) << beside.errorOutput;
+    EXPECT_TRUE(fs::is_regular_file(dir_ / "scene.pov"));
+    fs::copy_file(kScene / "povray.exr", dir_ / "povray.exr");
+    ChildOutcome reference = exportTo(dir_ / "scene.pov");
+    EXPECT_EQ(reference.exitCode, 2);
+    EXPECT_NE(reference.errorOutput.find("refusing to overwrite the reference file"), std::string::npos)
+        << reference.errorOutput;
+}
+
 TEST_F(SceneCommands, CompareOneReferenceSceneWritesItsVerdict) {
     const fs::path json = dir_ / "compare.json", junit = dir_ / "compare.xml";
     ChildOutcome run = runShadecheck({"compare", kScene.string(), "--json", json.string(), "--junit", junit.string()});

@@ -169,6 +169,16 @@ void writeWhole(const fs::path& path, std::string_view contents, const fs::path&
 
 void checkReplaceable(const fs::path& target, Replaced kind) {
     std::error_code error;
+    if (kind == Replaced::File) {
+        const fs::path folder = directoryOf(target);
+        const fs::file_status parent = fs::status(folder, error);
+        if (!fs::exists(parent))
+            throw OutputRefused("cannot write '" + target.string() + "': the folder '" + folder.string() +
+                                "' does not exist (create it first)");
+        if (!fs::is_directory(parent))
+            throw OutputRefused("cannot write '" + target.string() + "': '" + folder.string() + "' is " +
+                                describeType(parent) + ", not a folder");
+    }
     const fs::file_status st = fs::symlink_status(target, error);
     if (!fs::exists(st)) return;
     const std::string refusing = "refusing to replace '" + target.string() + "': ";

@@ -38,7 +38,7 @@ inline constexpr const char* kWrittenByShadecheck = ".written-by-shadecheck";
 
 // Throws OutputRefused when `target` exists and is not what a replacement of this kind may
 // replace: a file is replaced only if it is a regular file, a folder only if it is empty or holds
-// kWrittenByShadecheck. Commands call it for every output before any work, so a refusal costs
+// kWrittenByShadecheck; and when a file's folder does not exist. Commands call it for every output before any work, so a refusal costs
 // nothing; replaceAtomically checks again.
 void checkReplaceable(const std::filesystem::path& target, Replaced kind);
 

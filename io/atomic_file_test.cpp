@@ -45,13 +45,26 @@ TEST_F(AtomicFile, ReplacesTheFileAndLeavesNoTemporary) {
 TEST_F(AtomicFile, FailureNamesThePathAndKeepsTheOldFile) {
     auto target = dir_ / "report.json";
     writeFileAtomically(target, "good");
-    // A directory that does not exist: the temporary file cannot be created.
+    // A folder that does not exist, or a file where the folder goes: refused as bad usage (exit 2)
+    // before anything is staged, naming the output and the folder.
     auto impossible = dir_ / "missing-dir" / "report.json";
     try {
         writeFileAtomically(impossible, "x");
         ADD_FAILURE() << "no error";
     } catch (const FileWriteError& e) {
-        EXPECT_NE(std::string(e.what()).find(impossible.string()), std::string::npos) << e.what();
+        EXPECT_EQ(exitCodeOf(e), 2) << e.what();
+        EXPECT_NE(std::string(e.what()).find("cannot write '" + impossible.string() + "': the folder '" +
+                                             (dir_ / "missing-dir").string() + "' does not exist"),
+                  std::string::npos)
+            << e.what();
+    }
+    try {
+        writeFileAtomically(target / "inside.json", "x");
+        ADD_FAILURE() << "no error";
+    } catch (const FileWriteError& e) {
+        EXPECT_EQ(exitCodeOf(e), 2) << e.what();
+        EXPECT_NE(std::string(e.what()).find("'" + target.string() + "' is a file, not a folder"), std::string::npos)
+            << e.what();
     }
     // Renaming onto a non-empty directory fails after the temporary was written: the temporary
     // is removed and nothing else changes.

@@ -23,6 +23,12 @@ private:
     std::string problem_;
 };
 
+// The size of `path`, after checking that it exists and is a regular file (or a link to one).
+// Throws InputFileError naming the path and the reason: "no such file", "it is a FIFO, not a
+// regular file" (a folder, a character device such as /dev/zero, ...). Every reader calls it (or
+// readFileWhole) before opening an input.
+std::uintmax_t regularFileSize(const std::filesystem::path& path);
+
 // The bytes of `path`. Throws InputFileError naming the path and the reason (missing, not a
 // regular file and what it is, larger than `maxBytes`, unreadable).
 std::string readFileWhole(const std::filesystem::path& path, std::uintmax_t maxBytes);

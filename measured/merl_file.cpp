@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "io/read_file.h"
 
 namespace shadecheck {
 namespace {
@@ -45,9 +46,12 @@ const char* const kChannelNames[3] = {"R", "G", "B"};
 }  // namespace
 
 MerlBrdf readMerlFile(const std::filesystem::path& path) {
-    std::error_code ec;
-    std::uint64_t fileSize = std::filesystem::file_size(path, ec);
-    if (ec) throw MerlFileError("MERL file " + path.string() + ": cannot be read: " + ec.message());
+    std::uint64_t fileSize = 0;
+    try {
+        fileSize = regularFileSize(path);  // a FIFO would block, a folder has no size
+    } catch (const InputFileError& e) {
+        throw MerlFileError(std::string("MERL file ") + e.what());
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw MerlFileError("MERL file " + path.string() + ": cannot be opened");
 

@@ -22,7 +22,7 @@ target_link_libraries(shadecheck_render
 # 0.7 s of start-up in every process that links it.
 add_library(shadecheck_render_io STATIC image_io.cpp)
 add_library(shadecheck::render_io ALIAS shadecheck_render_io)
-target_link_libraries(shadecheck_render_io PUBLIC shadecheck::render PRIVATE PkgConfig::OIIO)
+target_link_libraries(shadecheck_render_io PUBLIC shadecheck::render PRIVATE shadecheck::io PkgConfig::OIIO)
 
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(render_test AREA render

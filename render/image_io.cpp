@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/read_file.h"
 #include "render/scene.h"
 
 namespace shadecheck::render {
@@ -25,6 +26,11 @@ std::string channelBaseName(const std::string& name) {
 }  // namespace
 
 Image readImage(const std::filesystem::path& file) {
+    try {
+        regularFileSize(file);  // a FIFO would block OpenImageIO, a folder reads as "could not open"
+    } catch (const InputFileError& e) {
+        throw std::runtime_error(e.what());
+    }
     auto in = OIIO::ImageInput::open(file.string());
     if (!in) throw std::runtime_error(file.string() + ": cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();

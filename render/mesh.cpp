@@ -9,6 +9,9 @@
 #include <string_view>
 #include <system_error>
 
+#include "io/read_file.h"
+#include "render/coordinate_limit.h"
+
 namespace shadecheck::render {
 namespace {
 
@@ -46,27 +49,53 @@ std::optional<Integer> parseInteger(std::string_view token) {
     return value;
 }
 
-// A finite number that also fits a float (vertices are stored as float).
-std::optional<double> parseCoordinate(std::string_view token) {
+// How large a number may be: a position lies in the scene's coordinate range, any other value
+// (a normal, which is normalised; a property nothing reads) fits a float, as mesh data is stored.
+enum class Range { Position, Float };
+
+const char* rangeText(Range range) {
+    return range == Range::Position ? "within ±1e7, the scene's coordinate range" : "within float range";
+}
+
+std::optional<double> parseNumber(std::string_view token, Range range) {
     double value = 0.0;
     auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
-    if (!std::isfinite(value) || std::abs(value) > 3.0e38) return std::nullopt;  // FLT_MAX ≈ 3.4e38
+    const double bound = range == Range::Position ? kMaxCoordinate : 3.0e38;  // FLT_MAX ≈ 3.4e38
+    if (!std::isfinite(value) || std::abs(value) > bound) return std::nullopt;
     return value;
 }
 
-Vec3<float> threeCoordinates(const std::vector<std::string_view>& w, std::size_t first,
-                             const std::filesystem::path& file, long long line, const char* what) {
+Vec3<float> threeNumbers(const std::vector<std::string_view>& w, std::size_t first, const std::filesystem::path& file,
+                         long long line, const char* what, Range range) {
     if (w.size() < first + 3) fail(file, line, std::string("expected three numbers for ") + what);
     double v[3];
     for (int k = 0; k < 3; ++k) {
-        auto parsed = parseCoordinate(w[first + k]);
+        auto parsed = parseNumber(w[first + k], range);
         if (!parsed)
-            fail(file, line, std::string("expected a finite number (within float range) for ") + what + ", got " +
+            fail(file, line, std::string("expected a finite number (") + rangeText(range) + ") for " + what + ", got " +
                                  shown(w[first + k]));
         v[k] = *parsed;
     }
     return vecCast<float>(Vec3<double>{v[0], v[1], v[2]});
+}
+
+// The longest line a mesh file may have: the longest statement either format needs (a face of
+// a few hundred corners) is a few KiB, and a file that is one endless line is refused after
+// this many bytes instead of being read into memory.
+constexpr std::size_t kMaxMeshLineBytes = 1 << 16;
+
+// Reads the next line into `line` (without its '\n'); false at the end of the input.
+bool readLine(std::istream& in, std::string& line, const std::filesystem::path& file, long long lineNumber) {
+    line.clear();
+    std::streambuf& buffer = *in.rdbuf();
+    for (int c = buffer.sbumpc(); c != std::char_traits<char>::eof(); c = buffer.sbumpc()) {
+        if (c == '\n') return true;
+        if (line.size() == kMaxMeshLineBytes)
+            fail(file, lineNumber, "line longer than " + std::to_string(kMaxMeshLineBytes) + " bytes");
+        line.push_back(static_cast<char>(c));
+    }
+    return !line.empty();
 }
 
 void requireNonZero(const Vec3<float>& n, const std::filesystem::path& file, long long line) {
@@ -111,19 +140,19 @@ Mesh readObjStream(std::istream& in, const std::filesystem::path& file, bool smo
                                        std::to_string(count) + " defined so far)");
         return static_cast<std::uint32_t>(resolved);
     };
-    while (std::getline(in, line)) {
+    while (readLine(in, line, file, lineNumber + 1)) {
         ++lineNumber;
         const std::vector<std::string_view> w = words(line);
         if (w.empty() || w[0][0] == '#') continue;
         if (w[0] == "v") {
             if (mesh.vertices.size() >= kMaxMeshVertices)
                 fail(file, lineNumber, "more than " + std::to_string(kMaxMeshVertices) + " vertices (the limit of a mesh)");
-            mesh.vertices.push_back(threeCoordinates(w, 1, file, lineNumber, "a vertex"));
+            mesh.vertices.push_back(threeNumbers(w, 1, file, lineNumber, "a vertex", Range::Position));
             normalOfVertex.push_back(UINT32_MAX);
         } else if (w[0] == "vn") {
             if (fileNormals.size() >= kMaxMeshVertices)
                 fail(file, lineNumber, "more than " + std::to_string(kMaxMeshVertices) + " normals (the limit of a mesh)");
-            fileNormals.push_back(threeCoordinates(w, 1, file, lineNumber, "a normal"));
+            fileNormals.push_back(threeNumbers(w, 1, file, lineNumber, "a normal", Range::Float));
             requireNonZero(fileNormals.back(), file, lineNumber);
         } else if (w[0] == "f") {
             if (w.size() < 4) fail(file, lineNumber, "a face needs at least 3 vertices, got " + std::to_string(w.size() - 1));
@@ -173,11 +202,11 @@ struct PlyElement {
 Mesh readPlyStream(std::istream& in, const std::filesystem::path& file, bool smooth) {
     std::string line;
     long long lineNumber = 1;
-    if (!std::getline(in, line) || words(line) != std::vector<std::string_view>{"ply"})
+    if (!readLine(in, line, file, 1) || words(line) != std::vector<std::string_view>{"ply"})
         fail(file, 1, "not a PLY file (expected 'ply' on the first line)");
     bool haveFormat = false, haveEnd = false;
     std::vector<PlyElement> elements;
-    while (std::getline(in, line)) {
+    while (readLine(in, line, file, lineNumber + 1)) {
         ++lineNumber;
         const std::vector<std::string_view> w = words(line);
         if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
@@ -244,7 +273,7 @@ Mesh readPlyStream(std::istream& in, const std::filesystem::path& file, bool smo
         }
         for (std::uint64_t k = 0; k < e.count; ++k) {
             ++lineNumber;
-            if (!std::getline(in, line))
+            if (!readLine(in, line, file, lineNumber))
                 fail(file, lineNumber, "the file ends inside element '" + e.name + "' (item " + std::to_string(k) +
                                            " of " + std::to_string(e.count) + ")");
             if (e.name == "vertex") {
@@ -254,10 +283,12 @@ Mesh readPlyStream(std::istream& in, const std::filesystem::path& file, bool smo
                                                std::to_string(w.size()));
                 std::vector<double> values(e.properties.size());
                 for (std::size_t c = 0; c < values.size(); ++c) {
-                    auto parsed = parseCoordinate(w[c]);
+                    const int property = static_cast<int>(c);
+                    const Range range = property == cx || property == cy || property == cz ? Range::Position : Range::Float;
+                    auto parsed = parseNumber(w[c], range);
                     if (!parsed)
-                        fail(file, lineNumber, "expected a finite number (within float range) for vertex property '" +
-                                                   e.properties[c] + "', got " + shown(w[c]));
+                        fail(file, lineNumber, std::string("expected a finite number (") + rangeText(range) +
+                                                   ") for vertex property '" + e.properties[c] + "', got " + shown(w[c]));
                     values[c] = *parsed;
                 }
                 mesh.vertices.push_back(vecCast<float>(Vec3<double>{values[cx], values[cy], values[cz]}));
@@ -295,6 +326,11 @@ Mesh readPlyStream(std::istream& in, const std::filesystem::path& file, bool smo
 }
 
 std::ifstream openMesh(const std::filesystem::path& file) {
+    try {
+        regularFileSize(file);  // a FIFO would block, /dev/zero never end
+    } catch (const InputFileError& e) {
+        throw MeshError(e.what());
+    }
     std::ifstream in(file, std::ios::binary);
     if (!in) fail(file, 0, "cannot open the mesh file");
     return in;

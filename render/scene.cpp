@@ -12,6 +12,7 @@
 #include "io/printable_text.h"
 #include "io/read_file.h"
 #include "models/povray_finish.h"
+#include "render/coordinate_limit.h"
 #include "models/registry.h"
 
 namespace shadecheck::render {
@@ -36,13 +37,6 @@ std::string name(const Node& node) {
                   std::to_string(*at) + "; a name is printable text");
     return text;
 }
-
-// Every coordinate and vector component of a scene lies within ±kMaxCoordinate: POV-Ray discards
-// intersections farther than its MAX_DISTANCE = 1e7 (shared/reference/povray-3.7-shading.md), so a
-// scene reaching beyond it renders differently there by construction, and Embree, which
-// intersects in float, still holds positions at 1e7 to one unit. Beyond it (1e300, or a mesh
-// vertex at 1e39 that float rounds to infinity) Embree's BVH builder and POV-Ray's parser fail.
-constexpr double kMaxCoordinate = 1e7;
 
 Vec3d vec3(const Node& node) {
     if (!node.value().is_array() || node.value().size() != 3)

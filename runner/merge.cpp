@@ -67,10 +67,21 @@ Report mergeReports(const std::vector<std::filesystem::path>& files) {
         }
         merged.meta.wallSeconds = std::max(merged.meta.wallSeconds, m.wallSeconds);
     }
+    // The missing shards, the first few named: a shard of 1/1000000 must not give a 16 MB message.
+    constexpr int kNamedMissing = 8;
     std::string missing;
-    for (int k = 0; k < count; ++k)
-        if (!shardFiles.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k + 1) + "/" + std::to_string(count);
-    if (!missing.empty()) throw MergeError("shard " + missing + " is missing: the merged report would not cover the suite");
+    int missingCount = 0;
+    for (int k = 0; k < count; ++k) {
+        if (shardFiles.count(k)) continue;
+        if (++missingCount <= kNamedMissing)
+            missing += (missing.empty() ? "" : ", ") + std::to_string(k + 1) + "/" + std::to_string(count);
+    }
+    if (missingCount > kNamedMissing)
+        missing += " and " + std::to_string(missingCount - kNamedMissing) + " more (" + std::to_string(missingCount) +
+                   " of " + std::to_string(count) + " missing)";
+    if (missingCount > 0)
+        throw MergeError(std::string(missingCount == 1 ? "shard " : "shards ") + missing +
+                         (missingCount == 1 ? " is" : " are") + " missing: the merged report would not cover the suite");
     // Every case of the enumeration, and nothing else: an emptied shard, one with results
     // removed or replaced, or shards of another selection do not merge.
     std::vector<std::string> keys;

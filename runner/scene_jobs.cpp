@@ -10,6 +10,7 @@
 #include <ostream>
 
 #include "io/atomic_file.h"
+#include "io/read_file.h"
 #include "plugin/isolated_process.h"
 #include "runner/install_layout.h"
 #include "runner/scene_compare.h"
@@ -21,11 +22,21 @@ namespace fs = std::filesystem;
 
 fs::path sceneTool(const fs::path& option) { return option.empty() ? defaultSceneTool() : option; }
 
+// Empty when `file` is a regular file, else why it is not ("PATH: it is a FIFO, not a regular file").
+std::string whyNotReadable(const fs::path& file) {
+    try {
+        regularFileSize(file);
+        return {};
+    } catch (const InputFileError& e) {
+        return e.what();
+    }
+}
+
 }  // namespace
 
 int runRender(const RenderOptions& options, std::ostream& err) {
-    if (!fs::is_regular_file(options.scene)) {
-        err << "shadecheck render: scene '" << options.scene.string() << "': no such file\n";
+    if (const std::string why = whyNotReadable(options.scene); !why.empty()) {
+        err << "shadecheck render: scene: " << why << "\n";
         return 2;
     }
     std::vector<std::string> args{sceneTool(options.sceneTool).string(), "render", options.scene.string(),
@@ -61,9 +72,9 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
         }
         const fs::path& path = options.scenes.front();
         const fs::path scene = fs::is_directory(path) ? path / "scene.json" : path;
-        for (const fs::path& file : {scene, options.referenceImage}) {
-            if (!fs::is_regular_file(file)) {
-                err << "shadecheck compare: '" << file.string() << "': no such file\n";
+        for (const auto& [what, file] : {std::pair{"scene", scene}, std::pair{"reference image", options.referenceImage}}) {
+            if (const std::string why = whyNotReadable(file); !why.empty()) {
+                err << "shadecheck compare: " << what << ": " << why << "\n";
                 return 2;
             }
         }

@@ -4,6 +4,7 @@
 // no output created or clobbered.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -45,6 +46,7 @@ struct BadInput {
     std::string model;  // parameters: the model whose schema applies
     int exitCode = 2;
     std::vector<std::string> message;  // substrings the message must contain
+    std::string fifo;  // made at run time (git cannot hold a FIFO): the input, and {fifo} in args
 };
 
 const fs::path kCorpus = BAD_INPUTS_DIR;
@@ -54,7 +56,7 @@ std::vector<BadInput> loadCases() {
     nlohmann::json manifest = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
     std::vector<BadInput> cases;
     if (!manifest.is_object() || !manifest.contains("cases")) {
-        cases.push_back({"manifest_unreadable", "none", "cases.json", false, {}, {}, 2, {}});
+        cases.push_back({"manifest_unreadable", "none", "cases.json", false, {}, {}, 2, {}, {}});
         return cases;
     }
     for (const auto& c : manifest["cases"]) {
@@ -67,6 +69,7 @@ std::vector<BadInput> loadCases() {
         b.model = c.value("model", "");
         b.exitCode = c.value("exit", 2);
         b.message = c.value("message", std::vector<std::string>{});
+        b.fifo = c.value("fifo", "");
         cases.push_back(b);
     }
     return cases;
@@ -112,10 +115,23 @@ Refusal refusal(Read&& read) {
 void checkCase(const BadInput& c) {
     SCOPED_TRACE("bad-input case " + c.name);
     ASSERT_NE(c.run, "none") << kCorpus / "cases.json" << " is not a JSON object with 'cases'";
-    const fs::path input = c.input.empty() ? fs::path() : kCorpus / c.input;
+    fs::path input = c.input.empty() ? fs::path() : kCorpus / c.input;
     if (!c.input.empty()) {
         ASSERT_EQ(fs::exists(input), !c.absent) << "case " << c.name << ": input " << input;
     }
+    // A FIFO nothing writes to: a reader that opens it without checking blocks, and the case
+    // ends by ctest's timeout.
+    const fs::path fifoFolder = fs::temp_directory_path() / ("shadecheck-fifo-" + std::to_string(::getpid()) + "-" + c.name);
+    if (!c.fifo.empty()) {
+        fs::remove_all(fifoFolder);
+        fs::create_directories(fifoFolder);
+        ASSERT_EQ(::mkfifo((fifoFolder / c.fifo).c_str(), 0600), 0) << "case " << c.name;
+        if (c.input.empty()) input = fifoFolder / c.fifo;
+    }
+    struct RemoveFifo {
+        const fs::path& folder;
+        ~RemoveFifo() { fs::remove_all(folder); }
+    } removeFifo{fifoFolder};
     const auto corpusBefore = snapshot(kCorpus);
 
     std::string message;
@@ -130,6 +146,7 @@ void checkCase(const BadInput& c) {
                                                            {"{out}", out.string()},
                                                            {"{previous}", previous.string()},
                                                            {"{dir}", kCorpus.string()},
+                                                           {"{fifo}", (fifoFolder / c.fifo).string()},
                                                            {"{plugins}", TEST_PLUGIN_DIR}};
         std::vector<std::string> argv = {c.run == "shadecheck"         ? SHADECHECK_EXE
                                          : c.run == "shadecheck_scene" ? SHADECHECK_SCENE_EXE
@@ -210,9 +227,9 @@ TEST(BadInputs, BenchCompareAcceptsTheGoodFixtures) {
 }
 
 // The corpus is big enough to mean something, and every case names a distinct file or command.
-TEST(BadInputCorpus, HoldsAtLeastSixtyDistinctCases) {
+TEST(BadInputCorpus, HoldsAtLeast250DistinctCases) {
     const auto cases = loadCases();
-    EXPECT_GE(cases.size(), 60u);
+    EXPECT_GE(cases.size(), 250u);
     std::map<std::string, int> names;
     const std::vector<std::string> runners = {"scene",      "obj",        "ply",
                                               "merl",       "parameters", "report",

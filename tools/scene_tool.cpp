@@ -134,13 +134,23 @@ void parseOptions(const std::vector<std::string>& args, std::size_t first, ToolO
     }
 }
 
-// True for the committed files of a reference scene (a folder holding scene.json): only
-// scripts/regenerate-references replaces them, by its own temporary names.
+// True for the committed files of a reference scene (a folder holding scene.json and POV-Ray's
+// render of it, povray.exr): only scripts/regenerate-references replaces them, by its own
+// temporary names. A folder of the user's that holds a scene.json alone is not a reference.
 bool isReferenceFile(const std::filesystem::path& file) {
     const std::string name = file.filename().string();
     if (name != "povray.exr" && name != "scene.pov" && name != "scene.json") return false;
     const std::filesystem::path dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-    return std::filesystem::exists(dir / "scene.json");
+    return std::filesystem::exists(dir / "scene.json") && std::filesystem::exists(dir / "povray.exr");
+}
+
+// An image output is .exr (linear float) or .png (sRGB, 8 bits): the format follows the name.
+void requireImageName(const std::filesystem::path& file, const char* what) {
+    const std::string ext = file.extension().string();
+    if (ext != ".exr" && ext != ".png")
+        throw UsageError(std::string(what) + " '" + file.string() + "': " +
+                         (ext.empty() ? std::string("the name has no extension") : "'" + ext + "' is not an image type") +
+                         "; name it .exr (linear) or .png (sRGB)");
 }
 
 void refuseReferenceOutput(const std::filesystem::path& file) {
@@ -197,6 +207,7 @@ int main(int argc, char** argv) {
             parseOptions(args, 3, options);
             if (!options.difference.empty()) throw UsageError("--diff: only for compare");
             refuseOutput(args[2], {args[1]});
+            requireImageName(args[2], "output");
             const auto start = std::chrono::steady_clock::now();
             const Image image = renderWith(scene, options);
             const auto rendered = std::chrono::steady_clock::now();
@@ -213,9 +224,14 @@ int main(int argc, char** argv) {
             parseOptions(args, 3, options);
             if (options.width != 0) throw UsageError("--size: only for render");
             const std::vector<std::filesystem::path> inputs{args[1], args[2]};
-            if (!options.difference.empty()) refuseOutput(options.difference, inputs);
+            if (!options.difference.empty()) {
+                refuseOutput(options.difference, inputs);
+                if (std::filesystem::path(options.difference).extension() != ".png")
+                    throw UsageError("--diff '" + options.difference +
+                                     "': the difference image is written as .png (sRGB); name it .png");
+            }
             if (!options.resultFile.empty()) refuseOutput(options.resultFile, inputs);
-            if (!options.imagesDir.empty())
+            if (!options.imagesDir.empty() && std::filesystem::exists(options.imagesDir))  // else made below
                 for (const char* name : {"ours.png", "povray.png", "difference.png"})
                     refuseOutput(std::filesystem::path(options.imagesDir) / name, inputs);
             Image reference;

@@ -11,6 +11,13 @@ namespace {
 bool isNameStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool isNameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
+// The most operators and parentheses one expression may nest (each level is a stack frame here
+// and in the evaluation): real maps nest two or three; 10,000 would overflow the stack.
+constexpr int kMaxNesting = 64;
+
+// The longest map text: a map of every parameter of the largest model is a few hundred characters.
+constexpr std::size_t kMaxMapText = 4096;
+
 // Recursive descent over the whole map text; positions are offsets into it.
 class Parser {
 public:
@@ -100,8 +107,14 @@ private:
         }
     }
 
+    // Every recursion (parentheses, sqrt(, unary signs, powers) passes through here.
     MapExpression unary() {
         skipSpace();
+        if (++depth_ > kMaxNesting) fail("nested deeper than " + std::to_string(kMaxNesting) + " levels");
+        struct Leave {
+            int& depth;
+            ~Leave() { --depth; }
+        } leave{depth_};
         std::size_t column = pos_ + 1;
         if (accept('-')) {
             MapExpression e;
@@ -158,6 +171,7 @@ private:
 
     std::string_view text_;
     std::size_t pos_ = 0;
+    int depth_ = 0;
 };
 
 void checkNames(const MapExpression& e, const std::string& mapText, const std::vector<ParameterSpec>& candidate) {
@@ -210,6 +224,9 @@ const ParameterSpec* findSpec(const std::vector<ParameterSpec>& schema, std::str
 }  // namespace
 
 ParameterMap ParameterMap::parse(std::string_view text) {
+    if (text.size() > kMaxMapText)
+        throw ParameterMapError("--map: " + std::to_string(text.size()) + " characters, more than the limit of " +
+                                std::to_string(kMaxMapText) + " (it begins '" + std::string(text.substr(0, 40)) + "...')");
     ParameterMap map;
     map.text_ = std::string(text);
     map.assignments_ = Parser(text).assignments();
