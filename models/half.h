@@ -6,9 +6,9 @@
 // correctly rounded binary16 result: rounding twice is innocuous when the wider format has at
 // least 2p + 2 significand bits (Figueroa 1995, "When is double rounding innocuous?"), and float's
 // 24 = 2·11 + 2. Library functions (pow, exp, cos, …) are float's, rounded to binary16: within
-// an ulp of half, as a GPU's half-precision transcendentals are. Storage is GCC and Clang's
-// _Float16 (x86-64 with SSE2, so every x86-64 CPU); arithmetic does not rely on the compiler's
-// own _Float16 support, which libstdc++ 12 lacks.
+// an ulp of half, as a GPU's half-precision transcendentals are. Storage is the 16 bits, converted
+// here rather than by the compiler's _Float16, which clang 14 (the fuzz build) lacks on x86 and
+// libstdc++ 12 has no maths for.
 #pragma once
 
 #include <bit>
@@ -20,22 +20,60 @@
 
 namespace shadecheck {
 
+// x rounded to the nearest binary16 value, ties to even (IEEE 754 roundTiesToEven): its bits.
+// Beyond the largest finite value x rounds to infinity; NaN stays NaN (quiet).
+constexpr std::uint16_t roundToHalfBits(double x) {
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+    const auto sign = static_cast<std::uint16_t>((bits >> 48) & 0x8000u);
+    const std::uint64_t magnitude = bits & 0x7fff'ffff'ffff'ffffu;
+    if (magnitude >= 0x7ff0'0000'0000'0000u)
+        return static_cast<std::uint16_t>(sign | (magnitude > 0x7ff0'0000'0000'0000u ? 0x7e00u : 0x7c00u));
+    const int exponent = static_cast<int>(magnitude >> 52) - 1023;
+    if (exponent < -25) return sign;  // below half the smallest subnormal 2⁻²⁴: rounds to zero
+    if (exponent > 15) return static_cast<std::uint16_t>(sign | 0x7c00u);
+    // The significand with its leading bit (a double subnormal has exponent −1023 and was returned).
+    const std::uint64_t significand = (magnitude & 0x000f'ffff'ffff'ffffu) | (1ull << 52);
+    // Keep 11 bits for a normal result, fewer for a subnormal one (its exponent is fixed at −14).
+    const int drop = 42 + (exponent < -14 ? -14 - exponent : 0);
+    std::uint64_t kept = significand >> drop;
+    const std::uint64_t rest = significand & ((1ull << drop) - 1), halfway = 1ull << (drop - 1);
+    if (rest > halfway || (rest == halfway && (kept & 1u))) ++kept;
+    if (exponent < -14) return static_cast<std::uint16_t>(sign | kept);  // 2¹⁰ after rounding is 2⁻¹⁴'s bits
+    // kept ∈ [2¹⁰, 2¹¹]: the biased exponent plus the leading bit carries a rounding up to 2¹¹.
+    const std::uint64_t result = (static_cast<std::uint64_t>(exponent + 14) << 10) + kept;
+    return static_cast<std::uint16_t>(sign | (result >= 0x7c00u ? 0x7c00u : result));
+}
+
+// The binary16 value with these bits, exactly, as a float.
+constexpr float halfBitsToFloat(std::uint16_t h) {
+    const std::uint32_t sign = static_cast<std::uint32_t>(h & 0x8000u) << 16;
+    const std::uint32_t exponent = (h >> 10) & 0x1fu, fraction = h & 0x3ffu;
+    if (exponent == 0) {  // zero or subnormal: fraction · 2⁻²⁴, exact in float
+        const float value = static_cast<float>(fraction) * 0x1p-24f;
+        return sign ? -value : value;
+    }
+    const std::uint32_t wideExponent = exponent == 31 ? 255 : exponent + 112;  // rebias 15 → 127
+    return std::bit_cast<float>(sign | (wideExponent << 23) | (fraction << 13));
+}
+
 class Half {
 public:
     Half() = default;
     template <typename A>
         requires std::is_arithmetic_v<A>
-    constexpr explicit Half(A x) : value_(static_cast<_Float16>(x)) {}
+    // From long double through double: differs from one rounding only within 2⁻⁵³ of a tie.
+    constexpr explicit Half(A x) : bits_(roundToHalfBits(static_cast<double>(x))) {}
 
     static constexpr Half fromBits(std::uint16_t bits) {
         Half h;
-        h.value_ = std::bit_cast<_Float16>(bits);
+        h.bits_ = bits;
         return h;
     }
+    constexpr std::uint16_t bits() const { return bits_; }
 
     template <typename A>
         requires std::is_arithmetic_v<A>
-    constexpr explicit operator A() const { return static_cast<A>(value_); }
+    constexpr explicit operator A() const { return static_cast<A>(wide()); }
 
     friend constexpr Half operator+(Half a, Half b) { return Half(a.wide() + b.wide()); }
     friend constexpr Half operator-(Half a, Half b) { return Half(a.wide() - b.wide()); }
@@ -79,8 +117,8 @@ public:
     friend bool isnan(Half x) { return std::isnan(x.wide()); }
 
 private:
-    constexpr float wide() const { return static_cast<float>(value_); }
-    _Float16 value_{};
+    constexpr float wide() const { return halfBitsToFloat(bits_); }
+    std::uint16_t bits_ = 0;
 };
 
 static_assert(sizeof(Half) == 2, "a 2-byte type is what precisionOf<T> calls float16");

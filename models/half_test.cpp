@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <algorithm>
+#include <bit>
 
 #include "models/rng.h"
 
@@ -56,6 +57,51 @@ TEST(Half, LimitsAreBinary16s) {
     EXPECT_EQ(static_cast<double>(Half(1.0) + Half(0x1.8p-11)), 1.0 + 0x1p-10);
     EXPECT_EQ(static_cast<double>(std::numbers::pi_v<Half>), roundToBinary16(std::numbers::pi));
 }
+
+// Every binary16 value converts to float and back to the same bits (NaNs to the quiet NaN).
+TEST(Half, EveryBinary16RoundTrips) {
+    for (std::uint32_t bits = 0; bits <= 0xffffu; ++bits) {
+        const auto h = static_cast<std::uint16_t>(bits);
+        const float value = halfBitsToFloat(h);
+        if (std::isnan(value)) {
+            EXPECT_EQ(roundToHalfBits(value) & 0x7e00u, 0x7e00u) << std::hex << bits;
+            continue;
+        }
+        ASSERT_EQ(roundToHalfBits(value), h) << std::hex << bits << " = " << value;
+    }
+}
+
+// Rounding at the edges of the format: subnormals, their ties, the smallest normal, overflow.
+TEST(Half, RoundsSubnormalsTiesAndOverflowToNearestEven) {
+    EXPECT_EQ(roundToHalfBits(0x1p-25), 0x0000u) << "half the smallest subnormal: a tie, to even (zero)";
+    EXPECT_EQ(roundToHalfBits(0x1.000001p-25), 0x0001u);
+    EXPECT_EQ(roundToHalfBits(-0x1.8p-24), 0x8002u) << "1.5 subnormal ulps: a tie, to even (2)";
+    EXPECT_EQ(roundToHalfBits(0x1.ff8p-15), 0x03ffu) << "the largest subnormal, 1023 * 2^-24";
+    EXPECT_EQ(roundToHalfBits(0x1.ffcp-15), 0x0400u) << "1023.5 * 2^-24: a tie, to even, out of the subnormals";
+    EXPECT_EQ(roundToHalfBits(65519.99), 0x7bffu);
+    EXPECT_EQ(roundToHalfBits(65520.0), 0x7c00u);
+    EXPECT_EQ(roundToHalfBits(1e300), 0x7c00u);
+    EXPECT_EQ(roundToHalfBits(-0.0), 0x8000u);
+    EXPECT_EQ(roundToHalfBits(1e-300), 0x0000u);
+    EXPECT_EQ(roundToHalfBits(std::numeric_limits<double>::denorm_min()), 0x0000u);
+}
+
+#if defined(__FLT16_MAX__)
+// Where the compiler has _Float16 (GCC on x86-64), its conversion agrees with Half's on a
+// million doubles spread over every binade binary16 touches, and on every half-way point.
+TEST(Half, AgreesWithTheCompilersFloat16) {
+    CounterRng rng(29, 0);
+    for (int i = 0; i < 1000000; ++i) {
+        const double x = std::ldexp(rng.uniform() - 0.5, static_cast<int>(rng.uniform() * 50.0) - 30);
+        ASSERT_EQ(roundToHalfBits(x), std::bit_cast<std::uint16_t>(static_cast<_Float16>(x))) << x;
+    }
+    for (std::uint32_t bits = 0; bits < 0x7bffu; ++bits) {
+        const double tie = (static_cast<double>(halfBitsToFloat(static_cast<std::uint16_t>(bits))) +
+                            static_cast<double>(halfBitsToFloat(static_cast<std::uint16_t>(bits + 1)))) / 2.0;
+        ASSERT_EQ(roundToHalfBits(tie), std::bit_cast<std::uint16_t>(static_cast<_Float16>(tie))) << tie;
+    }
+}
+#endif
 
 }  // namespace
 }  // namespace shadecheck

@@ -25,14 +25,37 @@ std::optional<Isa> parseIsa(std::string_view name) {
     return std::nullopt;
 }
 
+namespace {
+
+// Whether the CPU has every feature of x86-64 level 2, 3 or 4 (what the kernels are compiled
+// for). GCC tests a level by name; clang 14 (the fuzz build) knows single features only, so there
+// the level's defining ones are tested (v3's F16C, LZCNT and MOVBE came with AVX2 on every CPU).
+bool hasLevel(int level) {
+#if defined(__clang__)
+    const bool v2 = __builtin_cpu_supports("sse4.2") && __builtin_cpu_supports("popcnt");
+    const bool v3 = v2 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                    __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
+    const bool v4 = v3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                    __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+                    __builtin_cpu_supports("avx512vl");
+#else
+    const bool v2 = __builtin_cpu_supports("x86-64-v2");
+    const bool v3 = __builtin_cpu_supports("x86-64-v3");
+    const bool v4 = __builtin_cpu_supports("x86-64-v4");
+#endif
+    return level == 2 ? v2 : level == 3 ? v3 : v4;
+}
+
+}  // namespace
+
 bool cpuSupports(Isa isa) {
-    // libgcc's checks include the OS's XSAVE state (XCR0) for the AVX and AVX-512 registers.
+    // The runtime's checks include the OS's XSAVE state (XCR0) for the AVX and AVX-512 registers.
     switch (isa) {
         case Isa::Sse2: return true;  // part of x86-64
-        case Isa::Sse42: return __builtin_cpu_supports("x86-64-v2");
-        case Isa::Avx: return __builtin_cpu_supports("x86-64-v2") && __builtin_cpu_supports("avx");
-        case Isa::Avx2: return __builtin_cpu_supports("x86-64-v3");
-        case Isa::Avx512: return __builtin_cpu_supports("x86-64-v4");
+        case Isa::Sse42: return hasLevel(2);
+        case Isa::Avx: return hasLevel(2) && __builtin_cpu_supports("avx");
+        case Isa::Avx2: return hasLevel(3);
+        case Isa::Avx512: return hasLevel(4);
     }
     return false;
 }
