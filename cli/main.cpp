@@ -176,6 +176,14 @@ int main(int argc, char** argv) {
                        "Merge these shard JSON reports into one report instead (checks they cover the suite once)\n"
                        "Example: shadecheck report --merge shard-*.json --out merged-report");
 
+    // An empty value names nothing: `--model ''` or `--json ''` (a shell variable left unset)
+    // would silently mean "every model" or "no report". Every option that takes a value refuses one.
+    const CLI::Validator nonEmpty(
+        [](std::string& value) { return value.empty() ? "an empty value names nothing (give one, or leave the option out)" : ""; },
+        "", "NONEMPTY");
+    for (CLI::App* command : app.get_subcommands({}))
+        for (CLI::Option* option : command->get_options())
+            if (option->get_items_expected_min() > 0) option->check(nonEmpty);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
