@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
                          "evenly spread over the grid (default 64; more than the grid's ~1100 writes all)")
         ->check(kCount);
     validate->add_option("--diff-tolerance", v.differential.tolerance,
-                         "Relative tolerance of the differential check per unit of condition (default 64 float ulps, 3.8e-6)");
+                         "Relative tolerance of the differential check per unit of condition (default 64 roundings of the "
+                         "candidate's precision: 3.8e-6 for float64 and float32, 0.031 for float16)");
     validate->add_flag("--diff-eval-only", v.differential.evalOnly, "Differential check: compare eval only, not pdf and sampling");
 
     validate->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(kCount);

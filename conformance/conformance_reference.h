@@ -12,7 +12,7 @@ struct ConformanceReference {
     std::string model;            // a built-in model name; empty: no comparison with a model
     std::string map;              // the parameter map, "alpha=roughness^2"; empty: by name
     std::string referenceValues;  // a reference-values file (docs/reference-values.md); empty: none
-    double tolerance = 0.0;       // 0: the default, kDifferentialTolerance
+    double tolerance = 0.0;       // 0: the default, differentialTolerance(the model's precision)
     bool evalOnly = false;        // compare eval only, not pdf and the sample distribution
 };
 

@@ -27,7 +27,7 @@ struct DifferentialOptions {
     std::filesystem::path writeReferenceValues;
     std::size_t pinCount = kDefaultPinCount;   // direction pairs written per parameter setting
     std::string map;                           // "alpha=roughness^2, eta=1.5"
-    std::optional<double> tolerance;           // default kDifferentialTolerance
+    std::optional<double> tolerance;           // default differentialTolerance(the candidate's precision)
     bool evalOnly = false;                     // compare eval only (not pdf and sampling)
 
     bool comparing() const { return !reference.empty() || !referenceTable.empty() || !referenceValues.empty(); }

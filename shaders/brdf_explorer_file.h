@@ -1,0 +1,76 @@
+// BRDF Explorer's analytic .brdf files (Disney's BRDF Explorer): the parameters a file declares
+// and the GLSL that defines BRDF(L, V, N, X, Y), each with the file's line numbers, so that a
+// compiler error names the line of the user's file and not of the generated shader.
+//
+// The format, as read here:
+//   - the first line that is not blank or a '#' comment is "analytic";
+//   - between blocks, only blank and '#' comment lines;
+//   - "::begin parameters" ... "::end parameters": lines "float NAME MIN MAX DEFAULT",
+//     "color NAME R G B" (each in [0, 1]) and "bool NAME DEFAULT" (0, 1, true or false), and
+//     blank or '#' comment lines;
+//   - "::begin shader" ... "::end shader" (required, once): GLSL defining
+//     vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y), which sees each parameter by its name;
+//   - "::begin isFunc" ... "::end isFunc" (optional): GLSL defining
+//     vec3 sampleBRDF(float u, float v, vec3 normal, vec3 tangent, vec3 bitangent,
+//                     out vec3 wi, out float pdf).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "io/exit_status.h"
+#include "models/parameters.h"
+
+namespace shadecheck::shaders {
+
+// A malformed shader file. The message is "file:line: problem".
+class ShaderFileError : public std::runtime_error, public BadInput {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// The largest .brdf file read: the files in the wild are a few KiB.
+inline constexpr std::uintmax_t kMaxShaderFileBytes = 1u << 20;
+
+enum class ShaderParameterKind { Float, Color, Bool };
+
+// One declared parameter: a float has its range, a colour is in [0, 1] per channel, a bool is
+// a scalar 0 or 1 to the validators and a GLSL bool to the shader.
+struct ShaderParameter {
+    std::string name;
+    ShaderParameterKind kind = ShaderParameterKind::Float;
+    double min = 0.0;
+    double max = 1.0;
+    Rgb<double> defaultValue{0.0};
+    int line = 0;  // where the file declares it
+};
+
+// GLSL text cut from a file, and the line of the file its first line is.
+struct GlslSource {
+    std::string text;
+    int firstLine = 1;
+};
+
+struct BrdfExplorerFile {
+    std::filesystem::path file;
+    std::vector<ShaderParameter> parameters;
+    GlslSource shader;                   // defines BRDF(L, V, N, X, Y)
+    std::optional<GlslSource> sampler;   // defines sampleBRDF(...), from ::begin isFunc
+};
+
+// Reads and parses `file`. Throws ShaderFileError naming the file and line (or the reason the
+// file cannot be read: missing, not a regular file, larger than kMaxShaderFileBytes).
+BrdfExplorerFile readBrdfExplorerFile(const std::filesystem::path& file);
+
+// Parses the text of a .brdf file; `file` names it in messages.
+BrdfExplorerFile parseBrdfExplorer(std::string_view text, const std::filesystem::path& file);
+
+// The parameters as a model schema (a bool as a scalar in [0, 1]).
+std::vector<ParameterSpec> schemaOf(const std::vector<ShaderParameter>& parameters);
+
+}  // namespace shadecheck::shaders

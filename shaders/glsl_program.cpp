@@ -1,0 +1,104 @@
+#include "shaders/glsl_program.h"
+
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+
+#include <mutex>
+
+#include <sstream>
+
+namespace shadecheck::shaders {
+namespace {
+
+const char* glslType(ShaderParameterKind kind) {
+    switch (kind) {
+        case ShaderParameterKind::Color: return "vec3";
+        case ShaderParameterKind::Bool: return "bool";
+        case ShaderParameterKind::Float: break;
+    }
+    return "float";
+}
+
+// A string for a #line directive: the file name with '"' and '\' dropped (they cannot be escaped).
+std::string lineDirectiveName(const std::filesystem::path& file) {
+    std::string name;
+    for (char c : file.filename().string())
+        if (c != '"' && c != '\\' && c != '\n') name.push_back(c);
+    return name;
+}
+
+}  // namespace
+
+ParameterLayout parameterLayout(const std::vector<ShaderParameter>& parameters) {
+    ParameterLayout layout;
+    std::uint32_t offset = 0;
+    for (const auto& p : parameters) {
+        const bool vector = p.kind == ShaderParameterKind::Color;
+        const std::uint32_t alignment = vector ? 16 : 4;
+        offset = (offset + alignment - 1) / alignment * alignment;
+        layout.offsets.push_back(offset);
+        offset += vector ? 12 : 4;
+    }
+    layout.size = std::max<std::uint32_t>(16, (offset + 15) / 16 * 16);
+    return layout;
+}
+
+std::string brdfComputeShader(const BrdfExplorerFile& file) {
+    const ParameterLayout layout = parameterLayout(file.parameters);
+    std::ostringstream s;
+    s << "#version 450\n"
+         "#extension GL_GOOGLE_cpp_style_line_directive : require\n"
+         "layout(local_size_x = "
+      << kWorkGroupSize
+      << ") in;\n"
+         "layout(std430, set = 0, binding = 0) readonly buffer ShadecheckPairs { vec4 shadecheckDirections[]; };\n"
+         "layout(std430, set = 0, binding = 1) writeonly buffer ShadecheckValues { vec4 shadecheckValues[]; };\n"
+         "layout(std140, set = 0, binding = 2) uniform ShadecheckParameters {\n";
+    if (file.parameters.empty()) s << "    float shadecheckNoParameters;\n";
+    for (std::size_t k = 0; k < file.parameters.size(); ++k)
+        s << "    layout(offset = " << layout.offsets[k] << ") " << glslType(file.parameters[k].kind) << " "
+          << file.parameters[k].name << ";\n";
+    s << "};\n"
+         "layout(push_constant) uniform ShadecheckCount { uint shadecheckCount; };\n";
+    s << "#line " << file.shader.firstLine << " \"" << lineDirectiveName(file.file) << "\"\n" << file.shader.text;
+    s << "#line 1 \"shadecheck-generated-main\"\n"
+         "void main() {\n"
+         "    uint i = gl_GlobalInvocationID.x;\n"
+         "    if (i >= shadecheckCount) return;\n"
+         "    vec3 L = shadecheckDirections[2u * i].xyz;\n"
+         "    vec3 V = shadecheckDirections[2u * i + 1u].xyz;\n"
+         "    shadecheckValues[i] = vec4(BRDF(L, V, vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0)), 0.0);\n"
+         "}\n";
+    return s.str();
+}
+
+std::vector<std::uint32_t> compileComputeShader(const std::string& source, const std::string& name) {
+    // glslang's process-wide tables, made once (FinalizeProcess is left to the process's end).
+    static std::once_flag initialised;
+    std::call_once(initialised, [] { glslang::InitializeProcess(); });
+    glslang::TShader shader(EShLangCompute);
+    const char* text = source.c_str();
+    const char* names = name.c_str();
+    shader.setStringsWithLengthsAndNames(&text, nullptr, &names, 1);
+    shader.setEnvInput(glslang::EShSourceGlsl, EShLangCompute, glslang::EShClientVulkan, 100);
+    shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_1);
+    shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
+    const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
+    auto failure = [&](const char* log) {
+        std::string message = log;
+        while (!message.empty() && (message.back() == '\n' || message.back() == '\0')) message.pop_back();
+        return ShaderCompileError(message.empty() ? name + ": the shader does not compile" : message);
+    };
+    if (!shader.parse(GetDefaultResources(), 450, false, messages)) throw failure(shader.getInfoLog());
+    glslang::TProgram program;
+    program.addShader(&shader);
+    if (!program.link(messages)) throw failure(program.getInfoLog());
+    std::vector<std::uint32_t> spirv;
+    glslang::SpvOptions options;
+    options.disableOptimizer = false;
+    glslang::GlslangToSpv(*program.getIntermediate(EShLangCompute), spirv, &options);
+    return spirv;
+}
+
+}  // namespace shadecheck::shaders

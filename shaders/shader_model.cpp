@@ -1,0 +1,93 @@
+#include "shaders/shader_model.h"
+
+#include <cstring>
+#include <mutex>
+
+#include "models/warps.h"
+#include "shaders/glsl_program.h"
+
+namespace shadecheck::shaders {
+namespace {
+
+// The compiled shader on its device, shared by every handle of the model; one batch at a time.
+struct SharedEvaluator {
+    BrdfEvaluator evaluator;
+    std::mutex mutex;
+
+    SharedEvaluator(const std::vector<std::uint32_t>& spirv, std::uint32_t bytes, const std::string& device)
+        : evaluator(spirv, bytes, device) {}
+};
+
+// The uniform block's bytes for these parameter values (std140, parameterLayout).
+std::vector<std::byte> parameterBytes(const std::vector<ShaderParameter>& parameters, const ParameterSet& values) {
+    const ParameterLayout layout = parameterLayout(parameters);
+    std::vector<std::byte> bytes(layout.size);
+    for (std::size_t k = 0; k < parameters.size(); ++k) {
+        const Rgb<double> v = values.color(parameters[k].name);
+        std::byte* at = bytes.data() + layout.offsets[k];
+        if (parameters[k].kind == ShaderParameterKind::Bool) {
+            const std::uint32_t b = v.r != 0.0 ? 1u : 0u;
+            std::memcpy(at, &b, sizeof b);
+        } else {
+            const float channels[3] = {static_cast<float>(v.r), static_cast<float>(v.g), static_cast<float>(v.b)};
+            std::memcpy(at, channels, parameters[k].kind == ShaderParameterKind::Color ? 12 : 4);
+        }
+    }
+    return bytes;
+}
+
+struct ShaderBackend final : ModelHandle::Backend {
+    std::shared_ptr<SharedEvaluator> shared;
+    std::vector<std::byte> parameters;
+
+    Rgb<double> eval(const Vec3<double>& wi, const Vec3<double>& wo) const override {
+        const std::pair<Vec3<float>, Vec3<float>> pair{vecCast<float>(wi), vecCast<float>(wo)};
+        std::lock_guard lock(shared->mutex);
+        const Vec3<float> f = shared->evaluator.evaluate({&pair, 1}, parameters).front();
+        return {f.x, f.y, f.z};
+    }
+    double pdf(const Vec3<double>& wi, const Vec3<double>& wo) const override {
+        return wo.z > 0.0 ? cosineHemispherePdf(wi.z) : 0.0;
+    }
+    std::optional<BrdfSample<double>> sample(const Vec3<double>& wo, Vec2<double> u, double) const override {
+        if (!(wo.z > 0.0)) return std::nullopt;
+        const Vec3<double> wi = sampleCosineHemisphere(u);
+        return makeSample(wi, eval(wi, wo), cosineHemispherePdf(wi.z), Lobe::Glossy);
+    }
+    // The shader computes in float only: no other instantiation to compare.
+    Rgb<long double> evalAt(Precision, const Vec3<long double>& wi, const Vec3<long double>& wo) const override {
+        return rgbCast<long double>(eval(vecCast<double>(wi), vecCast<double>(wo)));
+    }
+    bool hasPrecision(Precision p) const override { return p == Precision::Float; }
+};
+
+}  // namespace
+
+ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims, const std::string& device) {
+    const std::string name = file.file.stem().string();
+    const std::vector<std::uint32_t> spirv = compileComputeShader(brdfComputeShader(file), name);
+    const ParameterLayout layout = parameterLayout(file.parameters);
+    auto shared = std::make_shared<SharedEvaluator>(spirv, layout.size, device);
+
+    ModelEntry entry;
+    entry.info = {name, "BRDF Explorer file " + file.file.filename().string(), "", "vec3 BRDF(L, V, N, X, Y) in GLSL",
+                  claims, {"shader", "brdf-explorer"}};
+    entry.schema = schemaOf(file.parameters);
+    entry.precision = DeclaredPrecision::Float32;
+    entry.presets = withRangeEndPresets({{"typical", ParameterSet::defaults(entry.schema), false, "the file's defaults"}},
+                                        entry.schema);
+    entry.create = [shared, parameters = file.parameters, schema = entry.schema, info = entry.info](const ParameterSet& values) {
+        validateParameters(schema, values);
+        auto backend = std::make_shared<ShaderBackend>();
+        backend->info = info;
+        backend->schema = schema;
+        backend->values = values;
+        backend->shared = shared;
+        backend->parameters = parameterBytes(parameters, values);
+        return ModelHandle(std::shared_ptr<const ModelHandle::Backend>(backend), DeclaredPrecision::Float32);
+    };
+    entry.info.summary += " on " + shared->evaluator.device().name;
+    return entry;
+}
+
+}  // namespace shadecheck::shaders
