@@ -26,9 +26,10 @@ if(SHADECHECK_BUILD_TESTS)
   endforeach()
   target_compile_definitions(cli_test PRIVATE SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"
     TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugin")
-  shadecheck_add_gtest(cli_commands_test AREA cli SOURCES selection_test.cpp scene_commands_test.cpp
+  shadecheck_add_gtest(cli_commands_test AREA cli SOURCES selection_test.cpp scene_commands_test.cpp shader_cli_test.cpp
     LIBRARIES shadecheck::plugin shadecheck::report)
   add_dependencies(cli_commands_test shadecheck shadecheck_scene)
   target_compile_definitions(cli_commands_test PRIVATE SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"
-    SHADECHECK_SCENE_EXE="$<TARGET_FILE:shadecheck_scene>" SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
+    SHADECHECK_SCENE_EXE="$<TARGET_FILE:shadecheck_scene>" SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references"
+    SHADECHECK_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/brdf-explorer")
 endif()

@@ -106,6 +106,14 @@ int main(int argc, char** argv) {
                          "candidate's precision: 3.8e-6 for float64 and float32, 0.031 for float16)");
     validate->add_flag("--diff-eval-only", v.differential.evalOnly, "Differential check: compare eval only, not pdf and sampling");
 
+    validate->add_option("--brdf-explorer", v.shader.brdfExplorer,
+                         "Validate this BRDF Explorer .brdf file instead, compiled to SPIR-V and run on Vulkan\n"
+                         "Example: shadecheck validate --brdf-explorer ggx.brdf --claims reciprocal,energy-conserving,isotropic");
+    validate->add_option("--claims", v.shader.claims,
+                         "--brdf-explorer: the properties the file claims (reciprocal, energy-conserving, isotropic, delta; "
+                         "default none: every property is reported as XFAIL or XPASS)");
+    validate->add_option("--vulkan-device", v.shader.vulkanDevice,
+                         "--brdf-explorer: the Vulkan device, by index or by name (default: lavapipe, the CPU device)");
     validate->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(kCount);
 
     shadecheck::runner::RenderOptions renderOptions;

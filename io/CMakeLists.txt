@@ -14,6 +14,6 @@ target_link_libraries(shadecheck_io PUBLIC shadecheck::options nlohmann_json::nl
 
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(io_test AREA io SOURCES atomic_file_test.cpp command_line_test.cpp exit_status_test.cpp
-    child_process_test.cpp json_duplicate_keys_test.cpp json_reader_test.cpp read_file_test.cpp
+    child_process_test.cpp json_duplicate_keys_test.cpp json_reader_test.cpp read_file_test.cpp printable_text_test.cpp
     LIBRARIES shadecheck::io)
 endif()

@@ -4,8 +4,10 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "models/half.h"
 #include "models/model.h"
@@ -51,6 +53,16 @@ public:
         return impl_->sample(wo, u, uLobe);
     }
 
+    // The same over spans, in one call: a backend that evaluates in batches (a shader, one
+    // dispatch per batch) overrides them; any other evaluates one pair after the other.
+    std::vector<Rgb<double>> evalBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const {
+        return impl_->evalBatch(pairs);
+    }
+    std::vector<std::optional<BrdfSample<double>>> sampleBatch(const Vec3<double>& wo, std::span<const Vec2<double>> u,
+                                                              std::span<const double> uLobe) const {
+        return impl_->sampleBatch(wo, u, uLobe);
+    }
+
     // Evaluates the instantiation of the given precision. The directions are rounded to that
     // precision first; compare precisions on inputs that are exact in the narrowest one.
     Rgb<long double> evalAt(Precision p, const Vec3<long double>& wi,
@@ -75,6 +87,21 @@ private:
         virtual std::optional<BrdfSample<double>> sample(const Vec3<double>&, Vec2<double>, double) const = 0;
         virtual Rgb<long double> evalAt(Precision, const Vec3<long double>&, const Vec3<long double>&) const = 0;
         virtual bool hasPrecision(Precision) const = 0;
+        virtual std::vector<Rgb<double>> evalBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const {
+            std::vector<Rgb<double>> out;
+            out.reserve(pairs.size());
+            for (const auto& [wi, wo] : pairs) out.push_back(eval(wi, wo));
+            return out;
+        }
+        // u and uLobe have one entry per sample.
+        virtual std::vector<std::optional<BrdfSample<double>>> sampleBatch(const Vec3<double>& wo,
+                                                                          std::span<const Vec2<double>> u,
+                                                                          std::span<const double> uLobe) const {
+            std::vector<std::optional<BrdfSample<double>>> out;
+            out.reserve(u.size());
+            for (std::size_t k = 0; k < u.size(); ++k) out.push_back(sample(wo, u[k], uLobe[k]));
+            return out;
+        }
     };
 
     template <template <typename> class M, HalfInstantiation H>

@@ -119,9 +119,8 @@ ParameterSet unflatten(const std::vector<ParameterSpec>& schema, const double* f
 // A name goes into report lines, file names and reproduce commands (io/printable_text.h).
 void checkName(const std::string& where, const char* field, const char* name) {
     if (const auto at = firstControlCharacter(name))
-        throw PluginError(where + ": field '" + field + "' holds the control character " +
-                          std::to_string(static_cast<unsigned char>(name[*at])) + " at byte " + std::to_string(*at) +
-                          "; names are printable text");
+        throw PluginError(where + ": field '" + field + "' holds the control character " + at->describe() +
+                          " at byte " + std::to_string(at->offset) + "; names are printable text");
 }
 
 // Model `index` of the library's array, as a version-2 description. A version-1 library lays its

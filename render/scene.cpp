@@ -33,8 +33,8 @@ std::string name(const Node& node) {
     const std::string text = node.string();
     if (text.empty()) node.fail("expected a name, got the empty string");
     if (const auto at = firstControlCharacter(text))
-        node.fail("the control character " + std::to_string(static_cast<unsigned char>(text[*at])) + " at byte " +
-                  std::to_string(*at) + "; a name is printable text");
+        node.fail("the control character " + at->describe() + " at byte " + std::to_string(at->offset) +
+                  "; a name is printable text");
     return text;
 }
 

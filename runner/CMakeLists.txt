@@ -2,10 +2,11 @@
 # the main job, merge shards, run the benchmarks, list the models): case selection and sharding,
 # plugin and differential workers, the report outputs. cli/ parses arguments and calls these.
 add_library(shadecheck_runner STATIC bench.cpp crash_result.cpp differential.cpp install_layout.cpp list.cpp main_job.cpp
-  merge.cpp outputs.cpp plugin_runner.cpp run_cases.cpp scene_compare.cpp scene_jobs.cpp shard.cpp validate.cpp)
+  merge.cpp outputs.cpp plugin_runner.cpp run_cases.cpp scene_compare.cpp scene_jobs.cpp shader_runner.cpp shard.cpp
+  validate.cpp)
 add_library(shadecheck::runner ALIAS shadecheck_runner)
 target_link_libraries(shadecheck_runner PUBLIC shadecheck::models shadecheck::validators shadecheck::report
-  shadecheck::plugin shadecheck::measured shadecheck::io TBB::tbb nlohmann_json::nlohmann_json
+  shadecheck::plugin shadecheck::measured shadecheck::shaders shadecheck::io TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE shadecheck::options)
 target_compile_definitions(shadecheck_runner PRIVATE
   SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references"

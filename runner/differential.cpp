@@ -207,6 +207,11 @@ std::vector<ValidationResult> runBuiltinDifferential(const DifferentialOptions& 
     return {compareOne(*candidate, options, preset, tier, seed, "")};
 }
 
+ValidationResult runModelDifferential(const DifferentialOptions& options, const ModelEntry& candidate,
+                                      const std::string& preset, Tier tier, std::optional<std::uint64_t> seed) {
+    return compareOne(candidate, options, preset, tier, seed, "");
+}
+
 std::vector<ValidationResult> runPluginDifferential(const DifferentialOptions& options, const PluginRunOptions& p) {
     std::vector<ValidationResult> results;
     for (const auto& model : pluginModels(p)) {

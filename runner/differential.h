@@ -49,6 +49,11 @@ std::vector<ValidationResult> runBuiltinDifferential(const DifferentialOptions& 
                                                      const std::string& preset, Tier tier,
                                                      std::optional<std::uint64_t> seed);
 
+// The differential result of a candidate given as a model entry (a shader's), at `preset`
+// (empty: all). Its reproduce line names the model; the caller adds where the model comes from.
+ValidationResult runModelDifferential(const DifferentialOptions& options, const ModelEntry& candidate,
+                                      const std::string& preset, Tier tier, std::optional<std::uint64_t> seed);
+
 // The same for each model of a plugin (or `plugin.model`), each in a child process of its own: a
 // crash or hang is that model's failed verdict. Throws DifferentialInputError for bad input
 // found in the child, PluginError when the library cannot be loaded.

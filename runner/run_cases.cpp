@@ -39,15 +39,18 @@ Shard shardOption(const std::string& text) {
 }
 
 std::optional<std::vector<SuiteCase>> selectBuiltinCases(const Selection& selection, std::string& error) {
+    return selectCases(builtinModels(), "built-in model", selection, error);
+}
+
+std::optional<std::vector<SuiteCase>> selectCases(const std::vector<ModelEntry>& all, const std::string& kind,
+                                                  const Selection& selection, std::string& error) {
     std::vector<const ModelEntry*> models;
-    if (selection.model.empty()) {
-        for (const auto& m : builtinModels()) models.push_back(&m);
-    } else if (const ModelEntry* m = findModel(selection.model)) {
-        models.push_back(m);
-    } else {
+    for (const auto& m : all)
+        if (selection.model.empty() || m.info.name == selection.model) models.push_back(&m);
+    if (models.empty()) {
         std::vector<std::string> known;
-        for (const auto& e : builtinModels()) known.push_back(e.info.name);
-        error = "--model: no built-in model is named '" + selection.model + "' (known: " + names(known) + ")";
+        for (const auto& e : all) known.push_back(e.info.name);
+        error = "--model: no " + kind + " is named '" + selection.model + "' (known: " + names(known) + ")";
         return std::nullopt;
     }
     if (!selection.tag.empty()) {
@@ -56,8 +59,8 @@ std::optional<std::vector<SuiteCase>> selectBuiltinCases(const Selection& select
         });
         if (models.empty()) {
             std::set<std::string> known;
-            for (const auto& e : builtinModels()) known.insert(e.info.tags.begin(), e.info.tags.end());
-            error = "--tag: no " + (selection.model.empty() ? std::string("built-in model") : "model '" + selection.model + "'") +
+            for (const auto& e : all) known.insert(e.info.tags.begin(), e.info.tags.end());
+            error = "--tag: no " + (selection.model.empty() ? kind : "model '" + selection.model + "'") +
                     " carries the tag '" + selection.tag + "' (known tags: " +
                     names(std::vector<std::string>(known.begin(), known.end())) + ")";
             return std::nullopt;

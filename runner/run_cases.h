@@ -31,6 +31,11 @@ Shard shardOption(const std::string& text);
 // unknown name and the known ones.
 std::optional<std::vector<SuiteCase>> selectBuiltinCases(const Selection& selection, std::string& error);
 
+// The same over `models` (which must outlive the cases), `kind` naming them in messages
+// ("built-in model", "model of ggx.brdf").
+std::optional<std::vector<SuiteCase>> selectCases(const std::vector<ModelEntry>& models, const std::string& kind,
+                                                  const Selection& selection, std::string& error);
+
 // Keeps case k when the shard owns k.
 std::vector<SuiteCase> shardCases(const std::vector<SuiteCase>& cases, const Shard& shard);
 

@@ -60,8 +60,15 @@ CheckedRequest checkRequest(const ValidateOptions& options, const std::filesyste
     checkDifferentialOptions(differential);
     if (request.differentialOnly && !differential.comparing())
         throw std::invalid_argument("--validator differential needs --reference, --reference-table or --reference-values");
-    const std::vector<std::filesystem::path> inputs{options.plugin, differential.referenceTable, differential.referenceValues};
+    const std::vector<std::filesystem::path> inputs{options.plugin, differential.referenceTable, differential.referenceValues,
+                                                    options.shader.brdfExplorer};
     checkOutputs(options.outputs, inputs);
+    if (options.shader.given() && !options.plugin.empty())
+        throw std::invalid_argument("--brdf-explorer and --plugin: give one candidate at a time");
+    if (!options.shader.given() && (!options.shader.claims.empty() || !options.shader.vulkanDevice.empty()))
+        throw std::invalid_argument(std::string(options.shader.claims.empty() ? "--vulkan-device" : "--claims") +
+                                    ": only with --brdf-explorer");
+    parseClaims(options.shader.claims);
     if (!differential.writeReferenceValues.empty()) checkOutputs({.json = differential.writeReferenceValues}, inputs);
     if (options.plugin.empty()) return request;
 
@@ -107,7 +114,19 @@ void requireFloat16Instantiations(const std::vector<SuiteCase>& cases) {
 // The property results of the selection: the plugin's cases, or this shard's built-in ones (with
 // the enumeration of the whole selection, which a merge of shards must cover).
 std::vector<ValidationResult> propertyResults(const ValidateOptions& options, const CheckedRequest& request,
-                                              Enumeration& enumeration, std::ostream& progress) {
+                                              const std::vector<ModelEntry>& shaderModels, Enumeration& enumeration,
+                                              std::ostream& progress) {
+    if (options.shader.given()) {
+        std::string error;
+        const auto cases =
+            selectCases(shaderModels, "model of " + options.shader.brdfExplorer.filename().string(), options.selection, error);
+        if (!cases) throw std::invalid_argument(error);
+        enumeration = enumerationOfCases(*cases);
+        std::vector<ValidationResult> results = runCases(shardCases(*cases, request.shard), request.tier, options.seed,
+                                                         request.precision, progress, progressWanted());
+        for (auto& r : results) r.reproduce = withShaderSource(r.reproduce, options.shader);
+        return results;
+    }
     if (!options.plugin.empty()) {
         std::vector<ValidationResult> results = validatePlugin(request.plugin);
         if (results.empty())
@@ -123,8 +142,17 @@ std::vector<ValidationResult> propertyResults(const ValidateOptions& options, co
                     progressWanted());
 }
 
-std::vector<ValidationResult> differentialResults(const ValidateOptions& options, const CheckedRequest& request) {
+std::vector<ValidationResult> differentialResults(const ValidateOptions& options, const CheckedRequest& request,
+                                                  const std::vector<ModelEntry>& shaderModels) {
     const Selection& s = options.selection;
+    if (options.shader.given()) {
+        std::vector<ValidationResult> results;
+        for (const ModelEntry& model : shaderModels) {
+            results.push_back(runModelDifferential(options.differential, model, s.preset, request.tier, options.seed));
+            results.back().reproduce = withShaderSource(results.back().reproduce, options.shader);
+        }
+        return results;
+    }
     return options.plugin.empty() ? runBuiltinDifferential(options.differential, s.model, s.preset, request.tier, options.seed)
                                   : runPluginDifferential(options.differential, request.plugin);
 }
@@ -177,10 +205,13 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
     std::vector<ValidationResult> results;
     Enumeration enumeration;
     const auto failed = exitCodeIfItThrows(kCommand, err, [&] {
-        if (!request.differentialOnly) results = propertyResults(options, request, enumeration, err);
+        // A shader is compiled and put on its device once, for every case.
+        std::vector<ModelEntry> shaderModels;
+        if (options.shader.given()) shaderModels.push_back(loadShaderModel(options.shader));
+        if (!request.differentialOnly) results = propertyResults(options, request, shaderModels, enumeration, err);
         // The differential results belong to the first shard.
         if (differential.comparing() && request.shard.owns(0)) {
-            const std::vector<ValidationResult> more = differentialResults(options, request);
+            const std::vector<ValidationResult> more = differentialResults(options, request, shaderModels);
             results.insert(results.end(), more.begin(), more.end());
         }
     });

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "runner/differential.h"
+#include "runner/shader_runner.h"
 #include "runner/outputs.h"
 #include "runner/run_cases.h"
 
@@ -27,6 +28,7 @@ struct ValidateOptions {
     bool verbose = false;               // print notes, measures and curves too
     OutputOptions outputs;
     DifferentialOptions differential;   // --reference, --map, ...: the differential check
+    ShaderRunOptions shader;            // --brdf-explorer, --claims, --vulkan-device: a shader instead
 };
 
 // Exit codes (DESIGN.md, "The gate"): 0 every verdict as expected, 1 a verdict failed,

@@ -64,6 +64,18 @@ std::optional<double> number(std::string_view token) {
     return value;
 }
 
+// Whether `name` appears in `glsl` as a whole word followed by '(' (a definition or a call).
+bool definesFunction(std::string_view glsl, std::string_view name) {
+    const auto isWord = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    for (std::size_t at = glsl.find(name); at != std::string_view::npos; at = glsl.find(name, at + 1)) {
+        if (at > 0 && isWord(glsl[at - 1])) continue;
+        std::size_t next = at + name.size();
+        while (next < glsl.size() && isSpace(glsl[next])) ++next;
+        if (next < glsl.size() && glsl[next] == '(') return true;
+    }
+    return false;
+}
+
 enum class Block { None, Parameters, Shader, Sampler };
 
 const char* blockName(Block b) {
@@ -223,6 +235,14 @@ BrdfExplorerFile parseBrdfExplorer(std::string_view text, const std::filesystem:
                                    std::to_string(blockLine) + " (no '::end " + blockName(block) + "')");
     if (!sawAnalytic) fail(file, lineNumber, "expected 'analytic' (a BRDF Explorer analytic BRDF): the file has none");
     if (!sawShader) fail(file, lineNumber, "no '::begin shader' block (it defines vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y))");
+    // Named here rather than by the compiler, whose message would point into the generated main.
+    if (!definesFunction(out.shader.text, "BRDF"))
+        fail(file, out.shader.firstLine - 1,
+             "the shader block defines no BRDF function (vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y))");
+    if (out.sampler && !definesFunction(out.sampler->text, "sampleBRDF"))
+        fail(file, out.sampler->firstLine - 1,
+             "the isFunc block defines no sampleBRDF function (vec3 sampleBRDF(float u, float v, vec3 normal, vec3 "
+             "tangent, vec3 bitangent, out vec3 wi, out float pdf))");
     return out;
 }
 

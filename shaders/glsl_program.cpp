@@ -88,7 +88,7 @@ std::vector<std::uint32_t> compileComputeShader(const std::string& source, const
     auto failure = [&](const char* log) {
         std::string message = log;
         while (!message.empty() && (message.back() == '\n' || message.back() == '\0')) message.pop_back();
-        return ShaderCompileError(message.empty() ? name + ": the shader does not compile" : message);
+        return ShaderCompileError(name + ": the shader does not compile" + (message.empty() ? "" : ":\n" + message));
     };
     if (!shader.parse(GetDefaultResources(), 450, false, messages)) throw failure(shader.getInfoLog());
     glslang::TProgram program;

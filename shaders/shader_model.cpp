@@ -41,10 +41,35 @@ struct ShaderBackend final : ModelHandle::Backend {
     std::vector<std::byte> parameters;
 
     Rgb<double> eval(const Vec3<double>& wi, const Vec3<double>& wo) const override {
-        const std::pair<Vec3<float>, Vec3<float>> pair{vecCast<float>(wi), vecCast<float>(wo)};
-        std::lock_guard lock(shared->mutex);
-        const Vec3<float> f = shared->evaluator.evaluate({&pair, 1}, parameters).front();
-        return {f.x, f.y, f.z};
+        const std::pair<Vec3<double>, Vec3<double>> pair{wi, wo};
+        return evalBatch({&pair, 1}).front();
+    }
+    // One dispatch for the whole batch.
+    std::vector<Rgb<double>> evalBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const override {
+        std::vector<std::pair<Vec3<float>, Vec3<float>>> inputs;
+        inputs.reserve(pairs.size());
+        for (const auto& [wi, wo] : pairs) inputs.emplace_back(vecCast<float>(wi), vecCast<float>(wo));
+        std::vector<Vec3<float>> results;
+        {
+            std::lock_guard lock(shared->mutex);
+            results = shared->evaluator.evaluate(inputs, parameters);
+        }
+        std::vector<Rgb<double>> out;
+        out.reserve(results.size());
+        for (const Vec3<float>& f : results) out.emplace_back(f.x, f.y, f.z);
+        return out;
+    }
+    std::vector<std::optional<BrdfSample<double>>> sampleBatch(const Vec3<double>& wo, std::span<const Vec2<double>> u,
+                                                              std::span<const double>) const override {
+        std::vector<std::optional<BrdfSample<double>>> out(u.size());
+        if (!(wo.z > 0.0)) return out;
+        std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs;
+        pairs.reserve(u.size());
+        for (const Vec2<double>& uk : u) pairs.emplace_back(sampleCosineHemisphere(uk), wo);
+        const std::vector<Rgb<double>> f = evalBatch(pairs);
+        for (std::size_t k = 0; k < u.size(); ++k)
+            out[k] = makeSample(pairs[k].first, f[k], cosineHemispherePdf(pairs[k].first.z), Lobe::Glossy);
+        return out;
     }
     double pdf(const Vec3<double>& wi, const Vec3<double>& wo) const override {
         return wo.z > 0.0 ? cosineHemispherePdf(wi.z) : 0.0;
@@ -65,7 +90,7 @@ struct ShaderBackend final : ModelHandle::Backend {
 
 ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims, const std::string& device) {
     const std::string name = file.file.stem().string();
-    const std::vector<std::uint32_t> spirv = compileComputeShader(brdfComputeShader(file), name);
+    const std::vector<std::uint32_t> spirv = compileComputeShader(brdfComputeShader(file), file.file.string());
     const ParameterLayout layout = parameterLayout(file.parameters);
     auto shared = std::make_shared<SharedEvaluator>(spirv, layout.size, device);
 

@@ -27,7 +27,7 @@ TEST(ShaderModel, ACompileErrorNamesTheUsersFileAndLine) {
         "}\n"
         "::end shader\n";
     try {
-        brdfExplorerModel(parseBrdfExplorer(text, "dir/broken.brdf"), {}, kDefaultVulkanDevice);
+        brdfExplorerModel(parseBrdfExplorer(text, "dir/broken.brdf"), kGgxClaims, kDefaultVulkanDevice);
         ADD_FAILURE() << "compiled";
     } catch (const ShaderCompileError& e) {
         EXPECT_NE(std::string(e.what()).find("broken.brdf:7:"), std::string::npos) << e.what();
@@ -41,7 +41,8 @@ TEST(ShaderModel, RunsOnLavapipeByDefaultAndNamesIt) {
     EXPECT_EQ(model.info.name, "ggx");
     EXPECT_NE(model.info.summary.find("llvmpipe"), std::string::npos) << model.info.summary;
     EXPECT_EQ(model.precision, DeclaredPrecision::Float32);
-    EXPECT_THROW(brdfExplorerModel(readBrdfExplorerFile(kExamples / "ggx.brdf"), {}, "no-such-gpu"), VulkanDeviceNotFound);
+    EXPECT_THROW(brdfExplorerModel(readBrdfExplorerFile(kExamples / "ggx.brdf"), kGgxClaims, "no-such-gpu"),
+                 VulkanDeviceNotFound);
 }
 
 // The example's f equals the built-in GGX at alpha = roughness^2 to float precision: the

@@ -1,6 +1,6 @@
-// Every validator on the example GGX shader, on lavapipe, at float32. Full tier: each evaluation
-// is one dispatch today (about 275 s for the quick suite on 2 cores), until the validators
-// evaluate in batches.
+// Every validator on the example GGX shader, on lavapipe, at float32. Full tier: about 35 s on 2
+// cores, most of it reciprocity and isotropy, which still evaluate one pair per dispatch (sampling
+// and the albedo estimates draw their samples in batches).
 #include <gtest/gtest.h>
 
 #include "shaders/shader_model.h"

@@ -6,6 +6,7 @@
 
 #include "models/rng.h"
 #include "validators/directions.h"
+#include "validators/sample_block.h"
 
 namespace shadecheck {
 
@@ -37,10 +38,7 @@ AlbedoPoint estimateAlbedo(const ModelHandle& model, double thetaDegrees, double
     tbb::parallel_for(std::uint64_t(0), kBlocks, [&](std::uint64_t block) {
         Partial& part = partials[block];
         std::uint64_t begin = samples * block / kBlocks, end = samples * (block + 1) / kBlocks;
-        for (std::uint64_t i = begin; i < end; ++i) {
-            CounterRng rng(seed, i);
-            Vec2<double> u = rng.uniform2<double>();
-            auto s = model.sample(p.wo, u, rng.uniform<double>());
+        for (const auto& s : drawSampleBlock(model, p.wo, seed, begin, end)) {
             if (!s) continue;
             for (int c = 0; c < 3; ++c) {
                 double w = s->weight[c];

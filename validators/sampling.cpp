@@ -11,6 +11,7 @@
 #include "validators/directions.h"
 #include "validators/quadrature.h"
 #include "validators/relative_error.h"
+#include "validators/sample_block.h"
 #include "validators/sphere_grid.h"
 #include "validators/statistics.h"
 
@@ -68,11 +69,14 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
         t.counts.assign(grid.cells(), 0.0);
         t.pdfRoundingSum.assign(grid.cells(), 0.0);
         t.pdfRoundingCount.assign(grid.cells(), 0.0);
-        std::uint64_t begin = samples * block / kBlocks, end = samples * (block + 1) / kBlocks;
+        const std::uint64_t begin = samples * block / kBlocks, end = samples * (block + 1) / kBlocks;
+        // The block's samples in one batch, and the evaluations checking them in another.
+        const std::vector<std::optional<BrdfSample<double>>> drawn = drawSampleBlock(model, wo, seed, begin, end);
+        // The samples whose record is checked against eval: their pdf at once, their f in a batch.
+        std::vector<std::pair<BrdfSample<double>, double>> checked;
+        std::vector<std::pair<Vec3<double>, Vec3<double>>> checkedPairs;
         for (std::uint64_t i = begin; i < end; ++i) {
-            CounterRng rng(seed, i);
-            Vec2<double> u = rng.uniform2<double>();
-            auto s = model.sample(wo, u, rng.uniform<double>());
+            const std::optional<BrdfSample<double>>& s = drawn[i - begin];
             if (!s) {
                 ++t.none;
                 continue;
@@ -107,16 +111,22 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
                 t.pdfRoundingCount[cell] += 1.0;
             }
             t.pdf.offer(relativeDifference(s->pdf, pdf, floor), s->wi, "pdf", s->pdf, pdf);
-            Rgb<double> f = model.eval(s->wi, wo);
+            checked.emplace_back(*s, pdf);
+            checkedPairs.emplace_back(s->wi, wo);
+        }
+        const std::vector<Rgb<double>> evaluated = model.evalBatch(checkedPairs);
+        for (std::size_t k = 0; k < checked.size(); ++k) {
+            const auto& [s, pdf] = checked[k];
+            const Rgb<double>& f = evaluated[k];
             // Whichever order the model forms f·cosθi/pdf in, an intermediate below the smallest
             // normal n of its format is held only to u·n absolutely: f·cosθi so (u·n/pdf in the
             // weight), or cosθi/pdf so (u·n·f in the weight).
             for (int c = 0; c < 3; ++c) {
                 const double weightFloor = std::max({floor, pdf > 0.0 ? normal / pdf : 0.0, normal * std::abs(f[c])});
-                t.f.offer(relativeDifference(s->f[c], f[c], floor), s->wi, "f", s->f[c], f[c]);
-                double expected = pdf > 0.0 ? f[c] * s->wi.z / pdf : std::numeric_limits<double>::infinity();
-                t.weight.offer(relativeDifference(s->weight[c], expected, weightFloor), s->wi, "weight vs eval cos/pdf",
-                               s->weight[c], expected);
+                t.f.offer(relativeDifference(s.f[c], f[c], floor), s.wi, "f", s.f[c], f[c]);
+                double expected = pdf > 0.0 ? f[c] * s.wi.z / pdf : std::numeric_limits<double>::infinity();
+                t.weight.offer(relativeDifference(s.weight[c], expected, weightFloor), s.wi, "weight vs eval cos/pdf",
+                               s.weight[c], expected);
             }
         }
     });

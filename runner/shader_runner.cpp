@@ -1,0 +1,44 @@
+#include "runner/shader_runner.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "io/command_line.h"
+#include "shaders/shader_model.h"
+
+namespace shadecheck::runner {
+
+Claims parseClaims(const std::string& text) {
+    Claims claims{.reciprocal = false, .energyConserving = false, .isotropic = false, .hasDeltaLobe = false};
+    std::stringstream list(text);
+    for (std::string claim; std::getline(list, claim, ',');) {
+        if (claim == "reciprocal") claims.reciprocal = true;
+        else if (claim == "energy-conserving") claims.energyConserving = true;
+        else if (claim == "isotropic") claims.isotropic = true;
+        else if (claim == "delta") claims.hasDeltaLobe = true;
+        else
+            throw std::invalid_argument("--claims: unknown claim '" + claim +
+                                        "' (reciprocal, energy-conserving, isotropic, delta; comma-separated)");
+    }
+    return claims;
+}
+
+ModelEntry loadShaderModel(const ShaderRunOptions& options) {
+    const Claims claims = parseClaims(options.claims);
+    return shaders::brdfExplorerModel(shaders::readBrdfExplorerFile(options.brdfExplorer), claims, options.vulkanDevice);
+}
+
+std::string withShaderSource(const std::string& reproduce, const ShaderRunOptions& options) {
+    // The suite's lines begin "shadecheck validate"; the shader's options follow that word.
+    const std::string prefix = "shadecheck validate";
+    if (reproduce.rfind(prefix, 0) != 0) return reproduce;
+    const std::string source = CommandLine("shadecheck")
+                                   .arg("validate")
+                                   .option("--brdf-explorer", options.brdfExplorer.string())
+                                   .optionIfGiven("--claims", options.claims)
+                                   .optionIfGiven("--vulkan-device", options.vulkanDevice)
+                                   .text();
+    return source + reproduce.substr(prefix.size());
+}
+
+}  // namespace shadecheck::runner
