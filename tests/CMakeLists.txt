@@ -5,7 +5,10 @@ if(SHADECHECK_BUILD_TESTS)
     LIBRARIES shadecheck::render shadecheck::measured shadecheck::plugin shadecheck::report nlohmann_json::nlohmann_json)
   add_dependencies(bad_inputs_test shadecheck shadecheck_scene test_plugin_good test_plugin_no_symbol
     test_plugin_wrong_abi test_plugin_duplicate_model test_plugin_duplicate_preset test_plugin_count_zero
-    test_plugin_count_negative test_plugin_count_huge test_plugin_control_name test_plugin_bad_precision)
+    test_plugin_count_negative test_plugin_count_huge test_plugin_control_name test_plugin_bad_precision
+    test_plugin_exit0 test_plugin_segfault test_plugin_abort test_plugin_stack_overflow test_plugin_hang
+    test_plugin_hang_in_create test_plugin_allocates test_plugin_nan test_plugin_garbage test_plugin_printf
+    test_plugin_forks)
   target_compile_definitions(bad_inputs_test PRIVATE
     BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad-inputs"
     SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"
