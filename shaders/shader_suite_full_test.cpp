@@ -1,6 +1,6 @@
-// Every validator on the example GGX shader, on lavapipe, at float32. Full tier: about 35 s on 2
-// cores, most of it reciprocity and isotropy, which still evaluate one pair per dispatch (sampling
-// and the albedo estimates draw their samples in batches).
+// Every validator on the example GGX shader, on lavapipe, at float32: about 12 s on 2 cores (the
+// validators evaluate in batches, one dispatch each), kept in the full tier to hold the quick one
+// short; cli/shader_cli_test.cpp runs reciprocity at every preset in the quick tier.
 #include <gtest/gtest.h>
 
 #include "shaders/shader_model.h"

@@ -31,18 +31,33 @@ ValidationResult validateIsotropy(const ModelHandle& model, const ValidatorConfi
     constexpr PerTier<int> kRandomPairs{2000, 50000};
     const auto pairs = validationPairs(config.seed, kRandomPairs(config.tier), false);
     const double angles[] = {1e-3, 0.5 * kPi<double>, kPi<double>, 2.1};
+    const std::vector<Rgb<double>> values = model.evalBatch(pairs);
     double peak = 0.0;
-    for (const auto& [wi, wo] : pairs) peak = std::max(peak, maxChannel(model.eval(wi, wo)));
+    for (const Rgb<double>& f : values) peak = std::max(peak, maxChannel(f));
+
+    // Each well-conditioned pair turned by a fixed angle and by a random one, evaluated in one batch.
+    std::vector<double> turns;
+    std::vector<std::pair<Vec3<double>, Vec3<double>>> rotated;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+        if (!wellConditioned(pairs[i])) continue;
+        CounterRng rng(config.seed, i);
+        for (double angle : {angles[i % 4], 2.0 * kPi<double> * rng.uniform()}) {
+            turns.push_back(angle);
+            rotated.emplace_back(rotateAboutNormal(pairs[i].first, angle), rotateAboutNormal(pairs[i].second, angle));
+        }
+    }
+    const std::vector<Rgb<double>> rotatedValues = model.evalBatch(rotated);
 
     double worst = 0.0;
+    std::size_t next = 0;
     for (std::size_t i = 0; i < pairs.size(); ++i) {
         if (!wellConditioned(pairs[i])) continue;
         const auto& [wi, wo] = pairs[i];
-        Rgb<double> f = model.eval(wi, wo);
-        CounterRng rng(config.seed, i);
-        for (double angle : {angles[i % 4], 2.0 * kPi<double> * rng.uniform()}) {
-            Vec3<double> wiRotated = rotateAboutNormal(wi, angle), woRotated = rotateAboutNormal(wo, angle);
-            Rgb<double> g = model.eval(wiRotated, woRotated);
+        const Rgb<double>& f = values[i];
+        for (int turn = 0; turn < 2; ++turn, ++next) {
+            const double angle = turns[next];
+            const auto& [wiRotated, woRotated] = rotated[next];
+            const Rgb<double>& g = rotatedValues[next];
             ++r.samples;
             SymmetryExcess excess(model, wi, wo, f, wiRotated, woRotated, g);
             for (int c = 0; c < 3; ++c) {

@@ -21,11 +21,17 @@ ValidationResult validateReciprocity(const ModelHandle& model, const ValidatorCo
     const auto pairs = validationPairs(config.seed, static_cast<int>(randomPairs * config.sampleScale), false);
     r.samples = pairs.size();
 
+    // Both directions of every pair, each in one batch.
+    std::vector<std::pair<Vec3<double>, Vec3<double>>> swapped;
+    swapped.reserve(pairs.size());
+    for (const auto& [wi, wo] : pairs) swapped.emplace_back(wo, wi);
+    const std::vector<Rgb<double>> forwards = model.evalBatch(pairs), backwards = model.evalBatch(swapped);
     std::vector<std::pair<Rgb<double>, Rgb<double>>> values;
     values.reserve(pairs.size());
     double peak = 0.0;
-    for (const auto& [wi, wo] : pairs) {
-        Rgb<double> forward = model.eval(wi, wo), backward = model.eval(wo, wi);
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const Rgb<double>& forward = forwards[i];
+        const Rgb<double>& backward = backwards[i];
         values.emplace_back(forward, backward);
         for (int c = 0; c < 3; ++c)
             if (std::isfinite(forward[c]) && std::isfinite(backward[c]))
