@@ -13,6 +13,9 @@ add_library(shadecheck_shaders STATIC
   vulkan_evaluator.cpp
   shader_model.cpp)
 add_library(shadecheck::shaders ALIAS shadecheck_shaders)
+# Debian's glslang is built without RTTI: UBSan's vptr check (the asan preset) would need its
+# typeinfo, so this one file goes without that check.
+set_source_files_properties(glsl_program.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 target_link_libraries(shadecheck_shaders
   PUBLIC shadecheck::models shadecheck::options
   PRIVATE shadecheck::io Vulkan::Vulkan glslang::SPIRV glslang::glslang glslang::glslang-default-resource-limits)
