@@ -59,5 +59,25 @@ TEST_F(ShaderCommands, TheDifferentialCheckPassesTheGgxAndFailsTheOneThatForgotT
     EXPECT_NE(unsquared.output.find("FAIL  differential  ggx-unsquared/typical"), std::string::npos) << unsquared.output;
 }
 
+// Each broken example is rejected by the validator its fault belongs to, and only claimed
+// properties are judged: the correct Lambert passes every validator.
+TEST_F(ShaderCommands, EachBrokenExampleFailsItsValidatorAndTheCorrectLambertPassesAll) {
+    const std::string claims = "reciprocal,energy-conserving,isotropic";
+    const ChildOutcome lambert =
+        runShadecheck({"validate", "--brdf-explorer", (kExamples / "lambert.brdf").string(), "--claims", claims});
+    EXPECT_EQ(lambert.exitCode, 0) << lambert.output << lambert.errorOutput;
+    const std::vector<std::pair<std::string, std::string>> broken = {{"lambert-no-inv-pi", "energy"},
+                                                                      {"lambert-negative-at-grazing", "finiteness"},
+                                                                      {"ggx-asymmetric", "reciprocity"},
+                                                                      {"ggx-anisotropic", "isotropy"}};
+    for (const auto& [name, validator] : broken) {
+        const ChildOutcome run =
+            runShadecheck({"validate", "--brdf-explorer", (kExamples / "broken" / (name + ".brdf")).string(), "--claims",
+                           claims, "--validator", validator, "--preset", "typical"});
+        EXPECT_EQ(run.exitCode, 1) << name << "\n" << run.output << run.errorOutput;
+        EXPECT_NE(run.output.find("FAIL  " + validator + "  " + name + "/typical"), std::string::npos) << run.output;
+    }
+}
+
 }  // namespace
 }  // namespace shadecheck

@@ -337,16 +337,4 @@ std::vector<Vec3<float>> BrdfEvaluator::evaluate(std::span<const std::pair<Vec3<
     return out;
 }
 
-std::vector<VulkanDeviceInfo> vulkanDevices() {
-    std::vector<VulkanDeviceInfo> out;
-    try {
-        VkInstance instance = createInstance();
-        const std::vector<VkPhysicalDevice> devices = physicalDevices(instance);
-        for (std::uint32_t k = 0; k < devices.size(); ++k) out.push_back(describe(devices[k], k));
-        vkDestroyInstance(instance, nullptr);
-    } catch (const VulkanError&) {
-    }
-    return out;
-}
-
 }  // namespace shadecheck::shaders

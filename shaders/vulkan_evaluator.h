@@ -63,7 +63,4 @@ private:
     std::unique_ptr<Vulkan> vk_;
 };
 
-// Every device the Vulkan loader reports, in its order (empty when there is no loader or none).
-std::vector<VulkanDeviceInfo> vulkanDevices();
-
 }  // namespace shadecheck::shaders
