@@ -69,6 +69,8 @@ CheckedRequest checkRequest(const ValidateOptions& options, const std::filesyste
         throw std::invalid_argument(std::string(options.shader.claims.empty() ? "--vulkan-device" : "--claims") +
                                     ": only with --brdf-explorer");
     parseClaims(options.shader.claims);
+    if (options.shader.given() && !differential.writeReferenceValues.empty())
+        throw std::invalid_argument("--write-reference-values: not yet for --brdf-explorer (a built-in model or a plugin)");
     if (!differential.writeReferenceValues.empty()) checkOutputs({.json = differential.writeReferenceValues}, inputs);
     if (options.plugin.empty()) return request;
 

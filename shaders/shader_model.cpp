@@ -95,8 +95,12 @@ ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims,
     auto shared = std::make_shared<SharedEvaluator>(spirv, layout.size, device);
 
     ModelEntry entry;
-    entry.info = {name, "BRDF Explorer file " + file.file.filename().string(), "", "vec3 BRDF(L, V, N, X, Y) in GLSL",
-                  claims, {"shader", "brdf-explorer"}};
+    entry.info = {name,
+                  "BRDF Explorer file " + file.file.filename().string() + " on " + shared->evaluator.device().name,
+                  "",
+                  "vec3 BRDF(L, V, N, X, Y) in GLSL",
+                  claims,
+                  {"shader", "brdf-explorer"}};
     entry.schema = schemaOf(file.parameters);
     entry.precision = DeclaredPrecision::Float32;
     entry.presets = withRangeEndPresets({{"typical", ParameterSet::defaults(entry.schema), false, "the file's defaults"}},
@@ -111,7 +115,6 @@ ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims,
         backend->parameters = parameterBytes(parameters, values);
         return ModelHandle(std::shared_ptr<const ModelHandle::Backend>(backend), DeclaredPrecision::Float32);
     };
-    entry.info.summary += " on " + shared->evaluator.device().name;
     return entry;
 }
 
