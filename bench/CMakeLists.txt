@@ -19,6 +19,14 @@ add_executable(shadecheck_bench_validators validator_bench.cpp)
 target_link_libraries(shadecheck_bench_validators PRIVATE shadecheck::validators benchmark::benchmark TBB::tbb
   shadecheck::options)
 
+# A GGX shader on lavapipe against the same GGX as a C plugin, a scalar built-in and a SIMD batch.
+add_executable(shadecheck_bench_shader shader_bench.cpp)
+target_link_libraries(shadecheck_bench_shader PRIVATE shadecheck::shaders shadecheck::plugin shadecheck::batch xsimd
+  benchmark::benchmark shadecheck::options)
+target_compile_definitions(shadecheck_bench_shader PRIVATE
+  SHADECHECK_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/brdf-explorer" SHADECHECK_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugin")
+add_dependencies(shadecheck_bench_shader ggx_plugin_float32)
+
 # Measured-BRDF representations: time per evaluation of tables and SH against the analytic source.
 add_executable(shadecheck_bench_measured measured_bench.cpp)
 target_link_libraries(shadecheck_bench_measured PRIVATE shadecheck::measured benchmark::benchmark shadecheck::options)
