@@ -9,6 +9,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "io/line_words.h"
 #include "io/read_file.h"
 #include "render/coordinate_limit.h"
 
@@ -17,28 +18,6 @@ namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& file, long long line, const std::string& problem) {
     throw MeshError(file.string() + ":" + std::to_string(line) + ": " + problem);
-}
-
-// A token as it appears in a message: quoted, and cut short if it is long.
-std::string shown(std::string_view token) {
-    // Built by appending: GCC 12 at -O3 reports a false -Wrestrict on "'" + text + "'".
-    std::string text = "'";
-    text.append(token.substr(0, 40)).append(token.size() > 40 ? "...'" : "'");
-    return text;
-}
-
-// The whitespace-separated words of one line (a trailing '\r' of a CRLF file is whitespace).
-std::vector<std::string_view> words(std::string_view line) {
-    std::vector<std::string_view> out;
-    std::size_t k = 0;
-    auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
-    while (k < line.size()) {
-        while (k < line.size() && space(line[k])) ++k;
-        std::size_t begin = k;
-        while (k < line.size() && !space(line[k])) ++k;
-        if (k > begin) out.push_back(line.substr(begin, k - begin));
-    }
-    return out;
 }
 
 template <typename Integer>
@@ -74,7 +53,7 @@ Vec3<float> threeNumbers(const std::vector<std::string_view>& w, std::size_t fir
         auto parsed = parseNumber(w[first + k], range);
         if (!parsed)
             fail(file, line, std::string("expected a finite number (") + rangeText(range) + ") for " + what + ", got " +
-                                 shown(w[first + k]));
+                                 quotedToken(w[first + k]));
         v[k] = *parsed;
     }
     return vecCast<float>(Vec3<double>{v[0], v[1], v[2]});
@@ -133,7 +112,7 @@ Mesh readObjStream(std::istream& in, const std::filesystem::path& file, bool smo
     // OBJ indices are 1-based; negative ones count back from the last element defined so far.
     auto toIndex = [&](std::string_view token, std::size_t count, const char* what) -> std::uint32_t {
         auto index = parseInteger<long long>(token);
-        if (!index) fail(file, lineNumber, std::string("expected an integer ") + what + " index, got " + shown(token));
+        if (!index) fail(file, lineNumber, std::string("expected an integer ") + what + " index, got " + quotedToken(token));
         long long resolved = *index > 0 ? *index - 1 : static_cast<long long>(count) + *index;
         if (*index == 0 || resolved < 0 || resolved >= static_cast<long long>(count))
             fail(file, lineNumber, std::string(what) + " index " + std::to_string(*index) + " out of range (" +
@@ -142,7 +121,7 @@ Mesh readObjStream(std::istream& in, const std::filesystem::path& file, bool smo
     };
     while (readLine(in, line, file, lineNumber + 1)) {
         ++lineNumber;
-        const std::vector<std::string_view> w = words(line);
+        const std::vector<std::string_view> w = lineWords(line);
         if (w.empty() || w[0][0] == '#') continue;
         if (w[0] == "v") {
             if (mesh.vertices.size() >= kMaxMeshVertices)
@@ -202,24 +181,24 @@ struct PlyElement {
 Mesh readPlyStream(std::istream& in, const std::filesystem::path& file, bool smooth) {
     std::string line;
     long long lineNumber = 1;
-    if (!readLine(in, line, file, 1) || words(line) != std::vector<std::string_view>{"ply"})
+    if (!readLine(in, line, file, 1) || lineWords(line) != std::vector<std::string_view>{"ply"})
         fail(file, 1, "not a PLY file (expected 'ply' on the first line)");
     bool haveFormat = false, haveEnd = false;
     std::vector<PlyElement> elements;
     while (readLine(in, line, file, lineNumber + 1)) {
         ++lineNumber;
-        const std::vector<std::string_view> w = words(line);
+        const std::vector<std::string_view> w = lineWords(line);
         if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
         if (w[0] == "format") {
             if (w.size() != 3 || w[1] != "ascii")
                 fail(file, lineNumber, "only ASCII PLY is supported (expected 'format ascii 1.0', got " +
-                                           shown(line) + ")");
+                                           quotedToken(line) + ")");
             haveFormat = true;
         } else if (w[0] == "element") {
             if (!haveFormat) fail(file, lineNumber, "'element' before the 'format' line");
             if (w.size() != 3) fail(file, lineNumber, "expected 'element <name> <count>'");
             auto count = parseInteger<std::uint64_t>(w[2]);
-            if (!count) fail(file, lineNumber, "element count " + shown(w[2]) + " is not a non-negative integer");
+            if (!count) fail(file, lineNumber, "element count " + quotedToken(w[2]) + " is not a non-negative integer");
             const std::uint64_t limit = w[1] == "face" ? kMaxMeshTriangles : kMaxMeshVertices;
             if (*count > limit)
                 fail(file, lineNumber, "element '" + std::string(w[1]) + "' claims " + std::to_string(*count) +
@@ -239,7 +218,7 @@ Mesh readPlyStream(std::istream& in, const std::filesystem::path& file, bool smo
             haveEnd = true;
             break;
         } else {
-            fail(file, lineNumber, "unknown header line " + shown(line));
+            fail(file, lineNumber, "unknown header line " + quotedToken(line));
         }
     }
     if (!haveEnd) fail(file, lineNumber, "the file ends before 'end_header'");
@@ -277,7 +256,7 @@ Mesh readPlyStream(std::istream& in, const std::filesystem::path& file, bool smo
                 fail(file, lineNumber, "the file ends inside element '" + e.name + "' (item " + std::to_string(k) +
                                            " of " + std::to_string(e.count) + ")");
             if (e.name == "vertex") {
-                const std::vector<std::string_view> w = words(line);
+                const std::vector<std::string_view> w = lineWords(line);
                 if (w.size() < e.properties.size())
                     fail(file, lineNumber, "expected " + std::to_string(e.properties.size()) + " vertex values, got " +
                                                std::to_string(w.size()));
@@ -288,7 +267,7 @@ Mesh readPlyStream(std::istream& in, const std::filesystem::path& file, bool smo
                     auto parsed = parseNumber(w[c], range);
                     if (!parsed)
                         fail(file, lineNumber, std::string("expected a finite number (") + rangeText(range) +
-                                                   ") for vertex property '" + e.properties[c] + "', got " + shown(w[c]));
+                                                   ") for vertex property '" + e.properties[c] + "', got " + quotedToken(w[c]));
                     values[c] = *parsed;
                 }
                 mesh.vertices.push_back(vecCast<float>(Vec3<double>{values[cx], values[cy], values[cz]}));
@@ -297,9 +276,9 @@ Mesh readPlyStream(std::istream& in, const std::filesystem::path& file, bool smo
                     requireNonZero(mesh.normals.back(), file, lineNumber);
                 }
             } else if (isFace) {
-                const std::vector<std::string_view> w = words(line);
+                const std::vector<std::string_view> w = lineWords(line);
                 auto count = w.empty() ? std::nullopt : parseInteger<std::uint64_t>(w[0]);
-                if (!count) fail(file, lineNumber, "expected the face's vertex count, got " + (w.empty() ? "an empty line" : shown(w[0])));
+                if (!count) fail(file, lineNumber, "expected the face's vertex count, got " + (w.empty() ? "an empty line" : quotedToken(w[0])));
                 if (*count < 3) fail(file, lineNumber, "a face needs at least 3 vertices, got " + std::to_string(*count));
                 if (w.size() - 1 < *count)
                     fail(file, lineNumber, "the face lists " + std::to_string(w.size() - 1) + " vertex indices, its count says " +
@@ -309,7 +288,7 @@ Mesh readPlyStream(std::istream& in, const std::filesystem::path& file, bool smo
                 for (std::size_t c = 1; c <= *count; ++c) {
                     auto index = parseInteger<std::uint32_t>(w[c]);
                     if (!index || *index >= mesh.vertices.size())
-                        fail(file, lineNumber, "vertex index " + shown(w[c]) + " is not an integer in [0, " +
+                        fail(file, lineNumber, "vertex index " + quotedToken(w[c]) + " is not an integer in [0, " +
                                                    std::to_string(mesh.vertices.size()) + ")");
                     polygon.push_back(*index);
                 }

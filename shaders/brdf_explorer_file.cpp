@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "io/line_words.h"
 #include "io/read_file.h"
 
 namespace shadecheck::shaders {
@@ -14,31 +15,10 @@ namespace {
     throw ShaderFileError(file.string() + ":" + std::to_string(line) + ": " + problem);
 }
 
-// A token as a message shows it: quoted, cut short if long.
-std::string shown(std::string_view token) {
-    std::string text = "'";
-    text.append(token.substr(0, 40)).append(token.size() > 40 ? "...'" : "'");
-    return text;
-}
-
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
 std::string_view trimmed(std::string_view line) {
-    while (!line.empty() && isSpace(line.front())) line.remove_prefix(1);
-    while (!line.empty() && isSpace(line.back())) line.remove_suffix(1);
+    while (!line.empty() && isLineSpace(line.front())) line.remove_prefix(1);
+    while (!line.empty() && isLineSpace(line.back())) line.remove_suffix(1);
     return line;
-}
-
-std::vector<std::string_view> words(std::string_view line) {
-    std::vector<std::string_view> out;
-    std::size_t k = 0;
-    while (k < line.size()) {
-        while (k < line.size() && isSpace(line[k])) ++k;
-        const std::size_t begin = k;
-        while (k < line.size() && !isSpace(line[k])) ++k;
-        if (k > begin) out.push_back(line.substr(begin, k - begin));
-    }
-    return out;
 }
 
 bool isBlankOrComment(std::string_view line) {
@@ -70,7 +50,7 @@ bool definesFunction(std::string_view glsl, std::string_view name) {
     for (std::size_t at = glsl.find(name); at != std::string_view::npos; at = glsl.find(name, at + 1)) {
         if (at > 0 && isWord(glsl[at - 1])) continue;
         std::size_t next = at + name.size();
-        while (next < glsl.size() && isSpace(glsl[next])) ++next;
+        while (next < glsl.size() && isLineSpace(glsl[next])) ++next;
         if (next < glsl.size() && glsl[next] == '(') return true;
     }
     return false;
@@ -95,15 +75,15 @@ std::optional<Block> blockNamed(std::string_view name) {
 }
 
 ShaderParameter parameterLine(std::string_view line, const std::filesystem::path& file, int lineNumber) {
-    const std::vector<std::string_view> w = words(line);
+    const std::vector<std::string_view> w = lineWords(line);
     ShaderParameter p;
     p.line = lineNumber;
     const std::string_view type = w[0];
     if (type != "float" && type != "color" && type != "bool")
-        fail(file, lineNumber, "unknown parameter type " + shown(type) + " (float, color or bool)");
+        fail(file, lineNumber, "unknown parameter type " + quotedToken(type) + " (float, color or bool)");
     if (w.size() < 2) fail(file, lineNumber, "a parameter line names its parameter after the type");
     if (!isParameterName(w[1]))
-        fail(file, lineNumber, "parameter name " + shown(w[1]) +
+        fail(file, lineNumber, "parameter name " + quotedToken(w[1]) +
                                    " is not a GLSL identifier the shader may use (letters, digits, '_'; no 'gl_', '__' "
                                    "or 'shadecheck' prefix)");
     p.name = std::string(w[1]);
@@ -115,7 +95,7 @@ ShaderParameter parameterLine(std::string_view line, const std::filesystem::path
         fail(file, lineNumber, "expected '" + std::string(form) + "', got " + std::to_string(w.size()) + " words");
     auto numberAt = [&](std::size_t k, const char* what) {
         const auto v = number(w[k]);
-        if (!v) fail(file, lineNumber, std::string(what) + " of '" + p.name + "' is " + shown(w[k]) + ", not a finite number");
+        if (!v) fail(file, lineNumber, std::string(what) + " of '" + p.name + "' is " + quotedToken(w[k]) + ", not a finite number");
         return *v;
     };
     if (type == "float") {
@@ -143,7 +123,7 @@ ShaderParameter parameterLine(std::string_view line, const std::filesystem::path
         p.kind = ShaderParameterKind::Bool;
         const std::string_view v = w[2];
         if (v != "0" && v != "1" && v != "true" && v != "false")
-            fail(file, lineNumber, "the default of bool '" + p.name + "' is " + shown(v) + " (0, 1, true or false)");
+            fail(file, lineNumber, "the default of bool '" + p.name + "' is " + quotedToken(v) + " (0, 1, true or false)");
         p.defaultValue = Rgb<double>(v == "1" || v == "true" ? 1.0 : 0.0);
     }
     return p;
@@ -167,12 +147,12 @@ BrdfExplorerFile parseBrdfExplorer(std::string_view text, const std::filesystem:
         ++lineNumber;
         const std::string_view t = trimmed(line);
         if (t.starts_with("::")) {
-            const std::vector<std::string_view> w = words(t);
+            const std::vector<std::string_view> w = lineWords(t);
             const bool begin = w[0] == "::begin", finish = w[0] == "::end";
             if ((!begin && !finish) || w.size() != 2)
-                fail(file, lineNumber, "expected '::begin NAME' or '::end NAME', got " + shown(t));
+                fail(file, lineNumber, "expected '::begin NAME' or '::end NAME', got " + quotedToken(t));
             const std::optional<Block> named = blockNamed(w[1]);
-            if (!named) fail(file, lineNumber, "unknown block " + shown(w[1]) + " (parameters, shader or isFunc)");
+            if (!named) fail(file, lineNumber, "unknown block " + quotedToken(w[1]) + " (parameters, shader or isFunc)");
             if (!sawAnalytic) fail(file, lineNumber, "expected 'analytic' before the first block");
             if (begin) {
                 if (block != Block::None)
@@ -225,9 +205,9 @@ BrdfExplorerFile parseBrdfExplorer(std::string_view text, const std::filesystem:
                     break;
                 }
                 if (!sawAnalytic)
-                    fail(file, lineNumber, "expected 'analytic' (a BRDF Explorer analytic BRDF), got " + shown(t) +
+                    fail(file, lineNumber, "expected 'analytic' (a BRDF Explorer analytic BRDF), got " + quotedToken(t) +
                                                "; measured BRDF Explorer files are not read here");
-                fail(file, lineNumber, "unexpected text outside a ::begin ... ::end block: " + shown(t));
+                fail(file, lineNumber, "unexpected text outside a ::begin ... ::end block: " + quotedToken(t));
         }
     }
     if (block != Block::None)
