@@ -1,4 +1,4 @@
-// Every validator on the example GGX shader, on lavapipe, at float32: about 12 s on 2 cores (the
+// Every validator on the example GGX shader, on lavapipe, at float32: about 8 s on 2 cores (the
 // validators evaluate in batches, one dispatch each), kept in the full tier to hold the quick one
 // short; cli/shader_cli_test.cpp runs reciprocity at every preset in the quick tier.
 #include <gtest/gtest.h>

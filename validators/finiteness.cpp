@@ -40,8 +40,10 @@ ValidationResult validateFiniteness(const ModelHandle& model, const ValidatorCon
             pairs.emplace_back(directionFromCosine(c, 0.4), directionFromCosine(c2, 2.5));
             pairs.emplace_back(directionFromCosine(c2, 0.4), directionFromCosine(c, 2.5));
         }
-    for (const auto& [wi, wo] : pairs) {
-        Rgb<double> f = model.eval(wi, wo);
+    const std::vector<Rgb<double>> values = model.evalBatch(pairs);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const auto& [wi, wo] = pairs[k];
+        const Rgb<double>& f = values[k];
         if (!finiteNonNegative(f)) {
             std::ostringstream what;
             what << "eval = " << f;
@@ -69,9 +71,17 @@ ValidationResult validateFiniteness(const ModelHandle& model, const ValidatorCon
                 Vec2<double> u = rng.uniform2<double>();
                 inputs.push_back({u, rng.uniform<double>()});
             }
+            std::vector<Vec2<double>> us;
+            std::vector<double> uLobes;
             for (const auto& [u, uLobe] : inputs) {
+                us.push_back(u);
+                uLobes.push_back(uLobe);
+            }
+            const std::vector<std::optional<BrdfSample<double>>> drawn = model.sampleBatch(wo, us, uLobes);
+            for (std::size_t k = 0; k < inputs.size(); ++k) {
+                const auto& [u, uLobe] = inputs[k];
+                const std::optional<BrdfSample<double>>& s = drawn[k];
                 ++r.samples;
-                auto s = model.sample(wo, u, uLobe);
                 if (!s) continue;
                 std::ostringstream what;
                 what << "sample(u=(" << u.x << ", " << u.y << "), uLobe=" << uLobe << "): ";
