@@ -74,10 +74,8 @@ struct ShaderBackend final : ModelHandle::Backend {
     double pdf(const Vec3<double>& wi, const Vec3<double>& wo) const override {
         return wo.z > 0.0 ? cosineHemispherePdf(wi.z) : 0.0;
     }
-    std::optional<BrdfSample<double>> sample(const Vec3<double>& wo, Vec2<double> u, double) const override {
-        if (!(wo.z > 0.0)) return std::nullopt;
-        const Vec3<double> wi = sampleCosineHemisphere(u);
-        return makeSample(wi, eval(wi, wo), cosineHemispherePdf(wi.z), Lobe::Glossy);
+    std::optional<BrdfSample<double>> sample(const Vec3<double>& wo, Vec2<double> u, double uLobe) const override {
+        return sampleBatch(wo, {&u, 1}, {&uLobe, 1}).front();
     }
     // The shader computes in float only: no other instantiation to compare.
     Rgb<long double> evalAt(Precision, const Vec3<long double>& wi, const Vec3<long double>& wo) const override {
