@@ -58,6 +58,9 @@ public:
     std::vector<Rgb<double>> evalBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const {
         return impl_->evalBatch(pairs);
     }
+    std::vector<double> pdfBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const {
+        return impl_->pdfBatch(pairs);
+    }
     std::vector<std::optional<BrdfSample<double>>> sampleBatch(const Vec3<double>& wo, std::span<const Vec2<double>> u,
                                                               std::span<const double> uLobe) const {
         return impl_->sampleBatch(wo, u, uLobe);
@@ -91,6 +94,12 @@ private:
             std::vector<Rgb<double>> out;
             out.reserve(pairs.size());
             for (const auto& [wi, wo] : pairs) out.push_back(eval(wi, wo));
+            return out;
+        }
+        virtual std::vector<double> pdfBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const {
+            std::vector<double> out;
+            out.reserve(pairs.size());
+            for (const auto& [wi, wo] : pairs) out.push_back(pdf(wi, wo));
             return out;
         }
         // u and uLobe have one entry per sample.

@@ -10,6 +10,7 @@
 #include "models/rng.h"
 #include "validators/directions.h"
 #include "validators/relative_error.h"
+#include "validators/sample_block.h"
 #include "validators/sphere_grid.h"
 #include "validators/statistics.h"
 
@@ -114,14 +115,33 @@ struct Allowance {
     double held(double reference) const { return std::clamp(reference, -ceiling, ceiling); }
 };
 
+// The candidate's own condition at each pair, from its values at the six perturbed inputs (one
+// batch): the change of its output over a rounding of its inputs in its own format (by 4u, which
+// survives its rounding of them). It exceeds the reference's where the candidate's formula is
+// sensitive off the unit sphere, which its rounded inputs are not on: dot(wi, normalize(wi + wo))
+// is the cosine of the half angle exactly on the sphere and is conditioned like 1/|wi + wo| off
+// it, where the reference's |wi + wo|/2 is not (measured: examples/glsl/ggx.glsl at α = 1, wi and
+// wo 0.01 above the horizon facing each other, is 1.4e-5 off with the reference's condition 2 and
+// its own 230).
+double candidateStep(const Point& point) { return 4.0 * unitRoundoff(point.candidate.precision()); }
+
+std::vector<DirectionPair> perturbedPairs(const std::vector<DirectionPair>& pairs, double step) {
+    std::vector<DirectionPair> perturbed;
+    perturbed.reserve(6 * pairs.size());
+    for (const auto& [wi, wo] : pairs) appendRoundingPerturbations(perturbed, wi, wo, step);
+    return perturbed;
+}
+
 void compareEval(const Point& point, const std::vector<DirectionPair>& pairs, const DifferentialReference& reference,
                  const Allowance& allowance, ErrorTally& tally) {
-    std::vector<Rgb<double>> values(pairs.size()), candidates(pairs.size());
+    std::vector<Rgb<double>> values(pairs.size());
+    const std::vector<Rgb<double>> candidates = point.candidate.evalBatch(pairs);
+    const double step = candidateStep(point);
+    const std::vector<Rgb<double>> perturbed = point.candidate.evalBatch(perturbedPairs(pairs, step));
     double peak = 0.0;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         values[k] = point.reference.eval(pairs[k].first, pairs[k].second);
         for (int c = 0; c < 3; ++c) values[k][c] = allowance.held(values[k][c]);
-        candidates[k] = point.candidate.eval(pairs[k].first, pairs[k].second);
         for (int c = 0; c < 3; ++c) {
             if (std::isfinite(values[k][c])) peak = std::max(peak, std::abs(values[k][c]));
             if (std::isfinite(candidates[k][c])) peak = std::max(peak, std::abs(candidates[k][c]));
@@ -132,11 +152,14 @@ void compareEval(const Point& point, const std::vector<DirectionPair>& pairs, co
         const auto& [wi, wo] = pairs[k];
         const Rgb<double> want = values[k];
         const Rgb<double> got = candidates[k];
-        const Rgb<double> condition = evalCondition(point.reference, wi, wo, want, floor);
+        const Rgb<double> referenceCondition = evalCondition(point.reference, wi, wo, want, floor);
+        const Rgb<double> candidateCondition =
+            evalConditionOf(std::span(perturbed).subspan(6 * k, 6), got, floor, step);
         const Rgb<double> uncertainty = reference.uncertainty ? reference.uncertainty(wi, wo) : Rgb<double>(0.0);
         const Rgb<double> rounding = referenceFloatRounding(point.reference, wi, wo, want);
         for (int c = 0; c < 3; ++c) {
-            double allowed = allowedError(allowance.tolerance, condition[c], want[c], floor,
+            const double condition = std::max(referenceCondition[c], candidateCondition[c]);
+            double allowed = allowedError(allowance.tolerance, condition, want[c], floor,
                                           uncertainty[c] + allowance.roundingFactor * rounding[c]);
             double relative = relativeError(got[c], want[c], floor);
             double ratio = ratioOf(got[c], want[c], allowed);
@@ -144,7 +167,8 @@ void compareEval(const Point& point, const std::vector<DirectionPair>& pairs, co
                 std::ostringstream s;
                 s << "eval channel " << "rgb"[c] << ": candidate " << formatted(got[c]) << ", reference "
                   << formatted(want[c]) << ", relative error " << relative << ", allowed "
-                  << allowed / std::max(std::abs(want[c]), floor) << " (condition " << condition[c] << ")";
+                  << allowed / std::max(std::abs(want[c]), floor) << " (condition " << referenceCondition[c]
+                  << ", the candidate's " << candidateCondition[c] << ")";
                 return s.str();
             });
         }
@@ -153,11 +177,13 @@ void compareEval(const Point& point, const std::vector<DirectionPair>& pairs, co
 
 void comparePdf(const Point& point, const std::vector<DirectionPair>& pairs, const Allowance& allowance,
                 ErrorTally& tally) {
-    std::vector<double> values(pairs.size()), candidates(pairs.size());
+    std::vector<double> values(pairs.size());
+    const std::vector<double> candidates = point.candidate.pdfBatch(pairs);
+    const double step = candidateStep(point);
+    const std::vector<double> perturbed = point.candidate.pdfBatch(perturbedPairs(pairs, step));
     double peak = 0.0;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         values[k] = allowance.held(point.reference.pdf(pairs[k].first, pairs[k].second));
-        candidates[k] = point.candidate.pdf(pairs[k].first, pairs[k].second);
         if (std::isfinite(values[k])) peak = std::max(peak, std::abs(values[k]));
         if (std::isfinite(candidates[k])) peak = std::max(peak, std::abs(candidates[k]));
     }
@@ -165,14 +191,16 @@ void comparePdf(const Point& point, const std::vector<DirectionPair>& pairs, con
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const auto& [wi, wo] = pairs[k];
         const double want = values[k], got = candidates[k];
-        const double condition = pdfCondition(point.reference, wi, wo, want, floor);
-        const double allowed = allowedError(allowance.tolerance, condition, want, floor, 0.0);
+        const double referenceCondition = pdfCondition(point.reference, wi, wo, want, floor);
+        const double candidateCondition = pdfConditionOf(std::span(perturbed).subspan(6 * k, 6), got, floor, step);
+        const double allowed =
+            allowedError(allowance.tolerance, std::max(referenceCondition, candidateCondition), want, floor, 0.0);
         const double relative = relativeError(got, want, floor), ratio = ratioOf(got, want, allowed);
         tally.offer(relative, ratio, {0, 0, wi, wo, point.candidateParameters, point.referenceParameters, ""}, [&] {
             std::ostringstream s;
             s << "pdf: candidate " << formatted(got) << ", reference " << formatted(want) << ", relative error "
-              << relative << ", allowed " << allowed / std::max(std::abs(want), floor) << " (condition " << condition
-              << ")";
+              << relative << ", allowed " << allowed / std::max(std::abs(want), floor) << " (condition "
+              << referenceCondition << ", the candidate's " << candidateCondition << ")";
             return s.str();
         });
     }
@@ -186,10 +214,8 @@ std::vector<double> sampleHistogram(const ModelHandle& model, const Vec3<double>
                                     std::uint64_t samples, int thetaBins) {
     const SphereGrid grid{thetaBins, 2 * thetaBins};
     std::vector<double> counts(static_cast<std::size_t>(grid.cells()) + 2, 0.0);
-    for (std::uint64_t i = 0; i < samples; ++i) {
-        CounterRng rng(seed, i);
-        Vec2<double> u = rng.uniform2<double>();
-        auto s = model.sample(wo, u, rng.uniform<double>());
+    // The samples in one batch (a shader draws them in one dispatch), as drawn one by one.
+    for (const std::optional<BrdfSample<double>>& s : drawSampleBlock(model, wo, seed, 0, samples)) {
         bool finite = s && std::isfinite(s->wi.x) && std::isfinite(s->wi.y) && std::isfinite(s->wi.z);
         if (!finite) {
             counts.back() += 1.0;

@@ -6,7 +6,9 @@
 // 4, a roughness convention off by a square, a sign flipped in Oren-Nayar's B term).
 //
 // Compared: eval (per RGB channel) and pdf by relative error against a tolerance scaled by the
-// reference's condition at each point (validators/relative_error.h), and the sample
+// condition at each point (validators/relative_error.h): the reference's, or the candidate's own
+// where it is larger (its formula may be sensitive to the rounding of its inputs where the
+// reference's is not: compareEval in differential.cpp), and the sample
 // distribution by a two-sample chi-square test of the candidate's samples against the
 // reference's. The result is one ValidationResult (validator "differential") with the maximum
 // and RMS relative errors, where the worst one occurs (wi, wo, parameters of both models), and

@@ -7,7 +7,10 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "models/model_handle.h"
 #include "models/parameters.h"
@@ -56,20 +59,31 @@ void forEachRoundingPerturbation(const Vec3<double>& wi, const Vec3<double>& wo,
 // wi·wo, ...) by about u each, and f inherits each such rounding amplified by this condition:
 // that is the factor by which a float candidate's error exceeds a few ulps.
 // `step` is the relative perturbation (float's u by default).
+inline Rgb<double> evalConditionOf(std::span<const Rgb<double>> perturbed, const Rgb<double>& value, double floor,
+                                   double step = kFloatUnitRoundoff) {
+    Rgb<double> condition(0.0);
+    for (const Rgb<double>& f : perturbed)
+        for (int c = 0; c < 3; ++c) {
+            double change = std::abs(f[c] - value[c]);
+            condition[c] += std::isfinite(change) ? change / (step * std::max(std::abs(value[c]), floor)) : 0.0;
+        }
+    return condition;
+}
+
+// The six perturbed inputs of (wi, wo), appended to `pairs`: evalConditionOf and pdfConditionOf
+// take the model's values there, in this order, so that a caller can evaluate them in one batch.
+inline void appendRoundingPerturbations(std::vector<std::pair<Vec3<double>, Vec3<double>>>& pairs,
+                                        const Vec3<double>& wi, const Vec3<double>& wo,
+                                        double step = kFloatUnitRoundoff) {
+    forEachRoundingPerturbation(
+        wi, wo, [&](const Vec3<double>& a, const Vec3<double>& b) { pairs.emplace_back(a, b); }, step);
+}
+
 inline Rgb<double> evalCondition(const ModelHandle& model, const Vec3<double>& wi, const Vec3<double>& wo,
                                  const Rgb<double>& value, double floor, double step = kFloatUnitRoundoff) {
-    Rgb<double> condition(0.0);
-    forEachRoundingPerturbation(
-        wi, wo,
-        [&](const Vec3<double>& a, const Vec3<double>& b) {
-            Rgb<double> perturbed = model.eval(a, b);
-            for (int c = 0; c < 3; ++c) {
-                double change = std::abs(perturbed[c] - value[c]);
-                condition[c] += std::isfinite(change) ? change / (step * std::max(std::abs(value[c]), floor)) : 0.0;
-            }
-        },
-        step);
-    return condition;
+    std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs;
+    appendRoundingPerturbations(pairs, wi, wo, step);
+    return evalConditionOf(model.evalBatch(pairs), value, floor, step);
 }
 
 // How far apart two evaluations of f, at (wi1, wo1) and at (wi2, wo2), may be relative to the
@@ -134,17 +148,21 @@ private:
 };
 
 // The same for pdf.
+inline double pdfConditionOf(std::span<const double> perturbed, double value, double floor,
+                             double step = kFloatUnitRoundoff) {
+    double condition = 0.0;
+    for (double p : perturbed) {
+        double change = std::abs(p - value);
+        condition += std::isfinite(change) ? change / (step * std::max(std::abs(value), floor)) : 0.0;
+    }
+    return condition;
+}
+
 inline double pdfCondition(const ModelHandle& model, const Vec3<double>& wi, const Vec3<double>& wo, double value,
                            double floor, double step = kFloatUnitRoundoff) {
-    double condition = 0.0;
-    forEachRoundingPerturbation(
-        wi, wo,
-        [&](const Vec3<double>& a, const Vec3<double>& b) {
-            double change = std::abs(model.pdf(a, b) - value);
-            condition += std::isfinite(change) ? change / (step * std::max(std::abs(value), floor)) : 0.0;
-        },
-        step);
-    return condition;
+    std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs;
+    appendRoundingPerturbations(pairs, wi, wo, step);
+    return pdfConditionOf(model.pdfBatch(pairs), value, floor, step);
 }
 
 }  // namespace shadecheck

@@ -18,14 +18,20 @@
 namespace shadecheck {
 namespace {
 
-// The worst disagreement of one kind found among the samples.
+// The worst disagreement of one kind found among the samples, relative to what rounding allows
+// where it was found.
 struct Mismatch {
-    double error = 0.0;
+    double error = 0.0;    // at the worst sample
+    double allowed = 1.0;  // there
+    double ratio = 0.0;    // error / allowed: above 1 fails
     Vec3<double> wi;
     std::string what;
-    void offer(double e, const Vec3<double>& w, const char* kind, double got, double want) {
-        if (!(e <= error)) {  // also takes NaN
+    void offer(double e, double allow, const Vec3<double>& w, const char* kind, double got, double want) {
+        const double r = e / allow;
+        if (!(r <= ratio)) {  // also takes NaN
+            ratio = std::isnan(r) ? std::numeric_limits<double>::infinity() : r;
             error = std::isnan(e) ? std::numeric_limits<double>::infinity() : e;
+            allowed = allow;
             wi = w;
             std::ostringstream s;
             s << kind << ": sample says " << got << ", eval/pdf say " << want;
@@ -33,7 +39,7 @@ struct Mismatch {
         }
     }
     void merge(const Mismatch& o) {
-        if (o.error > error) *this = o;
+        if (o.ratio > ratio) *this = o;
     }
 };
 
@@ -62,7 +68,8 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
     constexpr std::uint64_t kBlocks = 32;
     const double roundoff = unitRoundoff(model.precision()), normal = smallestNormal(model.precision());
     const double floor = std::max(1e-300, normal);
-    const bool gatherPdfRounding = model.precision() != DeclaredPrecision::Float64;
+    const bool gatherConditions = model.precision() != DeclaredPrecision::Float64;
+    const double consistency = consistencyTolerance(model.precision());
     std::vector<Tally> parts(kBlocks);
     tbb::parallel_for(std::uint64_t(0), kBlocks, [&](std::uint64_t block) {
         Tally& t = parts[block];
@@ -72,8 +79,9 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
         const std::uint64_t begin = samples * block / kBlocks, end = samples * (block + 1) / kBlocks;
         // The block's samples in one batch, and the evaluations checking them in another.
         const std::vector<std::optional<BrdfSample<double>>> drawn = drawSampleBlock(model, wo, seed, begin, end);
-        // The samples whose record is checked against eval: their pdf at once, their f in a batch.
-        std::vector<std::pair<BrdfSample<double>, double>> checked;
+        // The samples whose record is checked against eval and pdf, which evaluate them in batches.
+        std::vector<BrdfSample<double>> checked;
+        std::vector<int> checkedCells;
         std::vector<std::pair<Vec3<double>, Vec3<double>>> checkedPairs;
         for (std::uint64_t i = begin; i < end; ++i) {
             const std::optional<BrdfSample<double>>& s = drawn[i - begin];
@@ -91,10 +99,11 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
                 ++t.delta;
                 Vec3<double> mirror = reflectAboutNormal(wo);
                 double off = length(s->wi - mirror);
-                t.deltaDirection.offer(off, s->wi, "delta direction distance from the mirror of wo", off, 0.0);
+                t.deltaDirection.offer(off, kDeltaDirectionRoundings * roundoff, s->wi,
+                                       "delta direction distance from the mirror of wo", off, 0.0);
                 for (int c = 0; c < 3; ++c)
-                    t.deltaWeight.offer(relativeDifference(s->weight[c], s->f[c] * s->wi.z / s->pdf, floor), s->wi,
-                                        "delta weight vs f cos/pdf", s->weight[c], s->f[c] * s->wi.z / s->pdf);
+                    t.deltaWeight.offer(relativeDifference(s->weight[c], s->f[c] * s->wi.z / s->pdf, floor), consistency,
+                                        s->wi, "delta weight vs f cos/pdf", s->weight[c], s->f[c] * s->wi.z / s->pdf);
                 continue;
             }
             ++t.continuous;
@@ -104,29 +113,77 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
             // The record is checked against eval and pdf on every kConsistencyStride-th sample:
             // still tens of thousands of directions per incidence, spread like the lobe.
             if (i % kConsistencyStride != 0) continue;
-            double pdf = model.pdf(s->wi, wo);
-            if (gatherPdfRounding && std::isfinite(pdf) && pdf > 0.0) {
-                const double kappa = pdfCondition(model, s->wi, wo, pdf, normal, 4.0 * roundoff);
-                t.pdfRoundingSum[cell] += kPdfRoundings * roundoff * (1.0 + kappa);
-                t.pdfRoundingCount[cell] += 1.0;
-            }
-            t.pdf.offer(relativeDifference(s->pdf, pdf, floor), s->wi, "pdf", s->pdf, pdf);
-            checked.emplace_back(*s, pdf);
+            checked.push_back(*s);
+            checkedCells.push_back(cell);
             checkedPairs.emplace_back(s->wi, wo);
         }
+        const std::vector<double> pdfs = model.pdfBatch(checkedPairs);
         const std::vector<Rgb<double>> evaluated = model.evalBatch(checkedPairs);
+        // What the record and eval/pdf differ by, relative, per sample and channel. Whichever order
+        // the model forms f·cosθi/pdf in, an intermediate below the smallest normal n of its
+        // format is held only to u·n absolutely: f·cosθi so (u·n/pdf in the weight), or cosθi/pdf
+        // so (u·n·f in the weight).
+        struct Difference {
+            double pdf;
+            Rgb<double> f, weight, expectedWeight;
+        };
+        std::vector<Difference> differences(checked.size());
         for (std::size_t k = 0; k < checked.size(); ++k) {
-            const auto& [s, pdf] = checked[k];
-            const Rgb<double>& f = evaluated[k];
-            // Whichever order the model forms f·cosθi/pdf in, an intermediate below the smallest
-            // normal n of its format is held only to u·n absolutely: f·cosθi so (u·n/pdf in the
-            // weight), or cosθi/pdf so (u·n·f in the weight).
+            const BrdfSample<double>& s = checked[k];
+            const double pdf = pdfs[k];
+            Difference& d = differences[k];
+            d.pdf = relativeDifference(s.pdf, pdf, floor);
             for (int c = 0; c < 3; ++c) {
-                const double weightFloor = std::max({floor, pdf > 0.0 ? normal / pdf : 0.0, normal * std::abs(f[c])});
-                t.f.offer(relativeDifference(s.f[c], f[c], floor), s.wi, "f", s.f[c], f[c]);
-                double expected = pdf > 0.0 ? f[c] * s.wi.z / pdf : std::numeric_limits<double>::infinity();
-                t.weight.offer(relativeDifference(s.weight[c], expected, weightFloor), s.wi, "weight vs eval cos/pdf",
-                               s.weight[c], expected);
+                const double weightFloor =
+                    std::max({floor, pdf > 0.0 ? normal / pdf : 0.0, normal * std::abs(evaluated[k][c])});
+                d.f[c] = relativeDifference(s.f[c], evaluated[k][c], floor);
+                d.expectedWeight[c] = pdf > 0.0 ? evaluated[k][c] * s.wi.z / pdf : std::numeric_limits<double>::infinity();
+                d.weight[c] = relativeDifference(s.weight[c], d.expectedWeight[c], weightFloor);
+            }
+        }
+        // Below float64 the allowance grows with the condition of pdf and f there (sampling.h),
+        // measured from their values at six perturbed inputs: pdf's at every checked sample (its
+        // rounding also widens the chi-square's cells), f's only where a record's f or weight
+        // differs by more than the tolerance, as most records hold eval's own value.
+        std::vector<double> pdfKappa(checked.size(), 0.0);
+        std::vector<Rgb<double>> fKappa(checked.size(), Rgb<double>(0.0));
+        if (gatherConditions) {
+            std::vector<std::pair<Vec3<double>, Vec3<double>>> perturbed;
+            perturbed.reserve(6 * checked.size());
+            for (const auto& [wi, w] : checkedPairs) appendRoundingPerturbations(perturbed, wi, w, 4.0 * roundoff);
+            const std::vector<double> perturbedPdfs = model.pdfBatch(perturbed);
+            std::vector<std::size_t> unsettled;
+            std::vector<std::pair<Vec3<double>, Vec3<double>>> perturbedAgain;
+            for (std::size_t k = 0; k < checked.size(); ++k) {
+                const double pdf = pdfs[k];
+                if (std::isfinite(pdf) && pdf > 0.0) {
+                    pdfKappa[k] = pdfConditionOf(std::span(perturbedPdfs).subspan(6 * k, 6), pdf, normal, 4.0 * roundoff);
+                    t.pdfRoundingSum[checkedCells[k]] += kPdfRoundings * roundoff * (1.0 + pdfKappa[k]);
+                    t.pdfRoundingCount[checkedCells[k]] += 1.0;
+                }
+                const Difference& d = differences[k];
+                const double weightAllowed = consistency * (1.0 + pdfKappa[k]);
+                bool beyond = false;
+                for (int c = 0; c < 3; ++c) beyond = beyond || !(d.f[c] <= consistency) || !(d.weight[c] <= weightAllowed);
+                if (!beyond) continue;
+                unsettled.push_back(k);
+                perturbedAgain.insert(perturbedAgain.end(), perturbed.begin() + static_cast<std::ptrdiff_t>(6 * k),
+                                      perturbed.begin() + static_cast<std::ptrdiff_t>(6 * k + 6));
+            }
+            const std::vector<Rgb<double>> perturbedValues = model.evalBatch(perturbedAgain);
+            for (std::size_t j = 0; j < unsettled.size(); ++j) {
+                const std::size_t k = unsettled[j];
+                fKappa[k] = evalConditionOf(std::span(perturbedValues).subspan(6 * j, 6), evaluated[k], normal, 4.0 * roundoff);
+            }
+        }
+        for (std::size_t k = 0; k < checked.size(); ++k) {
+            const BrdfSample<double>& s = checked[k];
+            const Difference& d = differences[k];
+            t.pdf.offer(d.pdf, consistency * (1.0 + pdfKappa[k]), s.wi, "pdf", s.pdf, pdfs[k]);
+            for (int c = 0; c < 3; ++c) {
+                t.f.offer(d.f[c], consistency * (1.0 + fKappa[k][c]), s.wi, "f", s.f[c], evaluated[k][c]);
+                t.weight.offer(d.weight[c], consistency * (1.0 + fKappa[k][c] + pdfKappa[k]), s.wi, "weight vs eval cos/pdf",
+                               s.weight[c], d.expectedWeight[c]);
             }
         }
     });
@@ -174,42 +231,97 @@ struct ExpectedTable {
     bool resolved = true;
 };
 
+// The most quadrature nodes one round evaluates at once (48 bytes each as direction pairs).
+constexpr std::size_t kMaxNodesPerRound = std::size_t(1) << 14;
+// Pairs per pdfBatch call: the batches of a round are evaluated in parallel.
+constexpr std::size_t kPdfBatch = std::size_t(1) << 12;
+
+// The pdf at every pair, in batches evaluated in parallel (a shader model runs one dispatch per
+// batch).
+std::vector<double> pdfAt(const ModelHandle& model, const std::vector<std::pair<Vec3<double>, Vec3<double>>>& pairs) {
+    std::vector<double> values(pairs.size());
+    const std::size_t batches = (pairs.size() + kPdfBatch - 1) / kPdfBatch;
+    tbb::parallel_for(std::size_t(0), batches, [&](std::size_t b) {
+        const std::size_t begin = b * kPdfBatch, count = std::min(kPdfBatch, pairs.size() - begin);
+        const std::vector<double> batch = model.pdfBatch(std::span(pairs).subspan(begin, count));
+        std::copy(batch.begin(), batch.end(), values.begin() + static_cast<std::ptrdiff_t>(begin));
+    });
+    return values;
+}
+
 ExpectedTable integratePdf(const ModelHandle& model, const Vec3<double>& wo, const SphereGrid& grid,
                            const std::vector<double>& counts, double pdfMax, double absoluteTolerance) {
     ExpectedTable table;
     table.probability.assign(grid.cells(), 0.0);
     table.uncertainty.assign(grid.cells(), 0.0);
-    auto density = [&](const Vec3<double>& wi) { return model.pdf(wi, wo); };
     const double dTheta = kPi<double> / grid.thetaBins, dPhi = 2.0 * kPi<double> / grid.phiBins;
     const GaussLegendreRule rule(3), higher(4);
     double wanted = 1.0;
     if (pdfMax > 0.0) wanted = std::max(1.0, std::ceil(4.0 * dTheta * std::sqrt(pdfMax)));
     table.subdivisions = static_cast<int>(std::min(wanted, kMaxSubdivisions));
     table.resolved = wanted <= kMaxSubdivisions;
-    tbb::parallel_for(0, grid.thetaBins, [&](int i) {
-        for (int j = 0; j < grid.phiBins; ++j) {
-            const int c = i * grid.phiBins + j;
-            const double t0 = i * dTheta, t1 = (i + 1) * dTheta, p0 = j * dPhi, p1 = (j + 1) * dPhi;
-            // The 3- and 4-point rules on the same m×m sub-cells: their difference estimates the
-            // error of the 3-point one, so the 4-point value is kept once they agree.
-            double current = 0.0, difference = 0.0;
-            for (int m = counts[c] > 0.0 ? table.subdivisions : 1; m <= 2 * static_cast<int>(kMaxSubdivisions); m *= 2) {
-                double low = integrateCell(density, t0, t1, p0, p1, m, rule);
-                current = integrateCell(density, t0, t1, p0, p1, m, higher);
-                difference = std::abs(current - low);
+    auto quadrature = [&](int c, int m, const GaussLegendreRule& r) {
+        const int i = c / grid.phiBins, j = c % grid.phiBins;
+        return CellQuadrature{i * dTheta, (i + 1) * dTheta, j * dPhi, (j + 1) * dPhi, m, &r};
+    };
+    // Every cell is refined in rounds, all the cells of a round evaluating their nodes (the 3-
+    // and the 4-point rule on the same m×m sub-cells) together: their difference estimates the
+    // error of the 3-point value, and the 4-point value is kept once they agree.
+    std::vector<int> subdivisions(grid.cells());
+    std::vector<int> active;
+    for (int c = 0; c < grid.cells(); ++c) {
+        subdivisions[c] = counts[c] > 0.0 ? table.subdivisions : 1;
+        active.push_back(c);
+    }
+    while (!active.empty()) {
+        std::vector<int> next;
+        for (std::size_t first = 0; first < active.size();) {
+            // As many cells as kMaxNodesPerRound holds (at least one), their nodes' offsets.
+            std::vector<std::size_t> offsets{0};
+            std::size_t last = first;
+            for (; last < active.size(); ++last) {
+                const int c = active[last], m = subdivisions[c];
+                const std::size_t nodes = quadrature(c, m, rule).nodeCount() + quadrature(c, m, higher).nodeCount();
+                if (last > first && offsets.back() + nodes > kMaxNodesPerRound) break;
+                offsets.push_back(offsets.back() + nodes);
+            }
+            std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs(offsets.back());
+            tbb::parallel_for(first, last, [&](std::size_t k) {
+                const int c = active[k], m = subdivisions[c];
+                std::size_t at = offsets[k - first];
+                auto store = [&](const Vec3<double>& wi) { pairs[at++] = {wi, wo}; };
+                quadrature(c, m, rule).forEachNode(store);
+                quadrature(c, m, higher).forEachNode(store);
+            });
+            const std::vector<double> values = pdfAt(model, pairs);
+            std::vector<char> refine(last - first, 0);
+            tbb::parallel_for(first, last, [&](std::size_t k) {
+                const int c = active[k], m = subdivisions[c];
+                const CellQuadrature low = quadrature(c, m, rule), high = quadrature(c, m, higher);
+                const std::span<const double> at = std::span(values).subspan(offsets[k - first]);
+                const double current = high.weightedSum(at.subspan(low.nodeCount()));
+                const double difference = std::abs(current - low.weightedSum(at));
+                table.probability[c] = current;
+                table.uncertainty[c] = difference;
                 // A cell that holds samples but integrates to 0 is a sliver of the lobe between
                 // the nodes: refine it to the end rather than accept the 0.
-                bool missed = counts[c] > 0.0 && current == 0.0;
+                const bool missed = counts[c] > 0.0 && current == 0.0;
                 // An error δ in an expected count E adds about δ²/E to the statistic: δ ≤
                 // 0.1·√E (and ≤ 0.1 sample) keeps that below 0.01 per cell.
-                double tolerance = absoluteTolerance * std::max(1.0, std::sqrt(std::abs(current) / absoluteTolerance * 0.1));
-                if (!missed && difference <= tolerance) break;
-                if (m >= kMaxAdaptiveSubdivisions && !missed) break;
-            }
-            table.probability[c] = current;
-            table.uncertainty[c] = difference;
+                const double tolerance =
+                    absoluteTolerance * std::max(1.0, std::sqrt(std::abs(current) / absoluteTolerance * 0.1));
+                const bool settled = !missed && (difference <= tolerance || m >= kMaxAdaptiveSubdivisions);
+                refine[k - first] = !settled && 2 * m <= 2 * static_cast<int>(kMaxSubdivisions);
+            });
+            for (std::size_t k = first; k < last; ++k)
+                if (refine[k - first]) {
+                    subdivisions[active[k]] *= 2;
+                    next.push_back(active[k]);
+                }
+            first = last;
         }
-    });
+        active = std::move(next);
+    }
     return table;
 }
 
@@ -368,20 +480,13 @@ ValidationResult validateSampling(const ModelHandle& model, const ValidatorConfi
         r.measures.push_back({"pdf integral at incidence " + std::to_string(k), out.pdfIntegral});
         r.measures.push_back({"max weight mismatch at incidence " + std::to_string(k), t.weight.error});
 
-        struct Check {
-            const Mismatch* mismatch;
-            double tolerance;
-        };
-        const double consistency = consistencyTolerance(model.precision());
-        for (Check check : {Check{&t.pdf, consistency}, Check{&t.f, consistency}, Check{&t.weight, consistency},
-                            Check{&t.deltaDirection, kDeltaDirectionRoundings * unitRoundoff(model.precision())},
-                            Check{&t.deltaWeight, consistency}}) {
-            if (check.mismatch->error > check.tolerance) {
-                if (deterministicOk) r.worst = {check.mismatch->wi, wos[k], "", check.mismatch->what};
+        for (const Mismatch* mismatch : {&t.pdf, &t.f, &t.weight, &t.deltaDirection, &t.deltaWeight}) {
+            if (mismatch->ratio > 1.0) {
+                if (deterministicOk) r.worst = {mismatch->wi, wos[k], "", mismatch->what};
                 deterministicOk = false;
                 std::ostringstream e;
-                e << "wo=" << wos[k] << ": " << check.mismatch->what << " (relative error " << check.mismatch->error
-                  << " > " << check.tolerance << ")";
+                e << "wo=" << wos[k] << ": " << mismatch->what << " (relative error " << mismatch->error << " > "
+                  << mismatch->allowed << ")";
                 r.notes.push_back(e.str());
             }
         }

@@ -27,8 +27,15 @@ inline constexpr double kSamplingSignificance = 0.01;
 // kReciprocityTolerance): ≤ 1e-7 relative in double. In a narrower precision the weight
 // f·cosθi/pdf is rounded by the model (two operations, ≤ 2u) and recomputed here in double, and a
 // record formed by another path than eval and pdf differs by its own few roundings:
-// kConsistencyRoundings·u covers both with a factor 8 to spare. Real bugs (a missing cosθ, swapped
-// arguments) are O(1e-2) or more; in binary16, 16u is 0.8 %.
+// kConsistencyRoundings·u covers both with a factor 8 to spare. Below float64 the path also
+// rounds the direction-dependent intermediates differently (a shader compiler contracts a·b + c
+// into one fma in one inlined copy of pdf and not in another; a sampler forms f from the h it drew,
+// eval from h = normalize(wi + wo)), and each such rounding reaches the result amplified by the
+// condition κ of f or pdf at that input (relative_error.h, measured there by perturbing the six
+// inputs by 4u): the allowance is that tolerance times (1 + κ), times (1 + κ_f + κ_pdf) for the
+// weight. Measured on examples/glsl/ggx.glsl on lavapipe: relative differences up to 7e-6 between
+// the record's pdf and pdf at grazing wo (κ ≈ 10 to 100). Real bugs (a missing cosθ, swapped
+// arguments, a forgotten Jacobian) are O(1e-2) or more; in binary16, 16u is 0.8 %.
 inline constexpr double kConsistencyRoundings = 16.0;
 constexpr double consistencyTolerance(DeclaredPrecision p) {
     const double rounding = kConsistencyRoundings * unitRoundoff(p);
