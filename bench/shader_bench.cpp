@@ -39,10 +39,17 @@ const std::vector<std::pair<Vec3<float>, Vec3<float>>>& pairs() {
     return p;
 }
 
+// The pairs as a dispatch's inputs: (wi, 0), (wo, 0).
+std::vector<shaders::ShaderItem> shaderInputs() {
+    std::vector<shaders::ShaderItem> items;
+    for (const auto& [wi, wo] : pairs()) items.push_back({wi.x, wi.y, wi.z, 0.0f, wo.x, wo.y, wo.z, 0.0f});
+    return items;
+}
+
 void shaderOnLavapipe(benchmark::State& state) {
     const shaders::BrdfExplorerFile file = shaders::readBrdfExplorerFile(SHADECHECK_EXAMPLES_DIR "/ggx.brdf");
     const shaders::ParameterLayout layout = shaders::parameterLayout(file.parameters);
-    shaders::BrdfEvaluator evaluator(shaders::compileComputeShader(shaders::brdfComputeShader(file), "ggx.brdf"),
+    shaders::BrdfEvaluator evaluator(shaders::compileComputeShader(shaders::computeShader(shaders::programOf(file)), "ggx.brdf"),
                                      layout.size, shaders::kDefaultVulkanDevice);
     // roughness 0.5, f0 (0.9, 0.6, 0.3), fresnel on: the file's defaults, written as the block holds them.
     std::vector<std::byte> parameters(layout.size);
@@ -51,7 +58,8 @@ void shaderOnLavapipe(benchmark::State& state) {
     std::memcpy(parameters.data() + layout.offsets[0], &roughness, 4);
     std::memcpy(parameters.data() + layout.offsets[1], f0, 12);
     std::memcpy(parameters.data() + layout.offsets[2], &fresnel, 4);
-    for (auto _ : state) benchmark::DoNotOptimize(evaluator.evaluate(pairs(), parameters));
+    const std::vector<shaders::ShaderItem> inputs = shaderInputs();
+    for (auto _ : state) benchmark::DoNotOptimize(evaluator.run(shaders::ShaderEntry::Eval, inputs, parameters));
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPairs));
     state.SetLabel(evaluator.device().name);
 }

@@ -109,11 +109,15 @@ int main(int argc, char** argv) {
     validate->add_option("--brdf-explorer", v.shader.brdfExplorer,
                          "Validate this BRDF Explorer .brdf file instead, compiled to SPIR-V and run on Vulkan\n"
                          "Example: shadecheck validate --brdf-explorer ggx.brdf --claims reciprocal,energy-conserving,isotropic");
+    validate->add_option("--glsl", v.shader.glsl,
+                         "Validate this GLSL file instead (vec3 eval(vec3 wi, vec3 wo), optionally pdf and sampleBrdf; "
+                         "parameters, presets and claims in FILE.json beside it: examples/glsl/README.md)\n"
+                         "Example: shadecheck validate --glsl examples/glsl/ggx.glsl");
     validate->add_option("--claims", v.shader.claims,
                          "--brdf-explorer: the properties the file claims (reciprocal, energy-conserving, isotropic, delta; "
                          "default none: every property is reported as XFAIL or XPASS)");
     validate->add_option("--vulkan-device", v.shader.vulkanDevice,
-                         "--brdf-explorer: the Vulkan device, by index or by name (default: lavapipe, the CPU device)");
+                         "--brdf-explorer, --glsl: the Vulkan device, by index or by name (default: lavapipe, the CPU device)");
     validate->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(kCount);
 
     shadecheck::runner::RenderOptions renderOptions;

@@ -1,7 +1,10 @@
-// `shadecheck validate --brdf-explorer` as a user runs it: the example GGX on lavapipe passes the
-// validators it claims and the differential check against the built-in GGX; the same file with
-// alpha = roughness fails that check; without --claims every property is reported unclaimed.
+// `shadecheck validate --brdf-explorer` and `--glsl` as a user runs them: the example GGX on
+// lavapipe passes the validators it claims and the differential check against the built-in GGX;
+// the same file with alpha = roughness fails that check; without --claims every property of a
+// .brdf file is reported unclaimed; each broken example fails the validator of its fault.
 #include <gtest/gtest.h>
+
+#include <set>
 
 #include "cli/cli_test_support.h"
 #include "report/json_report.h"
@@ -14,6 +17,7 @@ using test::runShadecheck;
 using ShaderCommands = test::CommandTest;
 
 const fs::path kExamples = SHADECHECK_EXAMPLES_DIR;
+const fs::path kGlslExamples = SHADECHECK_GLSL_EXAMPLES_DIR;
 
 std::vector<std::string> differentialAgainstGgx(const fs::path& file) {
     return {"validate", "--brdf-explorer", file.string(), "--reference", "cook-torrance-ggx-smith-correlated-schlick",
@@ -77,6 +81,55 @@ TEST_F(ShaderCommands, EachBrokenExampleFailsItsValidatorAndTheCorrectLambertPas
         EXPECT_EQ(run.exitCode, 1) << name << "\n" << run.output << run.errorOutput;
         EXPECT_NE(run.output.find("FAIL  " + validator + "  " + name + "/typical"), std::string::npos) << run.output;
     }
+}
+
+// Every validator on lavapipe, at the sharpest lobe the file allows (roughness 0.1, α = 0.01): all
+// pass, claimed, at float32, each reproduce line naming the file. (Every preset: the examples
+// project, examples/conformance.)
+TEST_F(ShaderCommands, TheGlslGgxPassesEveryValidatorWithItsOwnSampler) {
+    const fs::path json = dir_ / "glsl.json";
+    const fs::path file = kGlslExamples / "ggx.glsl";
+    const ChildOutcome run =
+        runShadecheck({"validate", "--glsl", file.string(), "--preset", "roughness-min", "--json", json.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.output << run.errorOutput;
+    const Report report = readJsonReport(json);
+    std::set<std::string> validators;
+    for (const auto& r : report.results) {
+        EXPECT_EQ(r.verdict, Verdict::Pass) << r.validator << " " << r.preset << ": " << r.message;
+        EXPECT_TRUE(r.claimed) << r.validator;
+        EXPECT_EQ(r.precision, "float32");
+        EXPECT_EQ(r.reproduce.rfind("shadecheck validate --glsl " + file.string() + " --model ggx --preset ", 0), 0u)
+            << r.reproduce;
+        validators.insert(r.validator);
+        EXPECT_EQ(r.preset, "roughness-min");
+    }
+    for (const char* v : {"reciprocity", "energy", "furnace", "finiteness", "isotropy", "sampling", "stability"})
+        EXPECT_TRUE(validators.count(v)) << v;
+}
+
+// Over every preset (the sweep reaches α = 1 with wi and wo near the horizon facing each other,
+// where the shader's dot(wi, normalize(wi + wo)) is sensitive to the rounding of its inputs and
+// the reference's |wi + wo|/2 is not: the candidate's own condition is allowed for).
+TEST_F(ShaderCommands, TheGlslDifferentialCheckWithPdfAndSamplingPassesTheGgxAndFailsTheUnsquaredOne) {
+    auto differential = [](const fs::path& file) {
+        return runShadecheck({"validate", "--glsl", file.string(), "--reference", "cook-torrance-ggx-smith-correlated-schlick",
+                              "--map", "alpha=roughness^2", "--validator", "differential"});
+    };
+    const ChildOutcome right = differential(kGlslExamples / "ggx.glsl");
+    EXPECT_EQ(right.exitCode, 0) << right.output << right.errorOutput;
+    EXPECT_NE(right.output.find("PASS  differential  ggx/sweep  [float32]"), std::string::npos) << right.output;
+    const ChildOutcome unsquared = differential(kGlslExamples / "broken" / "ggx-unsquared.glsl");
+    EXPECT_EQ(unsquared.exitCode, 1) << unsquared.output << unsquared.errorOutput;
+    EXPECT_NE(unsquared.output.find("FAIL  differential  ggx-unsquared/sweep"), std::string::npos) << unsquared.output;
+}
+
+// A pdf without the reflection's Jacobian: the sampler's records agree with it, the directions do
+// not follow it.
+TEST_F(ShaderCommands, TheGlslSamplerWhosePdfForgotTheJacobianFailsSampling) {
+    const ChildOutcome run = runShadecheck({"validate", "--glsl", (kGlslExamples / "broken" / "ggx-pdf-no-jacobian.glsl").string(),
+                                            "--validator", "sampling", "--preset", "typical"});
+    EXPECT_EQ(run.exitCode, 1) << run.output << run.errorOutput;
+    EXPECT_NE(run.output.find("FAIL  sampling  ggx-pdf-no-jacobian/typical"), std::string::npos) << run.output;
 }
 
 }  // namespace

@@ -12,18 +12,23 @@ Claims parseClaims(const std::string& text) {
     Claims claims{.reciprocal = false, .energyConserving = false, .isotropic = false, .hasDeltaLobe = false};
     std::stringstream list(text);
     for (std::string claim; std::getline(list, claim, ',');) {
-        if (claim == "reciprocal") claims.reciprocal = true;
-        else if (claim == "energy-conserving") claims.energyConserving = true;
-        else if (claim == "isotropic") claims.isotropic = true;
-        else if (claim == "delta") claims.hasDeltaLobe = true;
-        else
+        const auto field = shaders::claimNamed(claim);
+        if (!field)
             throw std::invalid_argument("--claims: unknown claim '" + claim +
                                         "' (reciprocal, energy-conserving, isotropic, delta; comma-separated)");
+        claims.*(*field) = true;
     }
     return claims;
 }
 
 ModelEntry loadShaderModel(const ShaderRunOptions& options) {
+    if (!options.glsl.empty()) {
+        if (!options.brdfExplorer.empty()) throw std::invalid_argument("--brdf-explorer and --glsl: give one shader at a time");
+        if (!options.claims.empty())
+            throw std::invalid_argument("--claims: only with --brdf-explorer (a GLSL file states its claims in " +
+                                        shaders::descriptionPath(options.glsl).filename().string() + ")");
+        return shaders::glslModel(shaders::readGlslFile(options.glsl), options.vulkanDevice);
+    }
     const Claims claims = parseClaims(options.claims);
     return shaders::brdfExplorerModel(shaders::readBrdfExplorerFile(options.brdfExplorer), claims, options.vulkanDevice);
 }
@@ -34,7 +39,8 @@ std::string withShaderSource(const std::string& reproduce, const ShaderRunOption
     if (reproduce.rfind(prefix, 0) != 0) return reproduce;
     const std::string source = CommandLine("shadecheck")
                                    .arg("validate")
-                                   .option("--brdf-explorer", options.brdfExplorer.string())
+                                   .optionIfGiven("--brdf-explorer", options.brdfExplorer.string())
+                                   .optionIfGiven("--glsl", options.glsl.string())
                                    .optionIfGiven("--claims", options.claims)
                                    .optionIfGiven("--vulkan-device", options.vulkanDevice)
                                    .text();

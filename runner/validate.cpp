@@ -12,6 +12,7 @@
 
 #include "runner/differential.h"
 #include "runner/plugin_runner.h"
+#include "shaders/glsl_file.h"
 
 namespace shadecheck::runner {
 namespace {
@@ -60,17 +61,27 @@ CheckedRequest checkRequest(const ValidateOptions& options, const std::filesyste
     checkDifferentialOptions(differential);
     if (request.differentialOnly && !differential.comparing())
         throw std::invalid_argument("--validator differential needs --reference, --reference-table or --reference-values");
-    const std::vector<std::filesystem::path> inputs{options.plugin, differential.referenceTable, differential.referenceValues,
-                                                    options.shader.brdfExplorer};
+    std::vector<std::filesystem::path> inputs{options.plugin, differential.referenceTable, differential.referenceValues,
+                                              options.shader.brdfExplorer};
+    if (!options.shader.glsl.empty()) {
+        inputs.push_back(options.shader.glsl);
+        inputs.push_back(shaders::descriptionPath(options.shader.glsl));
+    }
     checkOutputs(options.outputs, inputs);
     if (options.shader.given() && !options.plugin.empty())
-        throw std::invalid_argument("--brdf-explorer and --plugin: give one candidate at a time");
-    if (!options.shader.given() && (!options.shader.claims.empty() || !options.shader.vulkanDevice.empty()))
-        throw std::invalid_argument(std::string(options.shader.claims.empty() ? "--vulkan-device" : "--claims") +
-                                    ": only with --brdf-explorer");
+        throw std::invalid_argument("--brdf-explorer or --glsl, and --plugin: give one candidate at a time");
+    if (!options.shader.brdfExplorer.empty() && !options.shader.glsl.empty())
+        throw std::invalid_argument("--brdf-explorer and --glsl: give one shader at a time");
+    if (!options.shader.given() && !options.shader.vulkanDevice.empty())
+        throw std::invalid_argument("--vulkan-device: only with --brdf-explorer or --glsl");
+    if (options.shader.brdfExplorer.empty() && !options.shader.claims.empty())
+        throw std::invalid_argument(options.shader.glsl.empty()
+                                        ? "--claims: only with --brdf-explorer"
+                                        : "--claims: only with --brdf-explorer (a GLSL file states its claims in " +
+                                              shaders::descriptionPath(options.shader.glsl).filename().string() + ")");
     parseClaims(options.shader.claims);
     if (options.shader.given() && !differential.writeReferenceValues.empty())
-        throw std::invalid_argument("--write-reference-values: not yet for --brdf-explorer (a built-in model or a plugin)");
+        throw std::invalid_argument("--write-reference-values: not yet for a shader (a built-in model or a plugin)");
     if (!differential.writeReferenceValues.empty()) checkOutputs({.json = differential.writeReferenceValues}, inputs);
     if (options.plugin.empty()) return request;
 
@@ -121,7 +132,7 @@ std::vector<ValidationResult> propertyResults(const ValidateOptions& options, co
     if (options.shader.given()) {
         std::string error;
         const auto cases =
-            selectCases(shaderModels, "model of " + options.shader.brdfExplorer.filename().string(), options.selection, error);
+            selectCases(shaderModels, "model of " + options.shader.file().filename().string(), options.selection, error);
         if (!cases) throw std::invalid_argument(error);
         enumeration = enumerationOfCases(*cases);
         std::vector<ValidationResult> results = runCases(shardCases(*cases, request.shard), request.tier, options.seed,

@@ -26,34 +26,11 @@ bool isBlankOrComment(std::string_view line) {
     return t.empty() || t.front() == '#';
 }
 
-// A GLSL identifier the file may give a parameter: letters, digits and '_', not starting with a
-// digit, not reserved to GLSL ("gl_" prefixes, double underscores) and not one of the names the
-// generated shader uses itself.
-bool isParameterName(std::string_view name) {
-    if (name.empty() || name.size() > 64) return false;
-    if (std::isdigit(static_cast<unsigned char>(name.front()))) return false;
-    for (char c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-    return !name.starts_with("gl_") && name.find("__") == std::string_view::npos && !name.starts_with("shadecheck");
-}
-
 std::optional<double> number(std::string_view token) {
     double value = 0.0;
     auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size() || !std::isfinite(value)) return std::nullopt;
     return value;
-}
-
-// Whether `name` appears in `glsl` as a whole word followed by '(' (a definition or a call).
-bool definesFunction(std::string_view glsl, std::string_view name) {
-    const auto isWord = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
-    for (std::size_t at = glsl.find(name); at != std::string_view::npos; at = glsl.find(name, at + 1)) {
-        if (at > 0 && isWord(glsl[at - 1])) continue;
-        std::size_t next = at + name.size();
-        while (next < glsl.size() && isLineSpace(glsl[next])) ++next;
-        if (next < glsl.size() && glsl[next] == '(') return true;
-    }
-    return false;
 }
 
 enum class Block { None, Parameters, Shader, Sampler };
@@ -82,7 +59,7 @@ ShaderParameter parameterLine(std::string_view line, const std::filesystem::path
     if (type != "float" && type != "color" && type != "bool")
         fail(file, lineNumber, "unknown parameter type " + quotedToken(type) + " (float, color or bool)");
     if (w.size() < 2) fail(file, lineNumber, "a parameter line names its parameter after the type");
-    if (!isParameterName(w[1]))
+    if (!isShaderIdentifier(w[1]))
         fail(file, lineNumber, "parameter name " + quotedToken(w[1]) +
                                    " is not a GLSL identifier the shader may use (letters, digits, '_'; no 'gl_', '__' "
                                    "or 'shadecheck' prefix)");
@@ -236,19 +213,8 @@ BrdfExplorerFile readBrdfExplorerFile(const std::filesystem::path& file) {
     return parseBrdfExplorer(text, file);
 }
 
-std::vector<ParameterSpec> schemaOf(const std::vector<ShaderParameter>& parameters) {
-    std::vector<ParameterSpec> schema;
-    for (const auto& p : parameters) {
-        ParameterSpec spec;
-        spec.name = p.name;
-        spec.kind = p.kind == ShaderParameterKind::Color ? ParameterKind::Color : ParameterKind::Scalar;
-        spec.min = p.kind == ShaderParameterKind::Float ? p.min : 0.0;
-        spec.max = p.kind == ShaderParameterKind::Float ? p.max : 1.0;
-        spec.defaultValue = p.defaultValue;
-        spec.description = p.kind == ShaderParameterKind::Bool ? "bool (0 or 1)" : "";
-        schema.push_back(spec);
-    }
-    return schema;
+ShaderProgram programOf(const BrdfExplorerFile& file) {
+    return {file.file, file.parameters, file.shader, ShaderConvention::BrdfExplorer, false};
 }
 
 }  // namespace shadecheck::shaders

@@ -15,46 +15,14 @@
 //                     out vec3 wi, out float pdf).
 #pragma once
 
-#include <cstdint>
 #include <filesystem>
 #include <optional>
-#include <stdexcept>
-#include <string>
 #include <string_view>
 #include <vector>
 
-#include "io/exit_status.h"
-#include "models/parameters.h"
+#include "shaders/shader_source.h"
 
 namespace shadecheck::shaders {
-
-// A malformed shader file. The message is "file:line: problem".
-class ShaderFileError : public std::runtime_error, public BadInput {
-public:
-    using std::runtime_error::runtime_error;
-};
-
-// The largest .brdf file read: the files in the wild are a few KiB.
-inline constexpr std::uintmax_t kMaxShaderFileBytes = 1u << 20;
-
-enum class ShaderParameterKind { Float, Color, Bool };
-
-// One declared parameter: a float has its range, a colour is in [0, 1] per channel, a bool is
-// a scalar 0 or 1 to the validators and a GLSL bool to the shader.
-struct ShaderParameter {
-    std::string name;
-    ShaderParameterKind kind = ShaderParameterKind::Float;
-    double min = 0.0;
-    double max = 1.0;
-    Rgb<double> defaultValue{0.0};
-    int line = 0;  // where the file declares it
-};
-
-// GLSL text cut from a file, and the line of the file its first line is.
-struct GlslSource {
-    std::string text;
-    int firstLine = 1;
-};
 
 struct BrdfExplorerFile {
     std::filesystem::path file;
@@ -70,7 +38,7 @@ BrdfExplorerFile readBrdfExplorerFile(const std::filesystem::path& file);
 // Parses the text of a .brdf file; `file` names it in messages.
 BrdfExplorerFile parseBrdfExplorer(std::string_view text, const std::filesystem::path& file);
 
-// The parameters as a model schema (a bool as a scalar in [0, 1]).
-std::vector<ParameterSpec> schemaOf(const std::vector<ShaderParameter>& parameters);
+// The file's shader as the generated compute shader wraps it (its isFunc sampler is not used).
+ShaderProgram programOf(const BrdfExplorerFile& file);
 
 }  // namespace shadecheck::shaders

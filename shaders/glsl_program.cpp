@@ -44,31 +44,53 @@ ParameterLayout parameterLayout(const std::vector<ShaderParameter>& parameters) 
     return layout;
 }
 
-std::string brdfComputeShader(const BrdfExplorerFile& file) {
-    const ParameterLayout layout = parameterLayout(file.parameters);
+std::string computeShader(const ShaderProgram& program) {
+    const ParameterLayout layout = parameterLayout(program.parameters);
     std::ostringstream s;
     s << "#version 450\n"
          "#extension GL_GOOGLE_cpp_style_line_directive : require\n"
          "layout(local_size_x = "
       << kWorkGroupSize
       << ") in;\n"
-         "layout(std430, set = 0, binding = 0) readonly buffer ShadecheckPairs { vec4 shadecheckDirections[]; };\n"
-         "layout(std430, set = 0, binding = 1) writeonly buffer ShadecheckValues { vec4 shadecheckValues[]; };\n"
+         "layout(std430, set = 0, binding = 0) readonly buffer ShadecheckInputs { vec4 shadecheckInputs[]; };\n"
+         "layout(std430, set = 0, binding = 1) writeonly buffer ShadecheckOutputs { vec4 shadecheckOutputs[]; };\n"
          "layout(std140, set = 0, binding = 2) uniform ShadecheckParameters {\n";
-    if (file.parameters.empty()) s << "    float shadecheckNoParameters;\n";
-    for (std::size_t k = 0; k < file.parameters.size(); ++k)
-        s << "    layout(offset = " << layout.offsets[k] << ") " << glslType(file.parameters[k].kind) << " "
-          << file.parameters[k].name << ";\n";
+    if (program.parameters.empty()) s << "    float shadecheckNoParameters;\n";
+    for (std::size_t k = 0; k < program.parameters.size(); ++k)
+        s << "    layout(offset = " << layout.offsets[k] << ") " << glslType(program.parameters[k].kind) << " "
+          << program.parameters[k].name << ";\n";
     s << "};\n"
-         "layout(push_constant) uniform ShadecheckCount { uint shadecheckCount; };\n";
-    s << "#line " << file.shader.firstLine << " \"" << lineDirectiveName(file.file) << "\"\n" << file.shader.text;
-    s << "#line 1 \"shadecheck-generated-main\"\n"
+         "layout(push_constant) uniform ShadecheckBatch { uint shadecheckCount; uint shadecheckEntry; };\n";
+    s << "#line " << program.source.firstLine << " \"" << lineDirectiveName(program.file) << "\"\n"
+      << program.source.text;
+    const bool brdfExplorer = program.convention == ShaderConvention::BrdfExplorer;
+    const char* evalCall = brdfExplorer ? "BRDF(wi, wo, vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0))"
+                                        : "eval(wi, wo)";
+    s << "\n#line 1 \"shadecheck-generated-main\"\n"
+         "vec3 shadecheckEval(vec3 wi, vec3 wo) { return "
+      << evalCall
+      << "; }\n"
          "void main() {\n"
          "    uint i = gl_GlobalInvocationID.x;\n"
          "    if (i >= shadecheckCount) return;\n"
-         "    vec3 L = shadecheckDirections[2u * i].xyz;\n"
-         "    vec3 V = shadecheckDirections[2u * i + 1u].xyz;\n"
-         "    shadecheckValues[i] = vec4(BRDF(L, V, vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0)), 0.0);\n"
+         "    vec4 a = shadecheckInputs[2u * i];\n"
+         "    vec4 b = shadecheckInputs[2u * i + 1u];\n"
+         "    vec4 first = vec4(0.0);\n"
+         "    vec4 second = vec4(0.0);\n"
+         "    if (shadecheckEntry == 0u) {\n"
+         "        first = vec4(shadecheckEval(a.xyz, b.xyz), 0.0);\n";
+    if (program.hasSampler)
+        s << "    } else if (shadecheckEntry == 1u) {\n"
+             "        first.x = pdf(a.xyz, b.xyz);\n"
+             "    } else {\n"
+             "        vec3 wi = vec3(0.0);\n"
+             "        float density = 0.0;\n"
+             "        bool drawn = sampleBrdf(a.xy, b.xyz, wi, density);\n"
+             "        first = vec4(wi, drawn ? 1.0 : 0.0);\n"
+             "        second = vec4(drawn ? shadecheckEval(wi, b.xyz) : vec3(0.0), density);\n";
+    s << "    }\n"
+         "    shadecheckOutputs[2u * i] = first;\n"
+         "    shadecheckOutputs[2u * i + 1u] = second;\n"
          "}\n";
     return s.str();
 }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "io/exit_status.h"
-#include "shaders/brdf_explorer_file.h"
+#include "shaders/shader_source.h"
 
 namespace shadecheck::shaders {
 
@@ -31,10 +31,17 @@ ParameterLayout parameterLayout(const std::vector<ShaderParameter>& parameters);
 // Work-group width of the generated shader (invocations per group).
 inline constexpr std::uint32_t kWorkGroupSize = 64;
 
-// GLSL 450 for Vulkan: binding 0 holds the pairs (wi, wo) as 2n vec4, binding 1 receives f as n
-// vec4, binding 2 the parameters (parameterLayout), a push constant the count n. The shading
-// frame is shadecheck's: N = +z, X = +x, Y = +y; L = wi (toward the light), V = wo.
-std::string brdfComputeShader(const BrdfExplorerFile& file);
+// What one dispatch computes (a push constant selects it). Every item is two vec4 in and two out:
+//   Eval:   in (wi, 0), (wo, 0)          out (f, 0), 0
+//   Pdf:    in (wi, 0), (wo, 0)          out (pdf, 0, 0, 0), 0
+//   Sample: in (u1, u2, 0, 0), (wo, 0)   out (wi, 1 if drawn else 0), (f(wi, wo), pdf)
+// Pdf and Sample exist only for a program with a sampler.
+enum class ShaderEntry : std::uint32_t { Eval = 0, Pdf = 1, Sample = 2 };
+
+// GLSL 450 for Vulkan: binding 0 holds the inputs (2n vec4), binding 1 receives the outputs (2n
+// vec4), binding 2 the parameters (parameterLayout), push constants the count n and the entry.
+// The shading frame is shadecheck's: N = +z, X = +x, Y = +y; L = wi (toward the light), V = wo.
+std::string computeShader(const ShaderProgram& program);
 
 // SPIR-V for Vulkan 1.1 from GLSL compute-shader source (glslang); `name` is the source's name
 // in messages. Throws ShaderCompileError with the compiler's messages.

@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <mutex>
+#include <span>
 
 #include "models/warps.h"
 #include "shaders/glsl_program.h"
@@ -36,46 +37,88 @@ std::vector<std::byte> parameterBytes(const std::vector<ShaderParameter>& parame
     return bytes;
 }
 
+// The most items one dispatch takes (a device may launch no more than 65535 work groups).
+constexpr std::size_t kMaxDispatch = std::size_t(1) << 20;
+
+ShaderItem item(const Vec3<double>& a, const Vec3<double>& b) {
+    return {static_cast<float>(a.x), static_cast<float>(a.y), static_cast<float>(a.z), 0.0f,
+            static_cast<float>(b.x), static_cast<float>(b.y), static_cast<float>(b.z), 0.0f};
+}
+
 struct ShaderBackend final : ModelHandle::Backend {
     std::shared_ptr<SharedEvaluator> shared;
     std::vector<std::byte> parameters;
+    bool hasSampler = false;
+
+    std::vector<ShaderItem> run(ShaderEntry entry, const std::vector<ShaderItem>& inputs) const {
+        std::vector<ShaderItem> out;
+        out.reserve(inputs.size());
+        std::lock_guard lock(shared->mutex);
+        for (std::size_t begin = 0; begin < inputs.size(); begin += kMaxDispatch) {
+            const auto part = std::span(inputs).subspan(begin, std::min(kMaxDispatch, inputs.size() - begin));
+            const std::vector<ShaderItem> results = shared->evaluator.run(entry, part, parameters);
+            out.insert(out.end(), results.begin(), results.end());
+        }
+        return out;
+    }
+    std::vector<ShaderItem> runOnPairs(ShaderEntry entry,
+                                       std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const {
+        std::vector<ShaderItem> inputs;
+        inputs.reserve(pairs.size());
+        for (const auto& [wi, wo] : pairs) inputs.push_back(item(wi, wo));
+        return run(entry, inputs);
+    }
 
     Rgb<double> eval(const Vec3<double>& wi, const Vec3<double>& wo) const override {
         const std::pair<Vec3<double>, Vec3<double>> pair{wi, wo};
         return evalBatch({&pair, 1}).front();
     }
-    // One dispatch for the whole batch.
     std::vector<Rgb<double>> evalBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const override {
-        std::vector<std::pair<Vec3<float>, Vec3<float>>> inputs;
-        inputs.reserve(pairs.size());
-        for (const auto& [wi, wo] : pairs) inputs.emplace_back(vecCast<float>(wi), vecCast<float>(wo));
-        std::vector<Vec3<float>> results;
-        {
-            std::lock_guard lock(shared->mutex);
-            results = shared->evaluator.evaluate(inputs, parameters);
-        }
         std::vector<Rgb<double>> out;
-        out.reserve(results.size());
-        for (const Vec3<float>& f : results) out.emplace_back(f.x, f.y, f.z);
+        out.reserve(pairs.size());
+        for (const ShaderItem& r : runOnPairs(ShaderEntry::Eval, pairs)) out.emplace_back(r[0], r[1], r[2]);
         return out;
+    }
+    double pdf(const Vec3<double>& wi, const Vec3<double>& wo) const override {
+        const std::pair<Vec3<double>, Vec3<double>> pair{wi, wo};
+        return pdfBatch({&pair, 1}).front();
+    }
+    std::vector<double> pdfBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const override {
+        std::vector<double> out;
+        out.reserve(pairs.size());
+        if (!hasSampler) {
+            for (const auto& [wi, wo] : pairs) out.push_back(wo.z > 0.0 ? cosineHemispherePdf(wi.z) : 0.0);
+            return out;
+        }
+        for (const ShaderItem& r : runOnPairs(ShaderEntry::Pdf, pairs)) out.push_back(r[0]);
+        return out;
+    }
+    std::optional<BrdfSample<double>> sample(const Vec3<double>& wo, Vec2<double> u, double uLobe) const override {
+        return sampleBatch(wo, {&u, 1}, {&uLobe, 1}).front();
     }
     std::vector<std::optional<BrdfSample<double>>> sampleBatch(const Vec3<double>& wo, std::span<const Vec2<double>> u,
                                                               std::span<const double>) const override {
         std::vector<std::optional<BrdfSample<double>>> out(u.size());
         if (!(wo.z > 0.0)) return out;
-        std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs;
-        pairs.reserve(u.size());
-        for (const Vec2<double>& uk : u) pairs.emplace_back(sampleCosineHemisphere(uk), wo);
-        const std::vector<Rgb<double>> f = evalBatch(pairs);
-        for (std::size_t k = 0; k < u.size(); ++k)
-            out[k] = makeSample(pairs[k].first, f[k], cosineHemispherePdf(pairs[k].first.z), Lobe::Glossy);
+        if (!hasSampler) {
+            std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs;
+            pairs.reserve(u.size());
+            for (const Vec2<double>& uk : u) pairs.emplace_back(sampleCosineHemisphere(uk), wo);
+            const std::vector<Rgb<double>> f = evalBatch(pairs);
+            for (std::size_t k = 0; k < u.size(); ++k)
+                out[k] = makeSample(pairs[k].first, f[k], cosineHemispherePdf(pairs[k].first.z), Lobe::Glossy);
+            return out;
+        }
+        std::vector<ShaderItem> inputs;
+        inputs.reserve(u.size());
+        for (const Vec2<double>& uk : u) inputs.push_back(item({uk.x, uk.y, 0.0}, wo));
+        const std::vector<ShaderItem> drawn = run(ShaderEntry::Sample, inputs);
+        for (std::size_t k = 0; k < u.size(); ++k) {
+            const ShaderItem& r = drawn[k];
+            if (r[3] != 1.0f) continue;
+            out[k] = makeSample(Vec3<double>(r[0], r[1], r[2]), Rgb<double>(r[4], r[5], r[6]), double(r[7]), Lobe::Glossy);
+        }
         return out;
-    }
-    double pdf(const Vec3<double>& wi, const Vec3<double>& wo) const override {
-        return wo.z > 0.0 ? cosineHemispherePdf(wi.z) : 0.0;
-    }
-    std::optional<BrdfSample<double>> sample(const Vec3<double>& wo, Vec2<double> u, double uLobe) const override {
-        return sampleBatch(wo, {&u, 1}, {&uLobe, 1}).front();
     }
     // The shader computes in float only: no other instantiation to compare.
     Rgb<long double> evalAt(Precision, const Vec3<long double>& wi, const Vec3<long double>& wo) const override {
@@ -86,24 +129,20 @@ struct ShaderBackend final : ModelHandle::Backend {
 
 }  // namespace
 
-ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims, const std::string& device) {
-    const std::string name = file.file.stem().string();
-    const std::vector<std::uint32_t> spirv = compileComputeShader(brdfComputeShader(file), file.file.string());
-    const ParameterLayout layout = parameterLayout(file.parameters);
-    auto shared = std::make_shared<SharedEvaluator>(spirv, layout.size, device);
+ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector<Preset> presets,
+                       const std::string& device) {
+    const std::vector<std::uint32_t> spirv = compileComputeShader(computeShader(program), program.file.string());
+    auto shared = std::make_shared<SharedEvaluator>(spirv, parameterLayout(program.parameters).size, device);
+    info.summary += " on " + shared->evaluator.device().name;
 
     ModelEntry entry;
-    entry.info = {name,
-                  "BRDF Explorer file " + file.file.filename().string() + " on " + shared->evaluator.device().name,
-                  "",
-                  "vec3 BRDF(L, V, N, X, Y) in GLSL",
-                  claims,
-                  {"shader", "brdf-explorer"}};
-    entry.schema = schemaOf(file.parameters);
+    entry.info = std::move(info);
+    entry.schema = schemaOf(program.parameters);
     entry.precision = DeclaredPrecision::Float32;
-    entry.presets = withRangeEndPresets({{"typical", ParameterSet::defaults(entry.schema), false, "the file's defaults"}},
-                                        entry.schema);
-    entry.create = [shared, parameters = file.parameters, schema = entry.schema, info = entry.info](const ParameterSet& values) {
+    if (presets.empty()) presets.push_back({"typical", ParameterSet::defaults(entry.schema), false, "the file's defaults"});
+    entry.presets = withRangeEndPresets(std::move(presets), entry.schema);
+    entry.create = [shared, parameters = program.parameters, hasSampler = program.hasSampler, schema = entry.schema,
+                    info = entry.info](const ParameterSet& values) {
         validateParameters(schema, values);
         auto backend = std::make_shared<ShaderBackend>();
         backend->info = info;
@@ -111,9 +150,31 @@ ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims,
         backend->values = values;
         backend->shared = shared;
         backend->parameters = parameterBytes(parameters, values);
+        backend->hasSampler = hasSampler;
         return ModelHandle(std::shared_ptr<const ModelHandle::Backend>(backend), DeclaredPrecision::Float32);
     };
     return entry;
+}
+
+ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims, const std::string& device) {
+    ModelInfo info{file.file.stem().string(),
+                   "BRDF Explorer file " + file.file.filename().string(),
+                   "",
+                   "vec3 BRDF(L, V, N, X, Y) in GLSL",
+                   claims,
+                   {"shader", "brdf-explorer"}};
+    return shaderModel(programOf(file), std::move(info), {}, device);
+}
+
+ModelEntry glslModel(const GlslFile& file, const std::string& device) {
+    ModelInfo info{file.name,
+                   file.summary.empty() ? "GLSL file " + file.program.file.filename().string() : file.summary,
+                   file.citation,
+                   file.program.hasSampler ? "vec3 eval(wi, wo), float pdf(wi, wo), sampleBrdf(u, wo) in GLSL"
+                                           : "vec3 eval(wi, wo) in GLSL",
+                   file.claims,
+                   {"shader", "glsl"}};
+    return shaderModel(file.program, std::move(info), file.presets, device);
 }
 
 }  // namespace shadecheck::shaders

@@ -1,22 +1,31 @@
-// A BRDF Explorer file as a model the validators run: the shader compiled once, f evaluated on a
-// Vulkan device (lavapipe by default), judged at float32 (what the shader computes in). pdf and
-// sample are the cosine-weighted hemisphere's, with the shader's f, as for a plugin without a
-// sampler; the file's isFunc sampler is not used yet.
+// Shading code as a model the validators run: the shader compiled once, evaluated on a Vulkan
+// device (lavapipe by default), judged at float32 (what the shader computes in). A program with
+// a sampler (plain GLSL's pdf and sampleBrdf) is sampled by its own; any other is sampled from
+// the cosine-weighted hemisphere, with the shader's f, as a plugin without a sampler is.
 #pragma once
 
-#include <memory>
 #include <string>
+#include <vector>
 
 #include "models/registry.h"
 #include "shaders/brdf_explorer_file.h"
+#include "shaders/glsl_file.h"
 #include "shaders/vulkan_evaluator.h"
 
 namespace shadecheck::shaders {
 
-// The model: named after the file ("ggx" for ggx.brdf), tagged "shader", claiming what `claims`
-// says (a .brdf file claims nothing). Its presets: the defaults ("typical") and each end of every
-// parameter's range. Compiles the shader and opens the device now: throws ShaderCompileError
-// (naming the file and line), VulkanDeviceNotFound, VulkanError.
+// The program as a model with this description and these presets (the defaults as "typical"
+// when there are none; each end of every parameter's range is added). Compiles the shader and
+// opens the device now: throws ShaderCompileError (naming the file and line),
+// VulkanDeviceNotFound, VulkanError.
+ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector<Preset> presets,
+                       const std::string& device);
+
+// A BRDF Explorer file: named after the file ("ggx" for ggx.brdf), tagged "shader", claiming
+// what `claims` says (a .brdf file claims nothing).
 ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims, const std::string& device);
+
+// A plain GLSL file with its description (shaders/glsl_file.h), tagged "shader" and "glsl".
+ModelEntry glslModel(const GlslFile& file, const std::string& device);
 
 }  // namespace shadecheck::shaders

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "models/warps.h"
 #include "shaders/glsl_program.h"
 #include "validators/differential.h"
 #include "validators/parameter_map.h"
@@ -61,6 +62,52 @@ TEST(ShaderModel, TheExampleGgxPassesTheDifferentialCheckAgainstTheBuiltInGgx) {
     const ValidationResult unsquared = compareWithReference(shader, {shader.findPreset("typical")}, builtinReference(*ggx),
                                                             ParameterMap::parse("alpha=roughness"), config);
     EXPECT_EQ(unsquared.verdict, Verdict::Fail) << "the map that forgets the square must fail";
+}
+
+const std::filesystem::path kGlslExamples = GLSL_EXAMPLES_DIR;
+
+// The GLSL GGX samples by its own sampleBrdf and pdf, on the device: a sample's record holds the
+// shader's f and pdf at its direction, and pdf is the shader's, not the cosine's.
+TEST(ShaderModel, AGlslSamplerIsTheShadersOwn) {
+    const ModelEntry model = glslModel(readGlslFile(kGlslExamples / "ggx.glsl"), kDefaultVulkanDevice);
+    EXPECT_EQ(model.info.name, "ggx");
+    EXPECT_TRUE(model.info.claims.reciprocal);
+    const ModelHandle handle = model.create(model.findPreset("smooth")->values);
+    const Vec3<double> wo = normalize(Vec3<double>{0.3, 0.1, 0.9});
+    const std::vector<Vec2<double>> u = {{0.1, 0.2}, {0.5, 0.5}, {0.9, 0.7}};
+    const std::vector<double> uLobe(u.size(), 0.5);
+    const auto samples = handle.sampleBatch(wo, u, uLobe);
+    for (const auto& s : samples) {
+        ASSERT_TRUE(s.has_value());
+        EXPECT_GT(s->wi.z, 0.0);
+        // One float evaluation against another of the same formula: a few roundings of pdf and f.
+        EXPECT_NEAR(s->pdf, handle.pdf(s->wi, wo), 1e-5 * s->pdf);
+        EXPECT_NEAR(s->f.r, handle.eval(s->wi, wo).r, 1e-5 * s->f.r);
+        // The cosine's pdf would be cosθi/π ≤ 0.32; a lobe of α = 0.04 peaks far above it.
+        EXPECT_NE(s->pdf, cosineHemispherePdf(s->wi.z));
+    }
+    const std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs = {{samples[0]->wi, wo}, {samples[1]->wi, wo}};
+    const std::vector<double> batch = handle.pdfBatch(pairs);
+    EXPECT_EQ(batch[0], handle.pdf(pairs[0].first, wo));
+    EXPECT_EQ(batch[1], handle.pdf(pairs[1].first, wo));
+}
+
+// Against the built-in GGX, eval, pdf and sampling all agree (the GLSL samples visible normals as
+// the built-in does); with alpha = roughness the same file fails.
+TEST(ShaderModel, TheGlslGgxPassesTheWholeDifferentialCheckAndTheUnsquaredOneFailsIt) {
+    const ModelEntry* ggx = findModel("cook-torrance-ggx-smith-correlated-schlick");
+    ASSERT_NE(ggx, nullptr);
+    const DifferentialConfig config;
+    ASSERT_TRUE(config.comparePdf && config.compareSampling);
+    const ModelEntry shader = glslModel(readGlslFile(kGlslExamples / "ggx.glsl"), kDefaultVulkanDevice);
+    const ValidationResult r = compareWithReference(shader, {shader.findPreset("typical")}, builtinReference(*ggx),
+                                                    ParameterMap::parse("alpha=roughness^2"), config);
+    EXPECT_EQ(r.verdict, Verdict::Pass) << r.message << " worst " << r.worst.what;
+    const ModelEntry unsquared =
+        glslModel(readGlslFile(kGlslExamples / "broken" / "ggx-unsquared.glsl"), kDefaultVulkanDevice);
+    const ValidationResult u = compareWithReference(unsquared, {unsquared.findPreset("typical")}, builtinReference(*ggx),
+                                                    ParameterMap::parse("alpha=roughness^2"), config);
+    EXPECT_EQ(u.verdict, Verdict::Fail) << u.message;
 }
 
 }  // namespace

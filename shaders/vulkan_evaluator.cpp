@@ -103,12 +103,12 @@ struct BrdfEvaluator::Vulkan {
     VkCommandPool commandPool = VK_NULL_HANDLE;
     VkCommandBuffer commands = VK_NULL_HANDLE;
     VkFence fence = VK_NULL_HANDLE;
-    Buffer pairs, values, parameters;
+    Buffer inputs, outputs, parameters;
 
     ~Vulkan() {
         if (device) {
             vkDeviceWaitIdle(device);
-            for (Buffer* b : {&pairs, &values, &parameters}) release(*b);
+            for (Buffer* b : {&inputs, &outputs, &parameters}) release(*b);
             if (fence) vkDestroyFence(device, fence, nullptr);
             if (commandPool) vkDestroyCommandPool(device, commandPool, nullptr);
             if (pool) vkDestroyDescriptorPool(device, pool, nullptr);
@@ -162,8 +162,8 @@ struct BrdfEvaluator::Vulkan {
     }
 
     void bindBuffers() {
-        VkDescriptorBufferInfo infos[3] = {{pairs.buffer, 0, VK_WHOLE_SIZE},
-                                           {values.buffer, 0, VK_WHOLE_SIZE},
+        VkDescriptorBufferInfo infos[3] = {{inputs.buffer, 0, VK_WHOLE_SIZE},
+                                           {outputs.buffer, 0, VK_WHOLE_SIZE},
                                            {parameters.buffer, 0, VK_WHOLE_SIZE}};
         VkWriteDescriptorSet writes[3]{};
         for (std::uint32_t k = 0; k < 3; ++k) {
@@ -223,7 +223,7 @@ BrdfEvaluator::BrdfEvaluator(const std::vector<std::uint32_t>& spirv, std::uint3
     setInfo.pBindings = bindings;
     check(vkCreateDescriptorSetLayout(v.device, &setInfo, nullptr, &v.setLayout), "vkCreateDescriptorSetLayout");
 
-    VkPushConstantRange count{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(std::uint32_t)};
+    VkPushConstantRange count{VK_SHADER_STAGE_COMPUTE_BIT, 0, 2 * sizeof(std::uint32_t)};
     VkPipelineLayoutCreateInfo layoutInfo{};
     layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
     layoutInfo.setLayoutCount = 1;
@@ -272,8 +272,8 @@ BrdfEvaluator::BrdfEvaluator(const std::vector<std::uint32_t>& spirv, std::uint3
     check(vkCreateFence(v.device, &fenceInfo, nullptr, &v.fence), "vkCreateFence");
 
     v.reserve(v.parameters, std::max<std::uint32_t>(parameterBytes, 16), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-    v.reserve(v.pairs, 2 * 16 * kWorkGroupSize, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-    v.reserve(v.values, 16 * kWorkGroupSize, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    v.reserve(v.inputs, sizeof(ShaderItem) * kWorkGroupSize, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    v.reserve(v.outputs, sizeof(ShaderItem) * kWorkGroupSize, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     v.bindBuffers();
 }
 
@@ -281,23 +281,16 @@ BrdfEvaluator::~BrdfEvaluator() = default;
 
 const VulkanDeviceInfo& BrdfEvaluator::device() const { return vk_->info; }
 
-std::vector<Vec3<float>> BrdfEvaluator::evaluate(std::span<const std::pair<Vec3<float>, Vec3<float>>> pairs,
-                                                 std::span<const std::byte> parameters, double timeoutSeconds) {
+std::vector<ShaderItem> BrdfEvaluator::run(ShaderEntry entry, std::span<const ShaderItem> inputs,
+                                           std::span<const std::byte> parameters, double timeoutSeconds) {
     Vulkan& v = *vk_;
-    std::vector<Vec3<float>> out(pairs.size());
-    if (pairs.empty()) return out;
-    const VkDeviceSize n = pairs.size();
-    const bool grew = v.reserve(v.pairs, 2 * 16 * n, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) |
-                      v.reserve(v.values, 16 * n, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    std::vector<ShaderItem> out(inputs.size());
+    if (inputs.empty()) return out;
+    const VkDeviceSize n = inputs.size();
+    const bool grew = v.reserve(v.inputs, sizeof(ShaderItem) * n, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) |
+                      v.reserve(v.outputs, sizeof(ShaderItem) * n, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     if (grew) v.bindBuffers();
-    auto* directions = static_cast<float*>(v.pairs.mapped);
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const Vec3<float>* w[2] = {&pairs[k].first, &pairs[k].second};
-        for (int j = 0; j < 2; ++j) {
-            float* slot = directions + 8 * k + 4 * static_cast<std::size_t>(j);
-            slot[0] = w[j]->x, slot[1] = w[j]->y, slot[2] = w[j]->z, slot[3] = 0.0f;
-        }
-    }
+    std::memcpy(v.inputs.mapped, inputs.data(), inputs.size_bytes());
     std::memset(v.parameters.mapped, 0, v.parameters.size);
     std::memcpy(v.parameters.mapped, parameters.data(), std::min<std::size_t>(parameters.size(), v.parameters.size));
 
@@ -308,9 +301,9 @@ std::vector<Vec3<float>> BrdfEvaluator::evaluate(std::span<const std::pair<Vec3<
     check(vkBeginCommandBuffer(v.commands, &begin), "vkBeginCommandBuffer");
     vkCmdBindPipeline(v.commands, VK_PIPELINE_BIND_POINT_COMPUTE, v.pipeline);
     vkCmdBindDescriptorSets(v.commands, VK_PIPELINE_BIND_POINT_COMPUTE, v.pipelineLayout, 0, 1, &v.set, 0, nullptr);
-    const auto count = static_cast<std::uint32_t>(n);
-    vkCmdPushConstants(v.commands, v.pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof count, &count);
-    vkCmdDispatch(v.commands, (count + kWorkGroupSize - 1) / kWorkGroupSize, 1, 1);
+    const std::uint32_t batch[2] = {static_cast<std::uint32_t>(n), static_cast<std::uint32_t>(entry)};
+    vkCmdPushConstants(v.commands, v.pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof batch, batch);
+    vkCmdDispatch(v.commands, (batch[0] + kWorkGroupSize - 1) / kWorkGroupSize, 1, 1);
     // The shader's writes made visible to the host's reads after the fence.
     VkMemoryBarrier barrier{};
     barrier.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
@@ -329,11 +322,10 @@ std::vector<Vec3<float>> BrdfEvaluator::evaluate(std::span<const std::pair<Vec3<
     const auto timeout = static_cast<std::uint64_t>(std::max(0.0, timeoutSeconds) * 1e9);
     const VkResult waited = vkWaitForFences(v.device, 1, &v.fence, VK_TRUE, timeout);
     if (waited == VK_TIMEOUT)
-        throw VulkanError("the shader did not finish a batch of " + std::to_string(n) + " pairs within " +
+        throw VulkanError("the shader did not finish a batch of " + std::to_string(n) + " items within " +
                           std::to_string(timeoutSeconds) + " s (a loop that never ends?)");
     check(waited, "vkWaitForFences");
-    const auto* values = static_cast<const float*>(v.values.mapped);
-    for (std::size_t k = 0; k < pairs.size(); ++k) out[k] = {values[4 * k], values[4 * k + 1], values[4 * k + 2]};
+    std::memcpy(out.data(), v.outputs.mapped, sizeof(ShaderItem) * out.size());
     return out;
 }
 

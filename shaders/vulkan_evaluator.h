@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "io/exit_status.h"
-#include "models/vec.h"
+#include "shaders/glsl_program.h"
 
 namespace shadecheck::shaders {
 
@@ -37,6 +37,9 @@ struct VulkanDeviceInfo {
     std::uint32_t index = 0;
 };
 
+// One item of a dispatch: two vec4.
+using ShaderItem = std::array<float, 8>;
+
 // The default device: the first whose name starts with "llvmpipe" (lavapipe), else the first.
 inline constexpr const char* kDefaultVulkanDevice = "";
 
@@ -52,11 +55,11 @@ public:
 
     const VulkanDeviceInfo& device() const;
 
-    // f (RGB, as the shader computed it in float) at each (wi, wo), one dispatch for the batch;
-    // `parameters` is the uniform block's bytes. Throws VulkanError (a dispatch that does not
+    // One dispatch of `entry` (shaders/glsl_program.h) over the items, each two vec4 in and two
+    // out; `parameters` is the uniform block's bytes. Throws VulkanError (a dispatch that does not
     // finish within `timeoutSeconds` included: a shader that loops forever).
-    std::vector<Vec3<float>> evaluate(std::span<const std::pair<Vec3<float>, Vec3<float>>> pairs,
-                                      std::span<const std::byte> parameters, double timeoutSeconds = 60.0);
+    std::vector<ShaderItem> run(ShaderEntry entry, std::span<const ShaderItem> inputs,
+                                std::span<const std::byte> parameters, double timeoutSeconds = 60.0);
 
 private:
     struct Vulkan;
