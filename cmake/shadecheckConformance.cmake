@@ -12,14 +12,24 @@
 #                              [TIER quick|full])
 #   One CTest test per model: `shadecheck validate --plugin <file> --model <name>`.
 #
-# Right function, not just a valid one (both forms; docs/reference-values.md):
+# Shading code as it ships, compiled and run on Vulkan (lavapipe unless VULKAN_DEVICE names
+# another device; examples/glsl/README.md):
+#   shadecheck_add_conformance(TARGET my_shader_tests GLSL my_ggx.glsl [more.glsl ...]
+#                              [VULKAN_DEVICE NAME|INDEX] [TIER quick|full])
+#   shadecheck_add_conformance(TARGET my_brdf_explorer_tests BRDF_EXPLORER my.brdf [more.brdf ...]
+#                              [CLAIMS reciprocal,energy-conserving,isotropic] [VULKAN_DEVICE ...])
+#   One CTest test per file, `<target>.<file name without extension>`: `shadecheck validate
+#   --glsl <file>` (its claims and presets in the FILE.json beside it) or `--brdf-explorer <file>
+#   --claims ...` (a .brdf file claims nothing unless CLAIMS says so).
+#
+# Right function, not just a valid one (every form; docs/reference-values.md):
 #   ... REFERENCE <built-in model> [MAP "alpha=roughness^2"] [REFERENCE_VALUES pinned.json]
 #       [DIFF_TOLERANCE 1e-5] [DIFF_EVAL_ONLY]
 #   Every model of the target is also compared with the built-in model REFERENCE at the mapped
 #   parameters, and/or with the values pinned in REFERENCE_VALUES: one more CTest test per model
 #   and reference (`<model>__reference`, `<model>__pinned_values` for C++ models;
-#   `<target>.<model>.differential`, `<target>.<model>.pinned-values` for a plugin). Models
-#   with different references go in different targets.
+#   `<target>.<model>.differential`, `<target>.<model>.pinned-values` for a plugin and a shader
+#   file). Models with different references go in different targets.
 include_guard(GLOBAL)
 include(GoogleTest)
 
@@ -83,9 +93,63 @@ function(_shadecheck_check_reference target)
   endif()
 endfunction()
 
+# The CTest tests of one candidate the shadecheck command runs (a plugin's model, a shader file):
+# `name` runs every validator, `name.differential` and `name.pinned-values` the declared
+# references. The candidate's own options are the remaining arguments.
+function(_shadecheck_add_command_tests name)
+  set(candidate ${ARGN})
+  add_test(NAME ${name} COMMAND shadecheck::shadecheck validate ${candidate} --tier ${ARG_TIER})
+  set(tests ${name})
+  set(options)
+  if(DEFINED ARG_DIFF_TOLERANCE)
+    list(APPEND options --diff-tolerance ${ARG_DIFF_TOLERANCE})
+  endif()
+  if(ARG_DIFF_EVAL_ONLY)
+    list(APPEND options --diff-eval-only)
+  endif()
+  if(ARG_REFERENCE)
+    set(map)
+    if(ARG_MAP)
+      set(map --map "${ARG_MAP}")
+    endif()
+    add_test(NAME ${name}.differential
+      COMMAND shadecheck::shadecheck validate ${candidate} --reference ${ARG_REFERENCE} ${map} ${options}
+              --validator differential --tier ${ARG_TIER})
+    list(APPEND tests ${name}.differential)
+  endif()
+  if(ARG_REFERENCE_VALUES)
+    add_test(NAME ${name}.pinned-values
+      COMMAND shadecheck::shadecheck validate ${candidate} --reference-values "${ARG_REFERENCE_VALUES}" ${options}
+              --validator differential --tier ${ARG_TIER})
+    list(APPEND tests ${name}.pinned-values)
+  endif()
+  set_tests_properties(${tests} PROPERTIES LABELS "shadecheck;${ARG_TIER}")
+endfunction()
+
+# One set of tests per shader file: `option` is --glsl or --brdf-explorer.
+function(_shadecheck_add_shader_tests option)
+  set(device)
+  if(ARG_VULKAN_DEVICE)
+    set(device --vulkan-device "${ARG_VULKAN_DEVICE}")
+  endif()
+  foreach(file IN LISTS ARGN)
+    get_filename_component(path "${file}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+    if(NOT EXISTS "${path}" OR IS_DIRECTORY "${path}")
+      message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): ${option} '${file}': no such file (${path})")
+    endif()
+    get_filename_component(stem "${path}" NAME_WE)
+    set(claims)
+    if(option STREQUAL "--brdf-explorer" AND ARG_CLAIMS)
+      set(claims --claims "${ARG_CLAIMS}")
+    endif()
+    _shadecheck_add_command_tests(${ARG_TARGET}.${stem} ${option} "${path}" ${claims} ${device})
+  endforeach()
+endfunction()
+
 function(shadecheck_add_conformance)
-  cmake_parse_arguments(ARG "DIFF_EVAL_ONLY" "TARGET;PLUGIN;TIER;REFERENCE;MAP;REFERENCE_VALUES;DIFF_TOLERANCE"
-                        "SOURCES;LIBRARIES;MODELS" ${ARGN})
+  cmake_parse_arguments(ARG "DIFF_EVAL_ONLY"
+                        "TARGET;PLUGIN;TIER;REFERENCE;MAP;REFERENCE_VALUES;DIFF_TOLERANCE;CLAIMS;VULKAN_DEVICE"
+                        "SOURCES;LIBRARIES;MODELS;GLSL;BRDF_EXPLORER" ${ARGN})
   if(NOT ARG_TARGET)
     message(FATAL_ERROR "shadecheck_add_conformance: TARGET is required")
   endif()
@@ -99,8 +163,24 @@ function(shadecheck_add_conformance)
   if(NOT ARG_TIER MATCHES "^(quick|full)$")
     message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): TIER must be quick or full, not '${ARG_TIER}'")
   endif()
-  if(ARG_SOURCES AND ARG_PLUGIN)
-    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): give SOURCES (C++ models) or PLUGIN, not both")
+  set(forms)
+  foreach(form IN ITEMS SOURCES PLUGIN GLSL BRDF_EXPLORER)
+    if(ARG_${form})
+      list(APPEND forms ${form})
+    endif()
+  endforeach()
+  list(LENGTH forms count)
+  if(count GREATER 1)
+    list(JOIN forms ", " given)
+    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): give one of SOURCES (C++ models), PLUGIN, GLSL or "
+                        "BRDF_EXPLORER, not ${given}")
+  endif()
+  if(ARG_CLAIMS AND NOT ARG_BRDF_EXPLORER)
+    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): CLAIMS is for BRDF_EXPLORER files (a GLSL file "
+                        "states its claims in its .json, a plugin or C++ model in its description)")
+  endif()
+  if(ARG_VULKAN_DEVICE AND NOT ARG_GLSL AND NOT ARG_BRDF_EXPLORER)
+    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): VULKAN_DEVICE is for GLSL and BRDF_EXPLORER files")
   endif()
   if(ARG_SOURCES)
     # The declared reference, compiled in (conformance/conformance_reference.h).
@@ -138,38 +218,14 @@ shadecheck::ConformanceReference shadecheck::conformanceReference() {
       message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): PLUGIN needs MODELS (the plugin's model names)")
     endif()
     foreach(model IN LISTS ARG_MODELS)
-      add_test(NAME ${ARG_TARGET}.${model}
-        COMMAND shadecheck::shadecheck validate --plugin $<TARGET_FILE:${ARG_PLUGIN}> --model ${model} --tier ${ARG_TIER})
-      set_tests_properties(${ARG_TARGET}.${model} PROPERTIES LABELS "shadecheck;${ARG_TIER}")
-      set(options)
-      if(DEFINED ARG_DIFF_TOLERANCE)
-        list(APPEND options --diff-tolerance ${ARG_DIFF_TOLERANCE})
-      endif()
-      if(ARG_DIFF_EVAL_ONLY)
-        list(APPEND options --diff-eval-only)
-      endif()
-      set(checks)
-      if(ARG_REFERENCE)
-        set(map)
-        if(ARG_MAP)
-          set(map --map "${ARG_MAP}")
-        endif()
-        add_test(NAME ${ARG_TARGET}.${model}.differential
-          COMMAND shadecheck::shadecheck validate --plugin $<TARGET_FILE:${ARG_PLUGIN}> --model ${model}
-                  --reference ${ARG_REFERENCE} ${map} ${options} --validator differential --tier ${ARG_TIER})
-        list(APPEND checks ${ARG_TARGET}.${model}.differential)
-      endif()
-      if(ARG_REFERENCE_VALUES)
-        add_test(NAME ${ARG_TARGET}.${model}.pinned-values
-          COMMAND shadecheck::shadecheck validate --plugin $<TARGET_FILE:${ARG_PLUGIN}> --model ${model}
-                  --reference-values "${ARG_REFERENCE_VALUES}" ${options} --validator differential --tier ${ARG_TIER})
-        list(APPEND checks ${ARG_TARGET}.${model}.pinned-values)
-      endif()
-      if(checks)
-        set_tests_properties(${checks} PROPERTIES LABELS "shadecheck;${ARG_TIER}")
-      endif()
+      _shadecheck_add_command_tests(${ARG_TARGET}.${model} --plugin $<TARGET_FILE:${ARG_PLUGIN}> --model ${model})
     endforeach()
+  elseif(ARG_GLSL)
+    _shadecheck_add_shader_tests(--glsl ${ARG_GLSL})
+  elseif(ARG_BRDF_EXPLORER)
+    _shadecheck_add_shader_tests(--brdf-explorer ${ARG_BRDF_EXPLORER})
   else()
-    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): give SOURCES (C++ models) or PLUGIN")
+    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): give SOURCES (C++ models), PLUGIN, GLSL or "
+                        "BRDF_EXPLORER")
   endif()
 endfunction()

@@ -84,5 +84,19 @@ endforeach()
 if(NOT out MATCHES "reproduce: shadecheck validate --plugin [^\n]* --reference cook-torrance-ggx-smith-correlated-schlick")
   message(FATAL_ERROR "the plugin's differential failure carries no reproduce command")
 endif()
+# Shaders on lavapipe: the GLSL GGX and the .brdf Lambert pass every validator, the GLSL GGX also the
+# comparison with the built-in GGX; the unsquared GLSL GGX is a valid BRDF that fails only that.
+foreach(name IN ITEMS "example_glsl.ggx" "example_glsl.ggx.differential" "example_glsl.ggx-unsquared"
+                      "example_brdf_explorer.lambert")
+  if(NOT out MATCHES "${name} [^\n]* Passed")
+    message(FATAL_ERROR "expected '${name}' to pass")
+  endif()
+endforeach()
+if(NOT out MATCHES "example_glsl.ggx-unsquared.differential [^\n]*\\*\\*\\*Failed")
+  message(FATAL_ERROR "expected 'example_glsl.ggx-unsquared.differential' to fail")
+endif()
+if(NOT out MATCHES "FAIL  differential  ggx-unsquared/sweep[^\n]*\n[^\n]*reproduce: shadecheck validate --glsl ")
+  message(FATAL_ERROR "the unsquared GLSL GGX was not rejected by the differential check with a reproduce command")
+endif()
 message(STATUS "example project: correct BRDFs pass, broken BRDFs are rejected, the wrong-but-valid GGX only by "
-               "the differential check")
+               "the differential check; the same for GLSL and BRDF Explorer shaders")

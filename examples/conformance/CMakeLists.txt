@@ -31,3 +31,13 @@ target_link_libraries(my_ggx_plugin PRIVATE shadecheck::plugin_abi m)
 shadecheck_add_conformance(TARGET example_plugin_differential PLUGIN my_ggx_plugin
   MODELS studio-ggx studio-ggx-schlick4
   REFERENCE cook-torrance-ggx-smith-correlated-schlick MAP "alpha=roughness^2" DIFF_EVAL_ONLY)
+
+# 5. GLSL as it ships, on Vulkan (lavapipe on the CPU): every validator with the claims and
+#    presets of each file's .json, and the comparison with the built-in GGX, which the GLSL GGX
+#    passes (eval, pdf and sampling) and the one that forgot to square its roughness fails.
+shadecheck_add_conformance(TARGET example_glsl GLSL ../glsl/ggx.glsl ../glsl/broken/ggx-unsquared.glsl
+  REFERENCE cook-torrance-ggx-smith-correlated-schlick MAP "alpha=roughness^2")
+
+# 6. A BRDF Explorer file, with the claims its author makes for it.
+shadecheck_add_conformance(TARGET example_brdf_explorer BRDF_EXPLORER ../brdf-explorer/lambert.brdf
+  CLAIMS reciprocal,energy-conserving,isotropic)
