@@ -24,7 +24,8 @@ add_executable(shadecheck_bench_shader shader_bench.cpp)
 target_link_libraries(shadecheck_bench_shader PRIVATE shadecheck::shaders shadecheck::plugin shadecheck::batch xsimd
   benchmark::benchmark shadecheck::options)
 target_compile_definitions(shadecheck_bench_shader PRIVATE
-  SHADECHECK_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/brdf-explorer" SHADECHECK_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugin")
+  SHADECHECK_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/brdf-explorer"
+  SHADECHECK_GLSL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/glsl" SHADECHECK_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugin")
 add_dependencies(shadecheck_bench_shader ggx_plugin_float32)
 
 # Measured-BRDF representations: time per evaluation of tables and SH against the analytic source.

@@ -4,7 +4,12 @@
 //   plugin/float32        the C plugin ggx_plugin_float32 loaded in this process, one call a pair,
 //   builtin/scalar/float  the built-in model's float instantiation, one call a pair,
 //   builtin/batch/<isa>   the built-in batch kernel of the ISA in use (green channel, SIMD).
-// items_per_second is evaluations per second. Speed is measured here, never asserted in a test.
+// items_per_second is evaluations per second. And what loading a shader costs, for
+// examples/glsl/ggx.glsl:
+//   shader/compile/glsl-ggx     glslang from the generated GLSL to SPIR-V,
+//   shader/pipeline/glsl-ggx    the Vulkan instance, device and compute pipeline from the SPIR-V,
+//   shader/lavapipe/glsl-ggx    its eval, one dispatch per batch, as shader/lavapipe/ggx.
+// Speed is measured here, never asserted in a test.
 #include <benchmark/benchmark.h>
 #include <xsimd/xsimd.hpp>
 
@@ -16,6 +21,7 @@
 #include "models/rng.h"
 #include "models/warps.h"
 #include "plugin/plugin_library.h"
+#include "shaders/glsl_file.h"
 #include "shaders/glsl_program.h"
 #include "shaders/shader_model.h"
 
@@ -64,6 +70,35 @@ void shaderOnLavapipe(benchmark::State& state) {
     state.SetLabel(evaluator.device().name);
 }
 
+const shaders::GlslFile& glslGgx() {
+    static const shaders::GlslFile file = shaders::readGlslFile(SHADECHECK_GLSL_EXAMPLES_DIR "/ggx.glsl");
+    return file;
+}
+
+void glslCompile(benchmark::State& state) {
+    const std::string source = shaders::computeShader(glslGgx().program);
+    for (auto _ : state) benchmark::DoNotOptimize(shaders::compileComputeShader(source, "ggx.glsl"));
+}
+
+void glslPipeline(benchmark::State& state) {
+    const std::vector<std::uint32_t> spirv = shaders::compileComputeShader(shaders::computeShader(glslGgx().program), "ggx.glsl");
+    const std::uint32_t bytes = shaders::parameterLayout(glslGgx().program.parameters).size;
+    for (auto _ : state) {
+        shaders::BrdfEvaluator evaluator(spirv, bytes, shaders::kDefaultVulkanDevice);
+        benchmark::DoNotOptimize(&evaluator);
+    }
+}
+
+// Through the model handle, as the validators call it (the defaults: roughness 0.5, f0 (0.9, 0.6, 0.3)).
+void glslOnLavapipe(benchmark::State& state) {
+    const ModelEntry model = shaders::glslModel(glslGgx(), shaders::kDefaultVulkanDevice);
+    const ModelHandle handle = model.create(model.findPreset("typical")->values);
+    std::vector<std::pair<Vec3<double>, Vec3<double>>> inputs;
+    for (const auto& [wi, wo] : pairs()) inputs.emplace_back(vecCast<double>(wi), vecCast<double>(wo));
+    for (auto _ : state) benchmark::DoNotOptimize(handle.evalBatch(inputs));
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPairs));
+}
+
 void pluginFloat32(benchmark::State& state) {
     const auto library = PluginLibrary::open(SHADECHECK_PLUGIN_DIR "/ggx_plugin_float32.so");
     const ModelEntry model = library->models().front();
@@ -107,6 +142,9 @@ void builtinBatch(benchmark::State& state) {
 }
 
 BENCHMARK(shaderOnLavapipe)->Name("shader/lavapipe/ggx")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(glslOnLavapipe)->Name("shader/lavapipe/glsl-ggx")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(glslCompile)->Name("shader/compile/glsl-ggx")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(glslPipeline)->Name("shader/pipeline/glsl-ggx")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pluginFloat32)->Name("plugin/float32/ggx")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(builtinScalarFloat)->Name("builtin/scalar/float/ggx")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(builtinBatch)->Name("builtin/batch/ggx")->Unit(benchmark::kMillisecond)->UseRealTime();
