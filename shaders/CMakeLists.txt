@@ -9,6 +9,7 @@ find_package(glslang CONFIG REQUIRED)
 
 add_library(shadecheck_shaders STATIC
   shader_source.cpp
+  builtin_names.cpp
   brdf_explorer_file.cpp
   glsl_file.cpp
   glsl_program.cpp
@@ -24,7 +25,7 @@ target_link_libraries(shadecheck_shaders
 
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(shaders_test AREA shaders
-    SOURCES brdf_explorer_file_test.cpp glsl_file_test.cpp shader_model_test.cpp
+    SOURCES brdf_explorer_file_test.cpp builtin_names_test.cpp glsl_file_test.cpp shader_model_test.cpp
     LIBRARIES shadecheck::shaders shadecheck::validators)
   shadecheck_add_gtest(shaders_suite_test AREA shaders TIER full
     SOURCES shader_suite_full_test.cpp

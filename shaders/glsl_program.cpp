@@ -8,6 +8,8 @@
 
 #include <sstream>
 
+#include "shaders/builtin_names.h"
+
 namespace shadecheck::shaders {
 namespace {
 
@@ -62,7 +64,7 @@ std::string computeShader(const ShaderProgram& program) {
     s << "};\n"
          "layout(push_constant) uniform ShadecheckBatch { uint shadecheckCount; uint shadecheckEntry; };\n";
     s << "#line " << program.source.firstLine << " \"" << lineDirectiveName(program.file) << "\"\n"
-      << program.source.text;
+      << renameUserBuiltins(program.source.text).text;
     const bool brdfExplorer = program.convention == ShaderConvention::BrdfExplorer;
     const char* evalCall = brdfExplorer ? "BRDF(wi, wo, vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0))"
                                         : "eval(wi, wo)";
