@@ -46,6 +46,7 @@ void addReportOutputs(CLI::App& command, shadecheck::runner::OutputOptions& outp
 
 int main(int argc, char** argv) {
     if (argc >= 2 && std::string(argv[1]) == "__plugin-worker") return shadecheck::runner::runPluginWorker(argc, argv);
+    if (argc >= 2 && std::string(argv[1]) == "__shader-worker") return shadecheck::runner::runShaderWorker(argc, argv);
 
     CLI::App app{"shadecheck: a physically-verified shading test suite and benchmark harness.\n"
                  "With no subcommand: validate every built-in model, compare every reference scene, and write\n"
@@ -79,7 +80,7 @@ int main(int argc, char** argv) {
                          "declared for each of its models (default: what each declares, float64 for ABI version 1)");
     validate->add_option("--shard", v.shard, "Run shard i of n (i/n, 1-based); GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS work too");
     validate->add_option("--plugin", v.plugin, "Validate the models of this plugin library (shadecheck/plugin.h)");
-    validate->add_option("--plugin-timeout", v.pluginTimeoutSeconds, "Seconds a plugin child process may take (default 120)");
+    validate->add_option("--plugin-timeout", v.pluginTimeoutSeconds, "Seconds a plugin or shader child process may take (default 120; a shader's runs all validators of one preset)");
     validate->add_option("--plugin-memory", v.pluginMemoryMiB,
                          "MiB of address space a plugin child process may use (default 8192); an allocation beyond "
                          "it fails in the plugin");

@@ -4,6 +4,7 @@
 // .brdf file is reported unclaimed; each broken example fails the validator of its fault.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
 
 #include "cli/cli_test_support.h"
@@ -130,6 +131,37 @@ TEST_F(ShaderCommands, TheGlslSamplerWhosePdfForgotTheJacobianFailsSampling) {
                                             "--validator", "sampling", "--preset", "typical"});
     EXPECT_EQ(run.exitCode, 1) << run.output << run.errorOutput;
     EXPECT_NE(run.output.find("FAIL  sampling  ggx-pdf-no-jacobian/typical"), std::string::npos) << run.output;
+}
+
+// A shader that outruns the time limit (a loop of 1e8 sines per evaluation when `slow` is on)
+// fails the case it was running with how its process ended; the cases after it run in new
+// processes, and the run ends with every verdict in the report.
+TEST_F(ShaderCommands, AShaderThatHangsFailsItsCaseAndTheRunGoesOn) {
+    const fs::path glsl = dir_ / "slow.glsl";
+    std::ofstream(glsl) << "vec3 eval(vec3 wi, vec3 wo)\n"
+                           "{\n"
+                           "    float x = wi.z;\n"
+                           "    int n = slow ? 100000000 : 0;\n"
+                           "    for (int i = 0; i < n; ++i) x = sin(x * 1.618 + 0.1);\n"
+                           "    return vec3(0.1) * (1.0 + 0.0001 * x);\n"
+                           "}\n";
+    std::ofstream(dir_ / "slow.json") << R"({"parameters": [{"name": "slow", "type": "bool", "default": true}]})";
+    const fs::path json = dir_ / "slow-report.json";
+    const ChildOutcome run = runShadecheck({"validate", "--glsl", glsl.string(), "--validator", "energy",
+                                            "--plugin-timeout", "2", "--json", json.string()});
+    EXPECT_EQ(run.exitCode, 1) << run.output << run.errorOutput;
+    const Report report = readJsonReport(json);
+    ASSERT_EQ(report.results.size(), 3u) << run.output;  // typical, slow-min, slow-max
+    for (const auto& r : report.results) {
+        const bool slow = r.preset != "slow-min";
+        EXPECT_EQ(r.verdict, slow ? Verdict::Fail : Verdict::UnexpectedPass) << r.preset << ": " << r.message;
+        if (slow) {
+            EXPECT_NE(r.message.find("the shader's process did not finish within the time limit"), std::string::npos)
+                << r.message;
+        }
+        EXPECT_EQ(r.reproduce.rfind("shadecheck validate --glsl " + glsl.string() + " --model slow --preset " + r.preset, 0), 0u)
+            << r.reproduce;
+    }
 }
 
 }  // namespace

@@ -10,10 +10,13 @@ ValidationResult crashResult(const CrashedCase& c, const ChildOutcome& out) {
     r.verdict = Verdict::Fail;
     r.claimed = true;  // every model claims to run to completion
     r.holds = false;
-    r.figureName = "plugin process";
+    r.figureName = c.candidate + " process";
     r.figure = out.kind == ChildOutcome::Kind::Signaled ? out.signal : -1;
     r.thresholdText = "runs to completion";
-    r.worst.what = describeCall(out.lastCall);
+    // A plugin's worker records the call it is in; a shader's evaluates on the device, which
+    // records nothing: its verdict says only how the process ended.
+    const bool plugin = c.candidate == "plugin";
+    r.worst.what = plugin ? describeCall(out.lastCall) : "in the shader's process";
     const std::string function = out.lastCall.function;
     const double* a = out.lastCall.arguments;
     if (function == "eval" || function == "pdf") {
@@ -24,9 +27,13 @@ ValidationResult crashResult(const CrashedCase& c, const ChildOutcome& out) {
     }
     r.tier = toString(c.tier);
     r.precision = c.precision;
-    r.message = "the plugin's process " + out.describe();
+    const ChildExit& exit = out;
+    const bool hung = out.kind == ChildOutcome::Kind::TimedOut;
+    r.message = "the " + c.candidate + "'s process " +
+                (plugin ? out.describe()
+                        : exit.describe() + (hung ? " (a hang or an endless loop; --plugin-timeout sets the limit)" : ""));
     const std::string stderrTail = out.errorTail(3);
-    if (!stderrTail.empty()) r.notes.push_back("plugin stderr: " + stderrTail);
+    if (!stderrTail.empty()) r.notes.push_back(c.candidate + " stderr: " + stderrTail);
     r.reproduce = c.reproduce;
     return r;
 }

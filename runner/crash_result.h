@@ -1,5 +1,6 @@
-// The verdict for a case whose plugin process died (crashed, hung, exited early): a failure of
-// the model, with the call it was in, the arguments and the tail of its stderr.
+// The verdict for a case whose plugin or shader process died (crashed, hung, exited early): a
+// failure of the model, with the call it was in (a plugin's), the arguments and the tail of its
+// stderr.
 #pragma once
 
 #include <string>
@@ -15,6 +16,7 @@ struct CrashedCase {
     Tier tier = Tier::Quick;
     std::string reproduce;
     std::string precision = "float64";  // judged at
+    std::string candidate = "plugin";   // what ran in the process: "plugin" or "shader"
 };
 
 ValidationResult crashResult(const CrashedCase& c, const ChildOutcome& out);

@@ -1,9 +1,13 @@
 #include "runner/shader_runner.h"
 
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "io/command_line.h"
+#include "plugin/isolated_process.h"
+#include "report/json_report.h"
+#include "runner/crash_result.h"
 #include "shaders/shader_model.h"
 
 namespace shadecheck::runner {
@@ -45,6 +49,108 @@ std::string withShaderSource(const std::string& reproduce, const ShaderRunOption
                                    .optionIfGiven("--vulkan-device", options.vulkanDevice)
                                    .text();
     return source + reproduce.substr(prefix.size());
+}
+
+namespace {
+
+// argv: __shader-worker glsl|brdf-explorer FILE CLAIMS DEVICE PRESET VALIDATOR[,VALIDATOR...] TIER
+//       SEED|derived PRECISION|declared, "-" standing for empty claims or the default device.
+constexpr int kWorkerArguments = 11;
+
+std::vector<std::string> workerArguments(const ShaderRunOptions& o, const std::filesystem::path& self,
+                                         const std::string& preset, const std::string& validators, Tier tier,
+                                         std::optional<std::uint64_t> seed, std::optional<DeclaredPrecision> precision) {
+    auto orDash = [](const std::string& text) { return text.empty() ? std::string("-") : text; };
+    return {self.string(),
+            "__shader-worker",
+            o.glsl.empty() ? "brdf-explorer" : "glsl",
+            o.file().string(),  // as given: the child runs in this folder, and reproduce lines name it so
+            orDash(o.claims),
+            orDash(o.vulkanDevice),
+            preset,
+            validators,
+            toString(tier),
+            seed ? std::to_string(*seed) : "derived",
+            precision ? toString(*precision) : "declared"};
+}
+
+}  // namespace
+
+std::vector<ValidationResult> runShaderCases(const ShaderRunOptions& options, const std::vector<SuiteCase>& cases,
+                                             Tier tier, std::optional<std::uint64_t> seed,
+                                             std::optional<DeclaredPrecision> precision,
+                                             std::chrono::milliseconds timeout, const std::filesystem::path& self) {
+    const std::string judgedAt = toString(precision.value_or(DeclaredPrecision::Float32));
+    std::vector<ValidationResult> results;
+    for (std::size_t first = 0; first < cases.size();) {
+        std::size_t last = first;
+        while (last < cases.size() && cases[last].preset == cases[first].preset) ++last;
+        const std::string& model = cases[first].model->info.name;
+        const std::string& preset = cases[first].preset->name;
+        std::vector<std::string> remaining;
+        for (std::size_t k = first; k < last; ++k) remaining.push_back(cases[k].validator->name);
+        while (!remaining.empty()) {
+            std::string list;
+            for (const auto& v : remaining) list += (list.empty() ? "" : ",") + v;
+            const ChildOutcome out = runIsolated(workerArguments(options, self, preset, list, tier, seed, precision), timeout);
+            std::size_t done = 0;
+            for (const auto& line : out.protocolLines()) {
+                if (done == remaining.size()) break;  // one line per validator asked for, no more
+                results.push_back(parseResultJsonLine(line, "shader worker for " + model + "/" + preset));
+                ++done;
+            }
+            remaining.erase(remaining.begin(), remaining.begin() + static_cast<std::ptrdiff_t>(done));
+            if (remaining.empty()) break;
+            // The validator it was running when it ended fails; the rest run in a new child.
+            const std::string& validator = remaining.front();
+            const std::uint64_t caseSeedValue = seed.value_or(caseSeed(validator, model, preset));
+            const std::string reproduce = withShaderSource(
+                reproduceCommand(model, preset, validator, caseSeedValue, tier, {}, judgedAt), options);
+            results.push_back(crashResult({validator, model, preset, tier, reproduce, judgedAt, "shader"}, out));
+            remaining.erase(remaining.begin());
+        }
+        first = last;
+    }
+    return results;
+}
+
+int runShaderWorker(int argc, char** argv) {
+    try {
+        if (argc != kWorkerArguments) {
+            std::cerr << "shadecheck __shader-worker: internal use only\n";
+            return 2;
+        }
+        auto fromDash = [](const char* text) { return std::string(text) == "-" ? std::string() : std::string(text); };
+        ShaderRunOptions options;
+        (std::string(argv[2]) == "glsl" ? options.glsl : options.brdfExplorer) = argv[3];
+        options.claims = fromDash(argv[4]);
+        options.vulkanDevice = fromDash(argv[5]);
+        const ModelEntry entry = loadShaderModel(options);
+        const Preset* preset = entry.findPreset(argv[6]);
+        if (!preset) throw std::invalid_argument("model '" + entry.info.name + "' has no preset '" + argv[6] + "'");
+        Tier tier = Tier::Quick;
+        if (!parseTier(argv[8], tier)) throw std::invalid_argument(std::string("unknown tier '") + argv[8] + "'");
+        const std::string seedText = argv[9];
+        ModelHandle handle = entry.create(preset->values);
+        if (std::string(argv[10]) != "declared") {
+            const auto precision = parseDeclaredPrecision(argv[10]);
+            if (!precision) throw std::invalid_argument(std::string("unknown precision '") + argv[10] + "'");
+            handle = handle.judgedAt(*precision);
+        }
+        std::stringstream names(argv[7]);
+        for (std::string name; std::getline(names, name, ',');) {
+            const ValidatorSpec* spec = findValidator(name);
+            if (!spec) throw std::invalid_argument("unknown validator '" + name + "'");
+            const std::uint64_t seed = seedText != "derived" ? std::stoull(seedText) : caseSeed(name, entry.info.name, preset->name);
+            ValidationResult r = runValidator(*spec, handle, *preset, entry.info.name, tier, seed, preset->name == "typical");
+            r.reproduce = withShaderSource(r.reproduce, options);
+            writeProtocolLine(resultToJsonLine(r));
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    }
 }
 
 }  // namespace shadecheck::runner

@@ -1,8 +1,11 @@
-// `shadecheck validate --brdf-explorer FILE` and `--glsl FILE`: the file's BRDF compiled and evaluated on a Vulkan
-// device (lavapipe by default), run through the selected validators and the differential check in
-// this process, with reproduce lines that name the file.
+// `shadecheck validate --brdf-explorer FILE` and `--glsl FILE`: the file's BRDF compiled and
+// evaluated on a Vulkan device (lavapipe by default), run through the selected validators, each
+// (model, preset) in a child process of its own (a driver that crashes or hangs on the user's
+// shader fails that case and the run goes on), and through the differential check in this
+// process, with reproduce lines that name the file.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -13,6 +16,7 @@
 #include "runner/differential.h"
 #include "runner/run_cases.h"
 #include "validators/result.h"
+#include "validators/suite.h"
 
 namespace shadecheck::runner {
 
@@ -36,6 +40,18 @@ Claims parseClaims(const std::string& text);
 // --glsl (whose claims are in its description), ShaderFileError or ShaderCompileError (bad input,
 // naming the file and line), VulkanDeviceNotFound (bad usage), VulkanError.
 ModelEntry loadShaderModel(const ShaderRunOptions& options);
+
+// The results of `cases` (of the model loadShaderModel gave), in their order: the cases of each
+// run of consecutive ones with the same preset in one child process (`self __shader-worker`),
+// which loads the model again, each within `timeout`. A case whose child died, hung or exited
+// early gets a failed verdict naming how (crashResult); the cases after it run in a new child.
+std::vector<ValidationResult> runShaderCases(const ShaderRunOptions& options, const std::vector<SuiteCase>& cases,
+                                             Tier tier, std::optional<std::uint64_t> seed,
+                                             std::optional<DeclaredPrecision> precision,
+                                             std::chrono::milliseconds timeout, const std::filesystem::path& self);
+
+// The hidden `shadecheck __shader-worker` entry point run in the child.
+int runShaderWorker(int argc, char** argv);
 
 // Makes a reproduce line of the suite ("shadecheck validate --model ...") name the shader file,
 // its claims and its device.

@@ -24,6 +24,8 @@ struct CheckedRequest {
     Tier tier = Tier::Quick;
     Shard shard;
     PluginRunOptions plugin;  // used when options.plugin is given
+    std::filesystem::path self;                    // this executable, run as the plugin or shader worker
+    std::chrono::milliseconds childTimeout{120000};  // per plugin or shader child process
     bool differentialOnly = false;
     std::optional<DeclaredPrecision> precision;  // --precision; else float64, or what a plugin declares
 };
@@ -83,6 +85,8 @@ CheckedRequest checkRequest(const ValidateOptions& options, const std::filesyste
     if (options.shader.given() && !differential.writeReferenceValues.empty())
         throw std::invalid_argument("--write-reference-values: not yet for a shader (a built-in model or a plugin)");
     if (!differential.writeReferenceValues.empty()) checkOutputs({.json = differential.writeReferenceValues}, inputs);
+    request.self = self;
+    request.childTimeout = std::chrono::milliseconds(static_cast<long long>(options.pluginTimeoutSeconds * 1000));
     if (options.plugin.empty()) return request;
 
     if (request.shard.count > 1)
@@ -98,7 +102,7 @@ CheckedRequest checkRequest(const ValidateOptions& options, const std::filesyste
     p.validator = options.selection.validator;
     p.tier = request.tier;
     p.seed = options.seed;
-    p.timeout = std::chrono::milliseconds(static_cast<long long>(options.pluginTimeoutSeconds * 1000));
+    p.timeout = request.childTimeout;
     p.precision = request.precision;
     p.self = self;
     return request;
@@ -135,10 +139,8 @@ std::vector<ValidationResult> propertyResults(const ValidateOptions& options, co
             selectCases(shaderModels, "model of " + options.shader.file().filename().string(), options.selection, error);
         if (!cases) throw std::invalid_argument(error);
         enumeration = enumerationOfCases(*cases);
-        std::vector<ValidationResult> results = runCases(shardCases(*cases, request.shard), request.tier, options.seed,
-                                                         request.precision, progress, progressWanted());
-        for (auto& r : results) r.reproduce = withShaderSource(r.reproduce, options.shader);
-        return results;
+        return runShaderCases(options.shader, shardCases(*cases, request.shard), request.tier, options.seed,
+                              request.precision, request.childTimeout, request.self);
     }
     if (!options.plugin.empty()) {
         std::vector<ValidationResult> results = validatePlugin(request.plugin);
