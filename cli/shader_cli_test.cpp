@@ -135,7 +135,7 @@ TEST_F(ShaderCommands, TheGlslSamplerWhosePdfForgotTheJacobianFailsSampling) {
 
 // A shader that outruns the time limit (a loop of 1e8 sines per evaluation when `slow` is on)
 // fails the case it was running with how its process ended; the cases after it run in new
-// processes, and the run ends with every verdict in the report.
+// processes, and the run ends with every verdict in the report. So does its differential check.
 TEST_F(ShaderCommands, AShaderThatHangsFailsItsCaseAndTheRunGoesOn) {
     const fs::path glsl = dir_ / "slow.glsl";
     std::ofstream(glsl) << "vec3 eval(vec3 wi, vec3 wo)\n"
@@ -149,6 +149,14 @@ TEST_F(ShaderCommands, AShaderThatHangsFailsItsCaseAndTheRunGoesOn) {
     const fs::path json = dir_ / "slow-report.json";
     const ChildOutcome run = runShadecheck({"validate", "--glsl", glsl.string(), "--validator", "energy",
                                             "--plugin-timeout", "2", "--json", json.string()});
+    // The differential check runs the shader in a child too.
+    const ChildOutcome differential = runShadecheck({"validate", "--glsl", glsl.string(), "--preset", "typical",
+                                                     "--reference", "lambert", "--validator", "differential",
+                                                     "--plugin-timeout", "2"});
+    EXPECT_EQ(differential.exitCode, 1) << differential.output << differential.errorOutput;
+    EXPECT_NE(differential.output.find("FAIL  differential  slow/sweep"), std::string::npos) << differential.output;
+    EXPECT_NE(differential.output.find("the shader's process did not finish within the time limit"), std::string::npos)
+        << differential.output;
     EXPECT_EQ(run.exitCode, 1) << run.output << run.errorOutput;
     const Report report = readJsonReport(json);
     ASSERT_EQ(report.results.size(), 3u) << run.output;  // typical, slow-min, slow-max
@@ -162,6 +170,25 @@ TEST_F(ShaderCommands, AShaderThatHangsFailsItsCaseAndTheRunGoesOn) {
         EXPECT_EQ(r.reproduce.rfind("shadecheck validate --glsl " + glsl.string() + " --model slow --preset " + r.preset, 0), 0u)
             << r.reproduce;
     }
+}
+
+// Pinned values of the GLSL GGX: the same shader passes against them; a changed one under the
+// same name (the square of the roughness forgotten) fails.
+TEST_F(ShaderCommands, PinnedReferenceValuesOfAGlslShaderCatchAChange) {
+    const fs::path pins = dir_ / "pins.json";
+    const ChildOutcome written = runShadecheck({"validate", "--glsl", (kGlslExamples / "ggx.glsl").string(),
+                                                "--preset", "typical", "--write-reference-values", pins.string()});
+    ASSERT_EQ(written.exitCode, 0) << written.output << written.errorOutput;
+    const ChildOutcome same = runShadecheck({"validate", "--glsl", (kGlslExamples / "ggx.glsl").string(),
+                                             "--reference-values", pins.string(), "--validator", "differential"});
+    EXPECT_EQ(same.exitCode, 0) << same.output << same.errorOutput;
+    fs::create_directories(dir_ / "changed");
+    fs::copy_file(kGlslExamples / "broken" / "ggx-unsquared.glsl", dir_ / "changed" / "ggx.glsl");
+    fs::copy_file(kGlslExamples / "broken" / "ggx-unsquared.json", dir_ / "changed" / "ggx.json");
+    const ChildOutcome changed = runShadecheck({"validate", "--glsl", (dir_ / "changed" / "ggx.glsl").string(),
+                                                "--reference-values", pins.string(), "--validator", "differential"});
+    EXPECT_EQ(changed.exitCode, 1) << changed.output << changed.errorOutput;
+    EXPECT_NE(changed.output.find("FAIL  differential  ggx/"), std::string::npos) << changed.output;
 }
 
 }  // namespace

@@ -143,7 +143,9 @@ ValidationResult compareOne(const ModelEntry& candidate, const DifferentialOptio
     return r;
 }
 
-json requestJson(const DifferentialOptions& o, const PluginRunOptions& p, const std::string& model, bool write) {
+// What a worker compares: the options, and the candidate's model, preset, tier and seed.
+json requestJson(const DifferentialOptions& o, const std::string& model, const std::string& preset, Tier tier,
+                 std::optional<std::uint64_t> seed, bool write) {
     json j = {{"reference", o.reference},
               {"referenceTable", o.referenceTable.string()},
               {"referenceValues", o.referenceValues.string()},
@@ -152,11 +154,11 @@ json requestJson(const DifferentialOptions& o, const PluginRunOptions& p, const 
               {"map", o.map},
               {"evalOnly", o.evalOnly},
               {"model", model},
-              {"preset", p.preset},
-              {"tier", toString(p.tier)},
+              {"preset", preset},
+              {"tier", toString(tier)},
               {"write", write}};
     if (o.tolerance) j["tolerance"] = *o.tolerance;
-    if (p.seed) j["seed"] = *p.seed;
+    if (seed) j["seed"] = *seed;
     return j;
 }
 
@@ -168,12 +170,33 @@ std::vector<std::string> pluginModels(const PluginRunOptions& p) {
     return models;
 }
 
-ChildOutcome runWorker(const PluginRunOptions& p, const json& request) {
-    ChildOutcome out =
-        runIsolated({p.self.string(), "__plugin-worker", "--differential", p.plugin.string(), request.dump()}, p.timeout);
+// `candidate`: the plugin's library, or "-" for the shader the request names.
+ChildOutcome runWorker(const std::filesystem::path& self, std::chrono::milliseconds timeout, const std::string& candidate,
+                       const json& request) {
+    ChildOutcome out = runIsolated({self.string(), "__plugin-worker", "--differential", candidate, request.dump()}, timeout);
     if (out.kind == ChildOutcome::Kind::Exited && out.exitCode == 2)
         throw DifferentialInputError(out.errorTail(5));
     return out;
+}
+
+ChildOutcome runWorker(const PluginRunOptions& p, const json& request) {
+    return runWorker(p.self, p.timeout, p.plugin.string(), request);
+}
+
+json shaderJson(const ShaderRunOptions& shader) {
+    return {{"glsl", shader.glsl.string()},
+            {"brdfExplorer", shader.brdfExplorer.string()},
+            {"claims", shader.claims},
+            {"vulkanDevice", shader.vulkanDevice}};
+}
+
+ShaderRunOptions shaderFromJson(const json& j) {
+    ShaderRunOptions shader;
+    shader.glsl = j.at("glsl").get<std::string>();
+    shader.brdfExplorer = j.at("brdfExplorer").get<std::string>();
+    shader.claims = j.at("claims").get<std::string>();
+    shader.vulkanDevice = j.at("vulkanDevice").get<std::string>();
+    return shader;
 }
 
 }  // namespace
@@ -207,15 +230,36 @@ std::vector<ValidationResult> runBuiltinDifferential(const DifferentialOptions& 
     return {compareOne(*candidate, options, preset, tier, seed, "")};
 }
 
-ValidationResult runModelDifferential(const DifferentialOptions& options, const ModelEntry& candidate,
-                                      const std::string& preset, Tier tier, std::optional<std::uint64_t> seed) {
-    return compareOne(candidate, options, preset, tier, seed, "");
+ValidationResult runShaderDifferential(const DifferentialOptions& options, const ShaderRunOptions& shader,
+                                       const std::string& model, const std::string& preset, Tier tier,
+                                       std::optional<std::uint64_t> seed, std::chrono::milliseconds timeout,
+                                       const std::filesystem::path& self) {
+    json request = requestJson(options, model, preset, tier, seed, false);
+    request["shader"] = shaderJson(shader);
+    const ChildOutcome out = runWorker(self, timeout, "-", request);
+    const std::vector<std::string> got = out.protocolLines();
+    if (out.kind == ChildOutcome::Kind::Exited && out.exitCode == 0 && got.size() == 1)
+        return parseResultJsonLine(got.front(), "shader worker for " + model);
+    const std::uint64_t s = seed.value_or(caseSeed("differential", model, referenceName(options)));
+    const std::string reproduce = withShaderSource(reproduceCommand(options, "", model, preset, s, tier), shader);
+    return crashResult({"differential", model, "sweep", tier, reproduce, "float32", "shader"}, out);
+}
+
+void writeShaderReferenceValues(const DifferentialOptions& options, const ShaderRunOptions& shader,
+                                const std::string& preset, Tier tier, std::optional<std::uint64_t> seed,
+                                std::chrono::milliseconds timeout, const std::filesystem::path& self) {
+    json request = requestJson(options, "", preset, tier, seed, true);
+    request["shader"] = shaderJson(shader);
+    const ChildOutcome out = runWorker(self, timeout, "-", request);
+    if (out.kind != ChildOutcome::Kind::Exited || out.exitCode != 0)
+        throw std::runtime_error(shader.file().string() + ": writing reference values failed: the shader's process " +
+                             static_cast<const ChildExit&>(out).describe() + ": " + out.errorTail(3));
 }
 
 std::vector<ValidationResult> runPluginDifferential(const DifferentialOptions& options, const PluginRunOptions& p) {
     std::vector<ValidationResult> results;
     for (const auto& model : pluginModels(p)) {
-        ChildOutcome out = runWorker(p, requestJson(options, p, model, false));
+        ChildOutcome out = runWorker(p, requestJson(options, model, p.preset, p.tier, p.seed, false));
         bool finished = out.kind == ChildOutcome::Kind::Exited && out.exitCode == 0;
         std::vector<std::string> got = out.protocolLines();
         if (finished && !got.empty()) {
@@ -241,7 +285,7 @@ void writeBuiltinReferenceValues(const DifferentialOptions& options, const std::
 
 void writePluginReferenceValues(const DifferentialOptions& options, const PluginRunOptions& p) {
     pluginModels(p);  // the selection names a model of the plugin
-    ChildOutcome out = runWorker(p, requestJson(options, p, p.model, true));
+    ChildOutcome out = runWorker(p, requestJson(options, p.model, p.preset, p.tier, p.seed, true));
     if (out.kind != ChildOutcome::Kind::Exited || out.exitCode != 0)
         throw PluginError(p.plugin.string() + ": writing reference values failed: the plugin's process " +
                           out.describe());
@@ -270,9 +314,18 @@ int runDifferentialWorker(int argc, char** argv) {
         const std::string model = request.at("model").get<std::string>();
         const std::string preset = request.at("preset").get<std::string>();
 
-        PluginCallRecord* record = sharedCallRecordFromEnvironment();
-        auto library = PluginLibrary::open(argv[3]);
-        const std::vector<ModelEntry> models = library->models(record);
+        // The candidate: the plugin's models, or the shader's one model (loaded here, in the child).
+        std::shared_ptr<PluginLibrary> library;
+        std::vector<ModelEntry> models;
+        std::optional<ShaderRunOptions> shader;
+        if (request.contains("shader")) {
+            shader = shaderFromJson(request.at("shader"));
+            models.push_back(loadShaderModel(*shader));
+        } else {
+            library = PluginLibrary::open(argv[3]);
+            models = library->models(sharedCallRecordFromEnvironment());
+        }
+        const std::string plugin = shader ? std::string() : std::string(argv[3]);
         if (request.at("write").get<bool>()) {
             std::vector<PinnedValue> values;
             for (const auto& m : models) {
@@ -286,7 +339,9 @@ int runDifferentialWorker(int argc, char** argv) {
         }
         for (const auto& m : models) {
             if (m.info.name != model) continue;
-            writeProtocolLine(resultToJsonLine(compareOne(m, o, preset, tier, seed, argv[3])));
+            ValidationResult r = compareOne(m, o, preset, tier, seed, plugin);
+            if (shader) r.reproduce = withShaderSource(r.reproduce, *shader);
+            writeProtocolLine(resultToJsonLine(r));
         }
         return 0;
     } catch (...) {

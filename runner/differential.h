@@ -1,9 +1,10 @@
-// `shadecheck validate --reference ...`: the differential check of a candidate (a built-in model
-// or a plugin's, the plugin's evaluated in a child process) against a built-in reference model
+// `shadecheck validate --reference ...`: the differential check of a candidate (a built-in model,
+// a plugin's or a shader's, those two evaluated in a child process) against a built-in reference model
 // with a parameter map, a MERL table, or a file of pinned reference values; and writing such a
 // file from a model (--write-reference-values).
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -14,6 +15,7 @@
 
 #include "io/exit_status.h"
 #include "runner/plugin_runner.h"
+#include "runner/shader_runner.h"
 #include "validators/config.h"
 #include "validators/pinned_values.h"
 #include "validators/result.h"
@@ -49,23 +51,31 @@ std::vector<ValidationResult> runBuiltinDifferential(const DifferentialOptions& 
                                                      const std::string& preset, Tier tier,
                                                      std::optional<std::uint64_t> seed);
 
-// The differential result of a candidate given as a model entry (a shader's), at `preset`
-// (empty: all). Its reproduce line names the model; the caller adds where the model comes from.
-ValidationResult runModelDifferential(const DifferentialOptions& options, const ModelEntry& candidate,
-                                      const std::string& preset, Tier tier, std::optional<std::uint64_t> seed);
-
 // The same for each model of a plugin (or `plugin.model`), each in a child process of its own: a
 // crash or hang is that model's failed verdict. Throws DifferentialInputError for bad input
 // found in the child, PluginError when the library cannot be loaded.
 std::vector<ValidationResult> runPluginDifferential(const DifferentialOptions& options,
                                                     const PluginRunOptions& plugin);
 
-// Writes the reference-values file of a built-in model (or a plugin's, in a child process).
+// The differential result of a shader's model (named `model`, at `preset`, empty: all) in a child
+// process (`self __plugin-worker --differential - REQUEST`, which loads the shader again), within
+// `timeout`: a crash or hang is its failed verdict. Throws DifferentialInputError for bad input
+// found in the child.
+ValidationResult runShaderDifferential(const DifferentialOptions& options, const ShaderRunOptions& shader,
+                                       const std::string& model, const std::string& preset, Tier tier,
+                                       std::optional<std::uint64_t> seed, std::chrono::milliseconds timeout,
+                                       const std::filesystem::path& self);
+
+// Writes the reference-values file of a built-in model (or a plugin's or a shader's, in a child
+// process; a shader's that fails throws std::runtime_error).
 void writeBuiltinReferenceValues(const DifferentialOptions& options, const std::string& model,
                                  const std::string& preset, Tier tier, std::optional<std::uint64_t> seed);
 void writePluginReferenceValues(const DifferentialOptions& options, const PluginRunOptions& plugin);
+void writeShaderReferenceValues(const DifferentialOptions& options, const ShaderRunOptions& shader,
+                                const std::string& preset, Tier tier, std::optional<std::uint64_t> seed,
+                                std::chrono::milliseconds timeout, const std::filesystem::path& self);
 
-// The child's side: `shadecheck __plugin-worker --differential LIB REQUEST-JSON`.
+// The child's side: `shadecheck __plugin-worker --differential LIB|- REQUEST-JSON`.
 int runDifferentialWorker(int argc, char** argv);
 
 }  // namespace shadecheck::runner

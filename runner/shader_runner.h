@@ -1,8 +1,8 @@
 // `shadecheck validate --brdf-explorer FILE` and `--glsl FILE`: the file's BRDF compiled and
 // evaluated on a Vulkan device (lavapipe by default), run through the selected validators, each
 // (model, preset) in a child process of its own (a driver that crashes or hangs on the user's
-// shader fails that case and the run goes on), and through the differential check in this
-// process, with reproduce lines that name the file.
+// shader fails that case and the run goes on), and through the differential check (in a child
+// too: runner/differential.h), with reproduce lines that name the file.
 #pragma once
 
 #include <chrono>
@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "models/registry.h"
-#include "runner/differential.h"
 #include "runner/run_cases.h"
 #include "validators/result.h"
 #include "validators/suite.h"

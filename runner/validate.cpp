@@ -82,8 +82,6 @@ CheckedRequest checkRequest(const ValidateOptions& options, const std::filesyste
                                         : "--claims: only with --brdf-explorer (a GLSL file states its claims in " +
                                               shaders::descriptionPath(options.shader.glsl).filename().string() + ")");
     parseClaims(options.shader.claims);
-    if (options.shader.given() && !differential.writeReferenceValues.empty())
-        throw std::invalid_argument("--write-reference-values: not yet for a shader (a built-in model or a plugin)");
     if (!differential.writeReferenceValues.empty()) checkOutputs({.json = differential.writeReferenceValues}, inputs);
     request.self = self;
     request.childTimeout = std::chrono::milliseconds(static_cast<long long>(options.pluginTimeoutSeconds * 1000));
@@ -162,10 +160,9 @@ std::vector<ValidationResult> differentialResults(const ValidateOptions& options
     const Selection& s = options.selection;
     if (options.shader.given()) {
         std::vector<ValidationResult> results;
-        for (const ModelEntry& model : shaderModels) {
-            results.push_back(runModelDifferential(options.differential, model, s.preset, request.tier, options.seed));
-            results.back().reproduce = withShaderSource(results.back().reproduce, options.shader);
-        }
+        for (const ModelEntry& model : shaderModels)
+            results.push_back(runShaderDifferential(options.differential, options.shader, model.info.name, s.preset,
+                                                    request.tier, options.seed, request.childTimeout, request.self));
         return results;
     }
     return options.plugin.empty() ? runBuiltinDifferential(options.differential, s.model, s.preset, request.tier, options.seed)
@@ -206,7 +203,10 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
     const DifferentialOptions& differential = options.differential;
     if (!differential.writeReferenceValues.empty()) {
         const auto failed = exitCodeIfItThrows(kCommand, err, [&] {
-            if (options.plugin.empty())
+            if (options.shader.given())
+                writeShaderReferenceValues(differential, options.shader, options.selection.preset, request.tier,
+                                           options.seed, request.childTimeout, request.self);
+            else if (options.plugin.empty())
                 writeBuiltinReferenceValues(differential, options.selection.model, options.selection.preset, request.tier,
                                             options.seed);
             else
