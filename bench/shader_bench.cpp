@@ -21,8 +21,8 @@
 #include "models/rng.h"
 #include "models/warps.h"
 #include "plugin/plugin_library.h"
-#include "shaders/glsl_file.h"
 #include "shaders/glsl_program.h"
+#include "shaders/shader_file.h"
 #include "shaders/shader_model.h"
 
 namespace shadecheck {
@@ -70,8 +70,8 @@ void shaderOnLavapipe(benchmark::State& state) {
     state.SetLabel(evaluator.device().name);
 }
 
-const shaders::GlslFile& glslGgx() {
-    static const shaders::GlslFile file = shaders::readGlslFile(SHADECHECK_GLSL_EXAMPLES_DIR "/ggx.glsl");
+const shaders::ShaderFile& glslGgx() {
+    static const shaders::ShaderFile file = shaders::readShaderFile(SHADECHECK_GLSL_EXAMPLES_DIR "/ggx.glsl");
     return file;
 }
 
@@ -91,7 +91,7 @@ void glslPipeline(benchmark::State& state) {
 
 // Through the model handle, as the validators call it (the defaults: roughness 0.5, f0 (0.9, 0.6, 0.3)).
 void glslOnLavapipe(benchmark::State& state) {
-    const ModelEntry model = shaders::glslModel(glslGgx(), shaders::kDefaultVulkanDevice);
+    const ModelEntry model = shaders::shaderFileModel(glslGgx(), shaders::kDefaultVulkanDevice);
     const ModelHandle handle = model.create(model.findPreset("typical")->values);
     std::vector<std::pair<Vec3<double>, Vec3<double>>> inputs;
     for (const auto& [wi, wo] : pairs()) inputs.emplace_back(vecCast<double>(wi), vecCast<double>(wo));

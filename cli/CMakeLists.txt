@@ -32,5 +32,6 @@ if(SHADECHECK_BUILD_TESTS)
   target_compile_definitions(cli_commands_test PRIVATE SHADECHECK_EXE="$<TARGET_FILE:shadecheck>"
     SHADECHECK_SCENE_EXE="$<TARGET_FILE:shadecheck_scene>" SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references"
     SHADECHECK_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/brdf-explorer"
-    SHADECHECK_GLSL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/glsl")
+    SHADECHECK_GLSL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/glsl"
+    SHADECHECK_HLSL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/hlsl")
 endif()

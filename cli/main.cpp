@@ -114,11 +114,15 @@ int main(int argc, char** argv) {
                          "Validate this GLSL file instead (vec3 eval(vec3 wi, vec3 wo), optionally pdf and sampleBrdf; "
                          "parameters, presets and claims in FILE.json beside it: examples/glsl/README.md)\n"
                          "Example: shadecheck validate --glsl examples/glsl/ggx.glsl");
+    validate->add_option("--hlsl", v.shader.hlsl,
+                         "Validate this HLSL file instead (float3 eval(float3 wi, float3 wo), optionally pdf and sampleBrdf; "
+                         "FILE.json as for --glsl), compiled by glslang's HLSL front end\n"
+                         "Example: shadecheck validate --hlsl examples/hlsl/ggx.hlsl");
     validate->add_option("--claims", v.shader.claims,
                          "--brdf-explorer: the properties the file claims (reciprocal, energy-conserving, isotropic, delta; "
                          "default none: every property is reported as XFAIL or XPASS)");
     validate->add_option("--vulkan-device", v.shader.vulkanDevice,
-                         "--brdf-explorer, --glsl: the Vulkan device, by index or by name (default: lavapipe, the CPU device)");
+                         "--brdf-explorer, --glsl, --hlsl: the Vulkan device, by index or by name (default: lavapipe, the CPU device)");
     validate->add_option("--jobs", jobs, "Cases run at once (default: one per core)")->check(kCount);
 
     shadecheck::runner::RenderOptions renderOptions;

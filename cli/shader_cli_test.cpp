@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include "cli/cli_test_support.h"
@@ -19,6 +20,7 @@ using ShaderCommands = test::CommandTest;
 
 const fs::path kExamples = SHADECHECK_EXAMPLES_DIR;
 const fs::path kGlslExamples = SHADECHECK_GLSL_EXAMPLES_DIR;
+const fs::path kHlslExamples = SHADECHECK_HLSL_EXAMPLES_DIR;
 
 std::vector<std::string> differentialAgainstGgx(const fs::path& file) {
     return {"validate", "--brdf-explorer", file.string(), "--reference", "cook-torrance-ggx-smith-correlated-schlick",
@@ -189,6 +191,38 @@ TEST_F(ShaderCommands, PinnedReferenceValuesOfAGlslShaderCatchAChange) {
                                                 "--reference-values", pins.string(), "--validator", "differential"});
     EXPECT_EQ(changed.exitCode, 1) << changed.output << changed.errorOutput;
     EXPECT_NE(changed.output.find("FAIL  differential  ggx/"), std::string::npos) << changed.output;
+}
+
+// The same GGX in HLSL, through glslang's HLSL front end: every validator passes at the sharpest
+// lobe, the differential check over every preset passes, and the same file with alpha = roughness
+// fails it.
+TEST_F(ShaderCommands, TheHlslGgxPassesEveryValidatorAndTheDifferentialCheck) {
+    const fs::path file = kHlslExamples / "ggx.hlsl";
+    const fs::path json = dir_ / "hlsl.json";
+    const ChildOutcome run =
+        runShadecheck({"validate", "--hlsl", file.string(), "--preset", "roughness-min", "--json", json.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.output << run.errorOutput;
+    const Report report = readJsonReport(json);
+    EXPECT_EQ(report.results.size(), 7u);
+    for (const auto& r : report.results) {
+        EXPECT_EQ(r.verdict, Verdict::Pass) << r.validator << ": " << r.message;
+        EXPECT_EQ(r.reproduce.rfind("shadecheck validate --hlsl " + file.string() + " --model ggx ", 0), 0u) << r.reproduce;
+    }
+    auto differential = [](const fs::path& hlsl) {
+        return runShadecheck({"validate", "--hlsl", hlsl.string(), "--reference", "cook-torrance-ggx-smith-correlated-schlick",
+                              "--map", "alpha=roughness^2", "--validator", "differential"});
+    };
+    const ChildOutcome right = differential(file);
+    EXPECT_EQ(right.exitCode, 0) << right.output << right.errorOutput;
+    std::ifstream in(file);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (std::size_t at = text.find("roughness * roughness"); at != std::string::npos; at = text.find("roughness * roughness"))
+        text.replace(at, 21, "roughness");
+    std::ofstream(dir_ / "ggx.hlsl") << text;
+    fs::copy_file(kHlslExamples / "ggx.json", dir_ / "ggx.json");
+    const ChildOutcome unsquared = differential(dir_ / "ggx.hlsl");
+    EXPECT_EQ(unsquared.exitCode, 1) << unsquared.output << unsquared.errorOutput;
+    EXPECT_NE(unsquared.output.find("FAIL  differential  ggx/sweep"), std::string::npos) << unsquared.output;
 }
 
 }  // namespace

@@ -16,10 +16,11 @@
 # another device; examples/glsl/README.md):
 #   shadecheck_add_conformance(TARGET my_shader_tests GLSL my_ggx.glsl [more.glsl ...]
 #                              [VULKAN_DEVICE NAME|INDEX] [TIER quick|full])
+#   shadecheck_add_conformance(TARGET my_hlsl_tests HLSL my_ggx.hlsl [more.hlsl ...] ...)
 #   shadecheck_add_conformance(TARGET my_brdf_explorer_tests BRDF_EXPLORER my.brdf [more.brdf ...]
 #                              [CLAIMS reciprocal,energy-conserving,isotropic] [VULKAN_DEVICE ...])
 #   One CTest test per file, `<target>.<file name without extension>`: `shadecheck validate
-#   --glsl <file>` (its claims and presets in the FILE.json beside it) or `--brdf-explorer <file>
+#   --glsl <file>` or `--hlsl <file>` (its claims and presets in the FILE.json beside it) or `--brdf-explorer <file>
 #   --claims ...` (a .brdf file claims nothing unless CLAIMS says so).
 #
 # Right function, not just a valid one (every form; docs/reference-values.md):
@@ -126,7 +127,7 @@ function(_shadecheck_add_command_tests name)
   set_tests_properties(${tests} PROPERTIES LABELS "shadecheck;${ARG_TIER}")
 endfunction()
 
-# One set of tests per shader file: `option` is --glsl or --brdf-explorer.
+# One set of tests per shader file: `option` is --glsl, --hlsl or --brdf-explorer.
 function(_shadecheck_add_shader_tests option)
   set(device)
   if(ARG_VULKAN_DEVICE)
@@ -149,7 +150,7 @@ endfunction()
 function(shadecheck_add_conformance)
   cmake_parse_arguments(ARG "DIFF_EVAL_ONLY"
                         "TARGET;PLUGIN;TIER;REFERENCE;MAP;REFERENCE_VALUES;DIFF_TOLERANCE;CLAIMS;VULKAN_DEVICE"
-                        "SOURCES;LIBRARIES;MODELS;GLSL;BRDF_EXPLORER" ${ARGN})
+                        "SOURCES;LIBRARIES;MODELS;GLSL;HLSL;BRDF_EXPLORER" ${ARGN})
   if(NOT ARG_TARGET)
     message(FATAL_ERROR "shadecheck_add_conformance: TARGET is required")
   endif()
@@ -164,7 +165,7 @@ function(shadecheck_add_conformance)
     message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): TIER must be quick or full, not '${ARG_TIER}'")
   endif()
   set(forms)
-  foreach(form IN ITEMS SOURCES PLUGIN GLSL BRDF_EXPLORER)
+  foreach(form IN ITEMS SOURCES PLUGIN GLSL HLSL BRDF_EXPLORER)
     if(ARG_${form})
       list(APPEND forms ${form})
     endif()
@@ -172,15 +173,15 @@ function(shadecheck_add_conformance)
   list(LENGTH forms count)
   if(count GREATER 1)
     list(JOIN forms ", " given)
-    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): give one of SOURCES (C++ models), PLUGIN, GLSL or "
-                        "BRDF_EXPLORER, not ${given}")
+    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): give one of SOURCES (C++ models), PLUGIN, GLSL, "
+                        "HLSL or BRDF_EXPLORER, not ${given}")
   endif()
   if(ARG_CLAIMS AND NOT ARG_BRDF_EXPLORER)
-    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): CLAIMS is for BRDF_EXPLORER files (a GLSL file "
-                        "states its claims in its .json, a plugin or C++ model in its description)")
+    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): CLAIMS is for BRDF_EXPLORER files (a GLSL or HLSL "
+                        "file states its claims in its .json, a plugin or C++ model in its description)")
   endif()
-  if(ARG_VULKAN_DEVICE AND NOT ARG_GLSL AND NOT ARG_BRDF_EXPLORER)
-    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): VULKAN_DEVICE is for GLSL and BRDF_EXPLORER files")
+  if(ARG_VULKAN_DEVICE AND NOT ARG_GLSL AND NOT ARG_HLSL AND NOT ARG_BRDF_EXPLORER)
+    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): VULKAN_DEVICE is for GLSL, HLSL and BRDF_EXPLORER files")
   endif()
   if(ARG_SOURCES)
     # The declared reference, compiled in (conformance/conformance_reference.h).
@@ -222,10 +223,12 @@ shadecheck::ConformanceReference shadecheck::conformanceReference() {
     endforeach()
   elseif(ARG_GLSL)
     _shadecheck_add_shader_tests(--glsl ${ARG_GLSL})
+  elseif(ARG_HLSL)
+    _shadecheck_add_shader_tests(--hlsl ${ARG_HLSL})
   elseif(ARG_BRDF_EXPLORER)
     _shadecheck_add_shader_tests(--brdf-explorer ${ARG_BRDF_EXPLORER})
   else()
-    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): give SOURCES (C++ models), PLUGIN, GLSL or "
+    message(FATAL_ERROR "shadecheck_add_conformance(${ARG_TARGET}): give SOURCES (C++ models), PLUGIN, GLSL, HLSL or "
                         "BRDF_EXPLORER")
   endif()
 endfunction()

@@ -185,6 +185,7 @@ ChildOutcome runWorker(const PluginRunOptions& p, const json& request) {
 
 json shaderJson(const ShaderRunOptions& shader) {
     return {{"glsl", shader.glsl.string()},
+            {"hlsl", shader.hlsl.string()},
             {"brdfExplorer", shader.brdfExplorer.string()},
             {"claims", shader.claims},
             {"vulkanDevice", shader.vulkanDevice}};
@@ -193,6 +194,7 @@ json shaderJson(const ShaderRunOptions& shader) {
 ShaderRunOptions shaderFromJson(const json& j) {
     ShaderRunOptions shader;
     shader.glsl = j.at("glsl").get<std::string>();
+    shader.hlsl = j.at("hlsl").get<std::string>();
     shader.brdfExplorer = j.at("brdfExplorer").get<std::string>();
     shader.claims = j.at("claims").get<std::string>();
     shader.vulkanDevice = j.at("vulkanDevice").get<std::string>();

@@ -26,12 +26,13 @@ Claims parseClaims(const std::string& text) {
 }
 
 ModelEntry loadShaderModel(const ShaderRunOptions& options) {
-    if (!options.glsl.empty()) {
-        if (!options.brdfExplorer.empty()) throw std::invalid_argument("--brdf-explorer and --glsl: give one shader at a time");
+    if (options.filesGiven() > 1)
+        throw std::invalid_argument("--brdf-explorer, --glsl and --hlsl: give one shader at a time");
+    if (!options.plainFile().empty()) {
         if (!options.claims.empty())
-            throw std::invalid_argument("--claims: only with --brdf-explorer (a GLSL file states its claims in " +
-                                        shaders::descriptionPath(options.glsl).filename().string() + ")");
-        return shaders::glslModel(shaders::readGlslFile(options.glsl), options.vulkanDevice);
+            throw std::invalid_argument("--claims: only with --brdf-explorer (a GLSL or HLSL file states its claims in " +
+                                        shaders::descriptionPath(options.plainFile()).filename().string() + ")");
+        return shaders::shaderFileModel(shaders::readShaderFile(options.plainFile()), options.vulkanDevice);
     }
     const Claims claims = parseClaims(options.claims);
     return shaders::brdfExplorerModel(shaders::readBrdfExplorerFile(options.brdfExplorer), claims, options.vulkanDevice);
@@ -45,6 +46,7 @@ std::string withShaderSource(const std::string& reproduce, const ShaderRunOption
                                    .arg("validate")
                                    .optionIfGiven("--brdf-explorer", options.brdfExplorer.string())
                                    .optionIfGiven("--glsl", options.glsl.string())
+                                   .optionIfGiven("--hlsl", options.hlsl.string())
                                    .optionIfGiven("--claims", options.claims)
                                    .optionIfGiven("--vulkan-device", options.vulkanDevice)
                                    .text();
@@ -53,7 +55,7 @@ std::string withShaderSource(const std::string& reproduce, const ShaderRunOption
 
 namespace {
 
-// argv: __shader-worker glsl|brdf-explorer FILE CLAIMS DEVICE PRESET VALIDATOR[,VALIDATOR...] TIER
+// argv: __shader-worker glsl|hlsl|brdf-explorer FILE CLAIMS DEVICE PRESET VALIDATOR[,VALIDATOR...] TIER
 //       SEED|derived PRECISION|declared, "-" standing for empty claims or the default device.
 constexpr int kWorkerArguments = 11;
 
@@ -63,7 +65,7 @@ std::vector<std::string> workerArguments(const ShaderRunOptions& o, const std::f
     auto orDash = [](const std::string& text) { return text.empty() ? std::string("-") : text; };
     return {self.string(),
             "__shader-worker",
-            o.glsl.empty() ? "brdf-explorer" : "glsl",
+            !o.glsl.empty() ? "glsl" : !o.hlsl.empty() ? "hlsl" : "brdf-explorer",
             o.file().string(),  // as given: the child runs in this folder, and reproduce lines name it so
             orDash(o.claims),
             orDash(o.vulkanDevice),
@@ -122,7 +124,8 @@ int runShaderWorker(int argc, char** argv) {
         }
         auto fromDash = [](const char* text) { return std::string(text) == "-" ? std::string() : std::string(text); };
         ShaderRunOptions options;
-        (std::string(argv[2]) == "glsl" ? options.glsl : options.brdfExplorer) = argv[3];
+        const std::string kind = argv[2];
+        (kind == "glsl" ? options.glsl : kind == "hlsl" ? options.hlsl : options.brdfExplorer) = argv[3];
         options.claims = fromDash(argv[4]);
         options.vulkanDevice = fromDash(argv[5]);
         const ModelEntry entry = loadShaderModel(options);

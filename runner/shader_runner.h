@@ -1,4 +1,4 @@
-// `shadecheck validate --brdf-explorer FILE` and `--glsl FILE`: the file's BRDF compiled and
+// `shadecheck validate --brdf-explorer FILE`, `--glsl FILE` and `--hlsl FILE`: the file's BRDF compiled and
 // evaluated on a Vulkan device (lavapipe by default), run through the selected validators, each
 // (model, preset) in a child process of its own (a driver that crashes or hangs on the user's
 // shader fails that case and the run goes on), and through the differential check (in a child
@@ -22,12 +22,17 @@ namespace shadecheck::runner {
 struct ShaderRunOptions {
     std::filesystem::path brdfExplorer;  // a BRDF Explorer .brdf file
     std::filesystem::path glsl;          // or a plain GLSL file (with FILE.json beside it)
+    std::filesystem::path hlsl;          // or a plain HLSL file (with FILE.json beside it)
     std::string claims;                  // --brdf-explorer: "reciprocal,energy-conserving,isotropic"; empty: none
     std::string vulkanDevice;            // an index or a name; empty: lavapipe
 
-    bool given() const { return !brdfExplorer.empty() || !glsl.empty(); }
+    // How many of the three files are given (one at a time).
+    int filesGiven() const { return !brdfExplorer.empty() + !glsl.empty() + !hlsl.empty(); }
+    bool given() const { return filesGiven() > 0; }
+    // The plain file (--glsl or --hlsl), empty for a .brdf file.
+    const std::filesystem::path& plainFile() const { return glsl.empty() ? hlsl : glsl; }
     // The shader file given.
-    const std::filesystem::path& file() const { return glsl.empty() ? brdfExplorer : glsl; }
+    const std::filesystem::path& file() const { return plainFile().empty() ? brdfExplorer : plainFile(); }
 };
 
 // The claims a comma-separated list states: reciprocal, energy-conserving, isotropic, delta; none
@@ -35,8 +40,8 @@ struct ShaderRunOptions {
 // naming an unknown one.
 Claims parseClaims(const std::string& text);
 
-// The file's model on its device. Throws std::invalid_argument for both files or --claims with
-// --glsl (whose claims are in its description), ShaderFileError or ShaderCompileError (bad input,
+// The file's model on its device. Throws std::invalid_argument for two files or --claims with a
+// plain file (whose claims are in its description), ShaderFileError or ShaderCompileError (bad input,
 // naming the file and line), VulkanDeviceNotFound (bad usage), VulkanError.
 ModelEntry loadShaderModel(const ShaderRunOptions& options);
 

@@ -12,7 +12,7 @@
 
 #include "runner/differential.h"
 #include "runner/plugin_runner.h"
-#include "shaders/glsl_file.h"
+#include "shaders/shader_file.h"
 
 namespace shadecheck::runner {
 namespace {
@@ -65,22 +65,23 @@ CheckedRequest checkRequest(const ValidateOptions& options, const std::filesyste
         throw std::invalid_argument("--validator differential needs --reference, --reference-table or --reference-values");
     std::vector<std::filesystem::path> inputs{options.plugin, differential.referenceTable, differential.referenceValues,
                                               options.shader.brdfExplorer};
-    if (!options.shader.glsl.empty()) {
-        inputs.push_back(options.shader.glsl);
-        inputs.push_back(shaders::descriptionPath(options.shader.glsl));
+    if (!options.shader.plainFile().empty()) {
+        inputs.push_back(options.shader.plainFile());
+        inputs.push_back(shaders::descriptionPath(options.shader.plainFile()));
     }
     checkOutputs(options.outputs, inputs);
     if (options.shader.given() && !options.plugin.empty())
-        throw std::invalid_argument("--brdf-explorer or --glsl, and --plugin: give one candidate at a time");
-    if (!options.shader.brdfExplorer.empty() && !options.shader.glsl.empty())
-        throw std::invalid_argument("--brdf-explorer and --glsl: give one shader at a time");
+        throw std::invalid_argument("--brdf-explorer, --glsl or --hlsl, and --plugin: give one candidate at a time");
+    if (options.shader.filesGiven() > 1)
+        throw std::invalid_argument("--brdf-explorer, --glsl and --hlsl: give one shader at a time");
     if (!options.shader.given() && !options.shader.vulkanDevice.empty())
-        throw std::invalid_argument("--vulkan-device: only with --brdf-explorer or --glsl");
+        throw std::invalid_argument("--vulkan-device: only with --brdf-explorer, --glsl or --hlsl");
     if (options.shader.brdfExplorer.empty() && !options.shader.claims.empty())
-        throw std::invalid_argument(options.shader.glsl.empty()
-                                        ? "--claims: only with --brdf-explorer"
-                                        : "--claims: only with --brdf-explorer (a GLSL file states its claims in " +
-                                              shaders::descriptionPath(options.shader.glsl).filename().string() + ")");
+        throw std::invalid_argument(
+            options.shader.plainFile().empty()
+                ? "--claims: only with --brdf-explorer"
+                : "--claims: only with --brdf-explorer (a GLSL or HLSL file states its claims in " +
+                      shaders::descriptionPath(options.shader.plainFile()).filename().string() + ")");
     parseClaims(options.shader.claims);
     if (!differential.writeReferenceValues.empty()) checkOutputs({.json = differential.writeReferenceValues}, inputs);
     request.self = self;

@@ -11,7 +11,7 @@ add_library(shadecheck_shaders STATIC
   shader_source.cpp
   builtin_names.cpp
   brdf_explorer_file.cpp
-  glsl_file.cpp
+  shader_file.cpp
   glsl_program.cpp
   vulkan_evaluator.cpp
   shader_model.cpp)
@@ -25,13 +25,13 @@ target_link_libraries(shadecheck_shaders
 
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(shaders_test AREA shaders
-    SOURCES brdf_explorer_file_test.cpp builtin_names_test.cpp glsl_file_test.cpp shader_model_test.cpp
+    SOURCES brdf_explorer_file_test.cpp builtin_names_test.cpp shader_file_test.cpp shader_model_test.cpp
     LIBRARIES shadecheck::shaders shadecheck::validators)
   shadecheck_add_gtest(shaders_suite_test AREA shaders TIER full
     SOURCES shader_suite_full_test.cpp
     LIBRARIES shadecheck::shaders shadecheck::validators)
   foreach(test IN ITEMS shaders_test shaders_suite_test)
     target_compile_definitions(${test} PRIVATE SHADER_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/brdf-explorer"
-      GLSL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/glsl")
+      GLSL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/glsl" HLSL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/hlsl")
   endforeach()
 endif()

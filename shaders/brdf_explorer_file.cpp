@@ -214,7 +214,7 @@ BrdfExplorerFile readBrdfExplorerFile(const std::filesystem::path& file) {
 }
 
 ShaderProgram programOf(const BrdfExplorerFile& file) {
-    return {file.file, file.parameters, file.shader, ShaderConvention::BrdfExplorer, false};
+    return {file.file, file.parameters, file.shader, ShaderConvention::BrdfExplorer, ShaderLanguage::Glsl, false};
 }
 
 }  // namespace shadecheck::shaders

@@ -22,6 +22,15 @@ const char* glslType(ShaderParameterKind kind) {
     return "float";
 }
 
+const char* hlslType(ShaderParameterKind kind) {
+    switch (kind) {
+        case ShaderParameterKind::Color: return "float3";
+        case ShaderParameterKind::Bool: return "bool";
+        case ShaderParameterKind::Float: break;
+    }
+    return "float";
+}
+
 // A string for a #line directive: the file name with '"' and '\' dropped (they cannot be escaped).
 std::string lineDirectiveName(const std::filesystem::path& file) {
     std::string name;
@@ -30,23 +39,7 @@ std::string lineDirectiveName(const std::filesystem::path& file) {
     return name;
 }
 
-}  // namespace
-
-ParameterLayout parameterLayout(const std::vector<ShaderParameter>& parameters) {
-    ParameterLayout layout;
-    std::uint32_t offset = 0;
-    for (const auto& p : parameters) {
-        const bool vector = p.kind == ShaderParameterKind::Color;
-        const std::uint32_t alignment = vector ? 16 : 4;
-        offset = (offset + alignment - 1) / alignment * alignment;
-        layout.offsets.push_back(offset);
-        offset += vector ? 12 : 4;
-    }
-    layout.size = std::max<std::uint32_t>(16, (offset + 15) / 16 * 16);
-    return layout;
-}
-
-std::string computeShader(const ShaderProgram& program) {
+std::string glslComputeShader(const ShaderProgram& program) {
     const ParameterLayout layout = parameterLayout(program.parameters);
     std::ostringstream s;
     s << "#version 450\n"
@@ -97,7 +90,74 @@ std::string computeShader(const ShaderProgram& program) {
     return s.str();
 }
 
-std::vector<std::uint32_t> compileComputeShader(const std::string& source, const std::string& name) {
+// The same in HLSL: the parameters in a constant buffer at the same std140 offsets (packoffset
+// names each by register and component), the bindings given as Vulkan's.
+std::string hlslComputeShader(const ShaderProgram& program) {
+    const ParameterLayout layout = parameterLayout(program.parameters);
+    std::ostringstream s;
+    s << "[[vk::binding(0, 0)]] StructuredBuffer<float4> shadecheckInputs;\n"
+         "[[vk::binding(1, 0)]] RWStructuredBuffer<float4> shadecheckOutputs;\n"
+         "[[vk::binding(2, 0)]] cbuffer ShadecheckParameters {\n";
+    if (program.parameters.empty()) s << "    float shadecheckNoParameters : packoffset(c0.x);\n";
+    for (std::size_t k = 0; k < program.parameters.size(); ++k) {
+        const std::uint32_t offset = layout.offsets[k];
+        s << "    " << hlslType(program.parameters[k].kind) << " " << program.parameters[k].name << " : packoffset(c"
+          << offset / 16 << "." << "xyzw"[(offset % 16) / 4] << ");\n";
+    }
+    s << "};\n"
+         "[[vk::push_constant]] cbuffer ShadecheckBatch { uint shadecheckCount; uint shadecheckEntry; };\n";
+    s << "#line " << program.source.firstLine << " \"" << lineDirectiveName(program.file) << "\"\n" << program.source.text;
+    s << "\n#line 1 \"shadecheck-generated-main\"\n"
+         "[numthreads("
+      << kWorkGroupSize
+      << ", 1, 1)]\n"
+         "void main(uint3 shadecheckId : SV_DispatchThreadID) {\n"
+         "    uint i = shadecheckId.x;\n"
+         "    if (i >= shadecheckCount) return;\n"
+         "    float4 a = shadecheckInputs[2 * i];\n"
+         "    float4 b = shadecheckInputs[2 * i + 1];\n"
+         "    float4 first = float4(0.0, 0.0, 0.0, 0.0);\n"
+         "    float4 second = float4(0.0, 0.0, 0.0, 0.0);\n"
+         "    if (shadecheckEntry == 0) {\n"
+         "        first = float4(eval(a.xyz, b.xyz), 0.0);\n";
+    if (program.hasSampler)
+        s << "    } else if (shadecheckEntry == 1) {\n"
+             "        first.x = pdf(a.xyz, b.xyz);\n"
+             "    } else {\n"
+             "        float3 wi = float3(0.0, 0.0, 0.0);\n"
+             "        float density = 0.0;\n"
+             "        bool drawn = sampleBrdf(a.xy, b.xyz, wi, density);\n"
+             "        first = float4(wi, drawn ? 1.0 : 0.0);\n"
+             "        second = float4(drawn ? eval(wi, b.xyz) : float3(0.0, 0.0, 0.0), density);\n";
+    s << "    }\n"
+         "    shadecheckOutputs[2 * i] = first;\n"
+         "    shadecheckOutputs[2 * i + 1] = second;\n"
+         "}\n";
+    return s.str();
+}
+
+}  // namespace
+
+std::string computeShader(const ShaderProgram& program) {
+    return program.language == ShaderLanguage::Hlsl ? hlslComputeShader(program) : glslComputeShader(program);
+}
+
+
+ParameterLayout parameterLayout(const std::vector<ShaderParameter>& parameters) {
+    ParameterLayout layout;
+    std::uint32_t offset = 0;
+    for (const auto& p : parameters) {
+        const bool vector = p.kind == ShaderParameterKind::Color;
+        const std::uint32_t alignment = vector ? 16 : 4;
+        offset = (offset + alignment - 1) / alignment * alignment;
+        layout.offsets.push_back(offset);
+        offset += vector ? 12 : 4;
+    }
+    layout.size = std::max<std::uint32_t>(16, (offset + 15) / 16 * 16);
+    return layout;
+}
+
+std::vector<std::uint32_t> compileComputeShader(const std::string& source, const std::string& name, ShaderLanguage language) {
     // glslang's process-wide tables, made once (FinalizeProcess is left to the process's end).
     static std::once_flag initialised;
     std::call_once(initialised, [] { glslang::InitializeProcess(); });
@@ -105,10 +165,14 @@ std::vector<std::uint32_t> compileComputeShader(const std::string& source, const
     const char* text = source.c_str();
     const char* names = name.c_str();
     shader.setStringsWithLengthsAndNames(&text, nullptr, &names, 1);
-    shader.setEnvInput(glslang::EShSourceGlsl, EShLangCompute, glslang::EShClientVulkan, 100);
+    const bool hlsl = language == ShaderLanguage::Hlsl;
+    shader.setEnvInput(hlsl ? glslang::EShSourceHlsl : glslang::EShSourceGlsl, EShLangCompute, glslang::EShClientVulkan,
+                       100);
+    if (hlsl) shader.setEntryPoint("main");
     shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_1);
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
-    const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
+    const auto messages =
+        static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules | (hlsl ? EShMsgReadHlsl : EShMsgDefault));
     auto failure = [&](const char* log) {
         std::string message = log;
         while (!message.empty() && (message.back() == '\n' || message.back() == '\0')) message.pop_back();

@@ -38,13 +38,15 @@ inline constexpr std::uint32_t kWorkGroupSize = 64;
 // Pdf and Sample exist only for a program with a sampler.
 enum class ShaderEntry : std::uint32_t { Eval = 0, Pdf = 1, Sample = 2 };
 
-// GLSL 450 for Vulkan: binding 0 holds the inputs (2n vec4), binding 1 receives the outputs (2n
+// GLSL 450 for Vulkan, or HLSL for the HLSL program: binding 0 holds the inputs (2n vec4), binding 1 receives the outputs (2n
 // vec4), binding 2 the parameters (parameterLayout), push constants the count n and the entry.
 // The shading frame is shadecheck's: N = +z, X = +x, Y = +y; L = wi (toward the light), V = wo.
 std::string computeShader(const ShaderProgram& program);
 
-// SPIR-V for Vulkan 1.1 from GLSL compute-shader source (glslang); `name` is the source's name
-// in messages. Throws ShaderCompileError with the compiler's messages.
-std::vector<std::uint32_t> compileComputeShader(const std::string& source, const std::string& name);
+// SPIR-V for Vulkan 1.1 from compute-shader source in `language` (glslang; HLSL's entry point is
+// main); `name` is the source's name in messages. Throws ShaderCompileError with the compiler's
+// messages.
+std::vector<std::uint32_t> compileComputeShader(const std::string& source, const std::string& name,
+                                                ShaderLanguage language = ShaderLanguage::Glsl);
 
 }  // namespace shadecheck::shaders

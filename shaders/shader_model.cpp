@@ -131,7 +131,7 @@ struct ShaderBackend final : ModelHandle::Backend {
 
 ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector<Preset> presets,
                        const std::string& device) {
-    const std::vector<std::uint32_t> spirv = compileComputeShader(computeShader(program), program.file.string());
+    const std::vector<std::uint32_t> spirv = compileComputeShader(computeShader(program), program.file.string(), program.language);
     auto shared = std::make_shared<SharedEvaluator>(spirv, parameterLayout(program.parameters).size, device);
     info.summary += " on " + shared->evaluator.device().name;
 
@@ -166,14 +166,16 @@ ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims,
     return shaderModel(programOf(file), std::move(info), {}, device);
 }
 
-ModelEntry glslModel(const GlslFile& file, const std::string& device) {
+ModelEntry shaderFileModel(const ShaderFile& file, const std::string& device) {
+    const bool hlsl = file.program.language == ShaderLanguage::Hlsl;
     ModelInfo info{file.name,
-                   file.summary.empty() ? "GLSL file " + file.program.file.filename().string() : file.summary,
+                   file.summary.empty() ? (hlsl ? "HLSL file " : "GLSL file ") + file.program.file.filename().string()
+                                        : file.summary,
                    file.citation,
-                   file.program.hasSampler ? "vec3 eval(wi, wo), float pdf(wi, wo), sampleBrdf(u, wo) in GLSL"
-                                           : "vec3 eval(wi, wo) in GLSL",
+                   std::string(file.program.hasSampler ? "eval(wi, wo), pdf(wi, wo), sampleBrdf(u, wo)" : "eval(wi, wo)") +
+                       (hlsl ? " in HLSL" : " in GLSL"),
                    file.claims,
-                   {"shader", "glsl"}};
+                   {"shader", hlsl ? "hlsl" : "glsl"}};
     return shaderModel(file.program, std::move(info), file.presets, device);
 }
 

@@ -9,7 +9,7 @@
 
 #include "models/registry.h"
 #include "shaders/brdf_explorer_file.h"
-#include "shaders/glsl_file.h"
+#include "shaders/shader_file.h"
 #include "shaders/vulkan_evaluator.h"
 
 namespace shadecheck::shaders {
@@ -25,7 +25,8 @@ ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector
 // what `claims` says (a .brdf file claims nothing).
 ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims, const std::string& device);
 
-// A plain GLSL file with its description (shaders/glsl_file.h), tagged "shader" and "glsl".
-ModelEntry glslModel(const GlslFile& file, const std::string& device);
+// A plain GLSL or HLSL file with its description (shaders/shader_file.h), tagged "shader" and
+// "glsl" or "hlsl".
+ModelEntry shaderFileModel(const ShaderFile& file, const std::string& device);
 
 }  // namespace shadecheck::shaders

@@ -69,7 +69,7 @@ const std::filesystem::path kGlslExamples = GLSL_EXAMPLES_DIR;
 // The GLSL GGX samples by its own sampleBrdf and pdf, on the device: a sample's record holds the
 // shader's f and pdf at its direction, and pdf is the shader's, not the cosine's.
 TEST(ShaderModel, AGlslSamplerIsTheShadersOwn) {
-    const ModelEntry model = glslModel(readGlslFile(kGlslExamples / "ggx.glsl"), kDefaultVulkanDevice);
+    const ModelEntry model = shaderFileModel(readShaderFile(kGlslExamples / "ggx.glsl"), kDefaultVulkanDevice);
     EXPECT_EQ(model.info.name, "ggx");
     EXPECT_TRUE(model.info.claims.reciprocal);
     const ModelHandle handle = model.create(model.findPreset("smooth")->values);
@@ -99,12 +99,12 @@ TEST(ShaderModel, TheGlslGgxPassesTheWholeDifferentialCheckAndTheUnsquaredOneFai
     ASSERT_NE(ggx, nullptr);
     const DifferentialConfig config;
     ASSERT_TRUE(config.comparePdf && config.compareSampling);
-    const ModelEntry shader = glslModel(readGlslFile(kGlslExamples / "ggx.glsl"), kDefaultVulkanDevice);
+    const ModelEntry shader = shaderFileModel(readShaderFile(kGlslExamples / "ggx.glsl"), kDefaultVulkanDevice);
     const ValidationResult r = compareWithReference(shader, {shader.findPreset("typical")}, builtinReference(*ggx),
                                                     ParameterMap::parse("alpha=roughness^2"), config);
     EXPECT_EQ(r.verdict, Verdict::Pass) << r.message << " worst " << r.worst.what;
     const ModelEntry unsquared =
-        glslModel(readGlslFile(kGlslExamples / "broken" / "ggx-unsquared.glsl"), kDefaultVulkanDevice);
+        shaderFileModel(readShaderFile(kGlslExamples / "broken" / "ggx-unsquared.glsl"), kDefaultVulkanDevice);
     const ValidationResult u = compareWithReference(unsquared, {unsquared.findPreset("typical")}, builtinReference(*ggx),
                                                     ParameterMap::parse("alpha=roughness^2"), config);
     EXPECT_EQ(u.verdict, Verdict::Fail) << u.message;

@@ -48,21 +48,25 @@ struct GlslSource {
 enum class ShaderConvention {
     // BRDF Explorer: vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y).
     BrdfExplorer,
-    // shadecheck's plain GLSL (examples/glsl/README.md): vec3 eval(vec3 wi, vec3 wo), and
+    // shadecheck's plain shader file (examples/glsl/README.md): vec3 eval(vec3 wi, vec3 wo), and
     // optionally float pdf(vec3 wi, vec3 wo) with bool sampleBrdf(vec2 u, vec3 wo, out vec3 wi,
-    // out float pdf), in the shading frame (normal +z).
-    Glsl,
+    // out float pdf), in the shading frame (normal +z); float3 and float2 in HLSL.
+    Plain,
 };
+
+// The language of the user's code: GLSL 4.50 for Vulkan, or HLSL (glslang's HLSL front end).
+enum class ShaderLanguage { Glsl, Hlsl };
 
 struct ShaderProgram {
     std::filesystem::path file;
     std::vector<ShaderParameter> parameters;
     GlslSource source;
-    ShaderConvention convention = ShaderConvention::Glsl;
-    bool hasSampler = false;  // defines pdf and sampleBrdf (plain GLSL only)
+    ShaderConvention convention = ShaderConvention::Plain;
+    ShaderLanguage language = ShaderLanguage::Glsl;
+    bool hasSampler = false;  // defines pdf and sampleBrdf (a plain file only)
 };
 
-// A GLSL identifier a parameter may be named: letters, digits and '_', not starting with a digit,
+// An identifier a parameter may be named (in GLSL and HLSL): letters, digits and '_', not starting with a digit,
 // not reserved to GLSL ("gl_" prefixes, double underscores), not a name the generated shader uses
 // itself ("shadecheck" prefixes), at most 64 characters.
 bool isShaderIdentifier(std::string_view name);

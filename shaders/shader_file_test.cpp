@@ -1,7 +1,7 @@
 // Plain GLSL files and their JSON descriptions: what the example declares is read as written, a
 // file without a description is a model without parameters or claims, and every malformed
 // description is refused naming the file and the JSON Pointer of the value.
-#include "shaders/glsl_file.h"
+#include "shaders/shader_file.h"
 
 #include <gtest/gtest.h>
 
@@ -16,20 +16,21 @@ namespace shadecheck::shaders {
 namespace {
 
 const std::filesystem::path kGlslExamples = GLSL_EXAMPLES_DIR;
+const std::filesystem::path kHlslExamples = HLSL_EXAMPLES_DIR;
 
 const char* const kLambert = "vec3 eval(vec3 wi, vec3 wo) { return vec3(kd / 3.14159265); }\n";
 
-GlslFile parsed(const std::string& description) {
-    return parseGlsl(kLambert, "dir/lambert.glsl", description, "dir/lambert.json");
+ShaderFile parsed(const std::string& description) {
+    return parseShaderFile(kLambert, "dir/lambert.glsl", ShaderLanguage::Glsl, description, "dir/lambert.json");
 }
 
-TEST(GlslFile, ReadsTheExampleAndItsDescription) {
-    const GlslFile f = readGlslFile(kGlslExamples / "ggx.glsl");
+TEST(ShaderFile, ReadsTheExampleAndItsDescription) {
+    const ShaderFile f = readShaderFile(kGlslExamples / "ggx.glsl");
     EXPECT_EQ(f.name, "ggx");
     EXPECT_TRUE(f.claims.reciprocal && f.claims.energyConserving && f.claims.isotropic);
     EXPECT_FALSE(f.claims.hasDeltaLobe);
     EXPECT_TRUE(f.program.hasSampler);
-    EXPECT_EQ(f.program.convention, ShaderConvention::Glsl);
+    EXPECT_EQ(f.program.convention, ShaderConvention::Plain);
     ASSERT_EQ(f.program.parameters.size(), 2u);
     EXPECT_EQ(f.program.parameters[0].kind, ShaderParameterKind::Float);
     EXPECT_EQ(f.program.parameters[0].min, 0.1);
@@ -49,8 +50,8 @@ TEST(GlslFile, ReadsTheExampleAndItsDescription) {
               std::count(text.begin(), text.end(), '\n'));
 }
 
-TEST(GlslFile, WithoutADescriptionTheModelHasNoParametersAndClaimsNothing) {
-    const GlslFile f = parseGlsl("vec3 eval(vec3 wi, vec3 wo) { return vec3(0.3183); }\n", "dir/white.glsl", std::nullopt,
+TEST(ShaderFile, WithoutADescriptionTheModelHasNoParametersAndClaimsNothing) {
+    const ShaderFile f = parseShaderFile("vec3 eval(vec3 wi, vec3 wo) { return vec3(0.3183); }\n", "dir/white.glsl", ShaderLanguage::Glsl, std::nullopt,
                                  "dir/white.json");
     EXPECT_EQ(f.name, "white");
     EXPECT_TRUE(f.program.parameters.empty());
@@ -59,8 +60,8 @@ TEST(GlslFile, WithoutADescriptionTheModelHasNoParametersAndClaimsNothing) {
     EXPECT_FALSE(f.program.hasSampler);
 }
 
-TEST(GlslFile, ADescriptionNamesTheModelAndItsPresets) {
-    const GlslFile f = parsed(R"({"name": "my-lambert", "summary": "Lambert in GLSL",
+TEST(ShaderFile, ADescriptionNamesTheModelAndItsPresets) {
+    const ShaderFile f = parsed(R"({"name": "my-lambert", "summary": "Lambert in GLSL",
         "parameters": [{"name": "kd", "type": "float", "min": 0, "max": 1, "default": 0.5},
                        {"name": "tint", "type": "color", "default": [1, 0.5, 0.25]},
                        {"name": "halve", "type": "bool", "default": true}],
@@ -78,7 +79,7 @@ TEST(GlslFile, ADescriptionNamesTheModelAndItsPresets) {
     EXPECT_EQ(f.presets[0].note, "the furnace");
 }
 
-TEST(GlslFile, MalformedDescriptionsNameTheFileAndTheValue) {
+TEST(ShaderFile, MalformedDescriptionsNameTheFileAndTheValue) {
     const std::string kd = R"({"name": "kd", "type": "float", "min": 0, "max": 1, "default": 0.5})";
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"[]", "lambert.json: /: expected an object"},
@@ -114,10 +115,10 @@ TEST(GlslFile, MalformedDescriptionsNameTheFileAndTheValue) {
     }
 }
 
-TEST(GlslFile, TheConventionsFunctionsAreRequiredAndASamplerIsPdfWithSampleBrdf) {
+TEST(ShaderFile, TheConventionsFunctionsAreRequiredAndASamplerIsPdfWithSampleBrdf) {
     auto refusal = [](const std::string& glsl) {
         try {
-            parseGlsl(glsl, "dir/f.glsl", std::nullopt, "dir/f.json");
+            parseShaderFile(glsl, "dir/f.glsl", ShaderLanguage::Glsl, std::nullopt, "dir/f.json");
         } catch (const ShaderFileError& e) {
             return std::string(e.what());
         }
@@ -133,11 +134,21 @@ TEST(GlslFile, TheConventionsFunctionsAreRequiredAndASamplerIsPdfWithSampleBrdf)
               std::string::npos);
     EXPECT_NE(refusal(eval).find("accepted"), std::string::npos);
     try {
-        parseGlsl(eval, "dir/My_Shader.glsl", std::nullopt, "dir/My_Shader.json");
+        parseShaderFile(eval, "dir/My_Shader.glsl", ShaderLanguage::Glsl, std::nullopt, "dir/My_Shader.json");
         ADD_FAILURE() << "a file name that is no model name was taken as one";
     } catch (const ShaderFileError& e) {
         EXPECT_NE(std::string(e.what()).find("give one as \"name\" in My_Shader.json"), std::string::npos) << e.what();
     }
+}
+
+TEST(ShaderFile, AnHlslFileIsReadAsHlslWithTheSameConvention) {
+    const ShaderFile f = readShaderFile(kHlslExamples / "ggx.hlsl");
+    EXPECT_EQ(f.program.language, ShaderLanguage::Hlsl);
+    EXPECT_EQ(f.program.convention, ShaderConvention::Plain);
+    EXPECT_TRUE(f.program.hasSampler);
+    EXPECT_EQ(f.name, "ggx");
+    EXPECT_EQ(f.program.parameters.size(), 2u);
+    EXPECT_EQ(readShaderFile(kGlslExamples / "ggx.glsl").program.language, ShaderLanguage::Glsl);
 }
 
 }  // namespace

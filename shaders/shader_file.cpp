@@ -1,4 +1,4 @@
-#include "shaders/glsl_file.h"
+#include "shaders/shader_file.h"
 
 #include <algorithm>
 #include <set>
@@ -129,7 +129,7 @@ Claims claims(const JsonNode& node) {
     return out;
 }
 
-void describe(GlslFile& out, std::string_view text, const std::filesystem::path& file) {
+void describe(ShaderFile& out, std::string_view text, const std::filesystem::path& file) {
     nlohmann::json document;
     try {
         document = parseJsonDocument(text, file.string());
@@ -185,17 +185,18 @@ std::optional<bool Claims::*> claimNamed(std::string_view name) {
     return std::nullopt;
 }
 
-std::filesystem::path descriptionPath(const std::filesystem::path& glslFile) {
-    return std::filesystem::path(glslFile).replace_extension(".json");
+std::filesystem::path descriptionPath(const std::filesystem::path& shaderFile) {
+    return std::filesystem::path(shaderFile).replace_extension(".json");
 }
 
-GlslFile parseGlsl(std::string_view glsl, const std::filesystem::path& file, std::optional<std::string_view> description,
-                   const std::filesystem::path& descriptionFile) {
-    GlslFile out;
+ShaderFile parseShaderFile(std::string_view code, const std::filesystem::path& file, ShaderLanguage language,
+                           std::optional<std::string_view> description, const std::filesystem::path& descriptionFile) {
+    ShaderFile out;
     out.name = file.stem().string();
     out.program.file = file;
-    out.program.convention = ShaderConvention::Glsl;
-    out.program.source = {withoutVersionLine(glsl), 1};
+    out.program.convention = ShaderConvention::Plain;
+    out.program.language = language;
+    out.program.source = {language == ShaderLanguage::Glsl ? withoutVersionLine(code) : std::string(code), 1};
     if (description) describe(out, *description, descriptionFile);
     // The functions the generated main calls, named here rather than by the compiler, whose
     // message would point into the generated main.
@@ -215,13 +216,15 @@ GlslFile parseGlsl(std::string_view glsl, const std::filesystem::path& file, std
     return out;
 }
 
-GlslFile readGlslFile(const std::filesystem::path& file) {
-    const std::string glsl = readText(file);
+ShaderFile readShaderFile(const std::filesystem::path& file) {
+    const std::string code = readText(file);
+    const ShaderLanguage language = file.extension() == ".hlsl" ? ShaderLanguage::Hlsl : ShaderLanguage::Glsl;
     const std::filesystem::path description = descriptionPath(file);
     std::error_code error;
-    if (!std::filesystem::exists(description, error)) return parseGlsl(glsl, file, std::nullopt, description);
+    if (!std::filesystem::exists(description, error))
+        return parseShaderFile(code, file, language, std::nullopt, description);
     const std::string text = readText(description);
-    return parseGlsl(glsl, file, text, description);
+    return parseShaderFile(code, file, language, text, description);
 }
 
 }  // namespace shadecheck::shaders

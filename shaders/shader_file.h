@@ -1,9 +1,10 @@
-// A plain GLSL BRDF (FILE.glsl) and its description (FILE.json beside it), as
-// examples/glsl/README.md documents them:
-//   - the GLSL defines vec3 eval(vec3 wi, vec3 wo): f without the cosine, in the shading frame
+// A plain shader file, GLSL (FILE.glsl) or HLSL (FILE.hlsl), and its description (FILE.json
+// beside it), as examples/glsl/README.md documents them:
+//   - the code defines vec3 eval(vec3 wi, vec3 wo): f without the cosine, in the shading frame
 //     (normal +z), wi toward the light, wo toward the viewer; and optionally both
 //     float pdf(vec3 wi, vec3 wo) and bool sampleBrdf(vec2 u, vec3 wo, out vec3 wi, out float pdf)
-//     (`sample` is a GLSL keyword); it reads each parameter as a uniform of its name;
+//     (`sample` is a GLSL keyword); float3 and float2 in HLSL; it reads each parameter as a
+//     uniform (GLSL) or a constant-buffer member (HLSL) of its name;
 //   - the description is a JSON object with optional members "name", "summary", "citation",
 //     "claims" (["reciprocal", "energy-conserving", "isotropic"]), "parameters" (objects
 //     {"name", "type": "float" | "color" | "bool", "min", "max", "default", "description"}) and
@@ -22,7 +23,7 @@
 
 namespace shadecheck::shaders {
 
-struct GlslFile {
+struct ShaderFile {
     std::string name;  // the description's, else the file's stem
     std::string summary;
     std::string citation;
@@ -31,17 +32,18 @@ struct GlslFile {
     std::vector<Preset> presets;  // as described; none when the description gives none
 };
 
-// FILE.json for FILE.glsl.
-std::filesystem::path descriptionPath(const std::filesystem::path& glslFile);
+// FILE.json for FILE.glsl or FILE.hlsl.
+std::filesystem::path descriptionPath(const std::filesystem::path& shaderFile);
 
-// Reads `file` and its description, when there is one. Throws ShaderFileError naming the file and
-// the line (the GLSL) or the JSON Pointer (the description) of the problem.
-GlslFile readGlslFile(const std::filesystem::path& file);
+// Reads `file` (HLSL when its name ends in .hlsl, else GLSL) and its description, when there is
+// one. Throws ShaderFileError naming the file and the line (the code) or the JSON Pointer (the
+// description) of the problem.
+ShaderFile readShaderFile(const std::filesystem::path& file);
 
-// Parses the GLSL text of `file` and the description text read from `descriptionFile` (none:
-// no description).
-GlslFile parseGlsl(std::string_view glsl, const std::filesystem::path& file, std::optional<std::string_view> description,
-                   const std::filesystem::path& descriptionFile);
+// Parses the code of `file`, in `language`, and the description text read from
+// `descriptionFile` (none: no description).
+ShaderFile parseShaderFile(std::string_view code, const std::filesystem::path& file, ShaderLanguage language,
+                           std::optional<std::string_view> description, const std::filesystem::path& descriptionFile);
 
 // The claim a name states ("reciprocal", "energy-conserving", "isotropic", "delta"), or none.
 std::optional<bool Claims::*> claimNamed(std::string_view name);
