@@ -99,6 +99,14 @@ TEST_F(Cli, ACrashingOrHangingPluginFailsItsCasesAndTheRunGoesOn) {
     EXPECT_NE(overflow.output.find("SIGSEGV"), std::string::npos) << overflow.output;
     ChildOutcome good = runShadecheck({"validate", "--plugin", plugin("good")});
     EXPECT_EQ(good.exitCode, 0) << good.output;
+    // A crash inside a batch call is named by the batch and its first pair.
+    ChildOutcome batch = runShadecheck({"validate", "--plugin", plugin("batch_segfault"), "--preset", "typical",
+                                        "--validator", "reciprocity"});
+    EXPECT_EQ(batch.exitCode, 1);
+    EXPECT_NE(batch.output.find("killed by SIGSEGV"), std::string::npos) << batch.output;
+    EXPECT_NE(batch.output.find("eval_batch("), std::string::npos) << batch.output;
+    ChildOutcome batchGood = runShadecheck({"validate", "--plugin", plugin("batch")});
+    EXPECT_EQ(batchGood.exitCode, 0) << batchGood.output;
 }
 
 std::map<std::string, std::pair<Verdict, double>> verdicts(const Report& report) {

@@ -21,7 +21,7 @@ if(SHADECHECK_BUILD_TESTS)
   # Test plugins: one correct, and one for each way a user's code can fail.
   foreach(kind IN ITEMS good segfault abort hang stack_overflow nan garbage no_symbol wrong_abi exit0 printf forks
       duplicate_model duplicate_preset count_zero count_negative count_huge hang_in_create
-      control_name allocates bad_precision)
+      control_name allocates bad_precision batch batch_segfault)
     shadecheck_test_plugin(test_plugin_${kind} tests/test_plugin.c TEST_PLUGIN_KIND_${kind})
     list(APPEND test_plugins test_plugin_${kind})
   endforeach()
@@ -32,6 +32,13 @@ if(SHADECHECK_BUILD_TESTS)
   target_link_libraries(test_plugin_v1 PRIVATE m)
   set_target_properties(test_plugin_v1 PROPERTIES PREFIX "" OUTPUT_NAME "test_plugin_v1")
   list(APPEND test_plugins test_plugin_v1)
+  # And one against version 2 (frozen in tests/v2): it loads without batch entry points.
+  add_library(test_plugin_v2 MODULE tests/test_plugin.c)
+  target_compile_definitions(test_plugin_v2 PRIVATE TEST_PLUGIN_KIND_good)
+  target_include_directories(test_plugin_v2 PRIVATE tests/v2)
+  target_link_libraries(test_plugin_v2 PRIVATE m)
+  set_target_properties(test_plugin_v2 PROPERTIES PREFIX "" OUTPUT_NAME "test_plugin_v2")
+  list(APPEND test_plugins test_plugin_v2)
   # Lambert, normalised Phong and Oren-Nayar computed in float (declared float32) and in half
   # (_Float16, declared float16), correct and with one planted fault each (tests/float_plugin.c).
   foreach(kind IN ITEMS correct missing_inv_pi negative_grazing pdf_09 anisotropic asymmetric)

@@ -31,6 +31,9 @@ std::string describeCall(const PluginCallRecord& call) {
     if (f == "eval" || f == "pdf") {
         out << f << "(wi=(" << a[0] << ", " << a[1] << ", " << a[2] << "), wo=(" << a[3] << ", " << a[4] << ", " << a[5]
             << "))";
+    } else if (f == "eval_batch" || f == "pdf_batch") {
+        out << f << "(" << static_cast<unsigned long long>(a[0]) << " pairs, the first wi=(" << a[1] << ", " << a[2]
+            << ", " << a[3] << "), wo=(" << a[4] << ", " << a[5] << ", " << a[6] << "))";
     } else if (f == "sample") {
         out << "sample(wo=(" << a[0] << ", " << a[1] << ", " << a[2] << "), u=(" << a[3] << ", " << a[4]
             << "), uLobe=" << a[5] << ")";

@@ -2,10 +2,12 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <set>
+#include <span>
 #include <string>
 
 #include "io/printable_text.h"
@@ -68,6 +70,44 @@ struct PluginBackend final : ModelHandle::Backend {
                                   s.is_delta ? Lobe::Delta : Lobe::Glossy};
     }
 
+    // With the plugin's batch entry points, one call per batch (at most kMaxBatch pairs), the
+    // batch's first pair recorded; without them, one call a pair.
+    static constexpr std::size_t kMaxBatch = std::size_t(1) << 20;
+
+    template <typename Out, typename Batch>
+    void callBatches(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs, const char* name, Batch batch,
+                     std::vector<Out>& out) const {
+        out.resize(pairs.size());
+        std::vector<sc_vec3> wi, wo;
+        for (std::size_t begin = 0; begin < pairs.size(); begin += kMaxBatch) {
+            const std::size_t count = std::min(kMaxBatch, pairs.size() - begin);
+            wi.resize(count);
+            wo.resize(count);
+            for (std::size_t k = 0; k < count; ++k) {
+                wi[k] = toSc(pairs[begin + k].first);
+                wo[k] = toSc(pairs[begin + k].second);
+            }
+            recordCall(record, name,
+                       {static_cast<double>(count), wi[0].x, wi[0].y, wi[0].z, wo[0].x, wo[0].y, wo[0].z});
+            batch(instance, static_cast<int>(count), wi.data(), wo.data(), out.data() + begin);
+        }
+    }
+    std::vector<Rgb<double>> evalBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const override {
+        if (!model->eval_batch) return ModelHandle::Backend::evalBatch(pairs);
+        std::vector<sc_rgb> colors;
+        callBatches(pairs, "eval_batch", model->eval_batch, colors);
+        std::vector<Rgb<double>> out;
+        out.reserve(colors.size());
+        for (const sc_rgb& f : colors) out.emplace_back(f.r, f.g, f.b);
+        return out;
+    }
+    std::vector<double> pdfBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const override {
+        if (!model->pdf_batch || !model->pdf) return ModelHandle::Backend::pdfBatch(pairs);
+        std::vector<double> out;
+        callBatches(pairs, "pdf_batch", model->pdf_batch, out);
+        return out;
+    }
+
     // A plugin evaluates in double only: there is no float or long double instantiation to
     // compare, so the stability validator reports finiteness alone.
     Rgb<long double> evalAt(Precision, const Vec3<long double>& wi, const Vec3<long double>& wo) const override {
@@ -123,16 +163,19 @@ void checkName(const std::string& where, const char* field, const char* name) {
                           " at byte " + std::to_string(at->offset) + "; names are printable text");
 }
 
-// Model `index` of the library's array, as a version-2 description. A version-1 library lays its
-// models out without the trailing `precision` field: that stride, and float64.
+// Model `index` of the library's array, as a version-3 description. An older library lays its
+// models out without the fields its version lacks: version 1 ends before `precision` (float64),
+// version 2 before `eval_batch` (no batch entry points). Each is read with its own stride.
 sc_model modelDescription(const sc_plugin& plugin, int index) {
     constexpr std::size_t kVersion1Size = offsetof(sc_model, precision);
+    constexpr std::size_t kVersion2Size = offsetof(sc_model, eval_batch);
     static_assert(kVersion1Size % alignof(sc_model) == 0, "version 1's sc_model ended where `precision` begins");
-    if (plugin.abi_version != 1) return plugin.models[index];
+    static_assert(kVersion2Size % alignof(sc_model) == 0, "version 2's sc_model ended where `eval_batch` begins");
+    if (plugin.abi_version == SHADECHECK_PLUGIN_ABI_VERSION) return plugin.models[index];
+    const std::size_t size = plugin.abi_version == 1 ? kVersion1Size : kVersion2Size;
     sc_model m{};
-    std::memcpy(&m, reinterpret_cast<const char*>(plugin.models) + static_cast<std::size_t>(index) * kVersion1Size,
-                kVersion1Size);
-    m.precision = SC_PRECISION_FLOAT64;
+    std::memcpy(&m, reinterpret_cast<const char*>(plugin.models) + static_cast<std::size_t>(index) * size, size);
+    if (plugin.abi_version == 1) m.precision = SC_PRECISION_FLOAT64;
     return m;
 }
 
@@ -200,10 +243,10 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
         throw PluginError(path.string() + ": shadecheck_plugin() returned NULL");
     }
     const int version = plugin->abi_version;
-    if (version != 1 && version != SHADECHECK_PLUGIN_ABI_VERSION) {
+    if (version < 1 || version > SHADECHECK_PLUGIN_ABI_VERSION) {
         ::dlclose(handle);
         throw PluginError(path.string() + ": plugin ABI version " + std::to_string(version) +
-                          ", but this shadecheck supports versions 1 and " + std::to_string(SHADECHECK_PLUGIN_ABI_VERSION));
+                          ", but this shadecheck supports versions 1 to " + std::to_string(SHADECHECK_PLUGIN_ABI_VERSION));
     }
     // Read before any dlclose: the description lives in the library's memory.
     const int modelCount = plugin->model_count;

@@ -1,6 +1,10 @@
 #include "plugin/plugin_library.h"
 
+#include <dlfcn.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
 
 namespace shadecheck {
 namespace {
@@ -41,9 +45,46 @@ void expectLoadError(const std::string& path, const std::string& fragment) {
 
 TEST(PluginLibrary, RefusesBadLibrariesWithAClearMessage) {
     expectLoadError(plugin("no_symbol"), "missing symbol 'shadecheck_plugin'");
-    expectLoadError(plugin("wrong_abi"), "plugin ABI version 99, but this shadecheck supports versions 1 and 2");
+    expectLoadError(plugin("wrong_abi"), "plugin ABI version 99, but this shadecheck supports versions 1 to 3");
     expectLoadError(plugin("nonexistent"), "no such plugin library");
     expectLoadError(std::string(TEST_PLUGIN_DIR) + "/CMakeFiles", "cannot load");
+}
+
+// Version 3's batch entry points: ModelHandle::evalBatch and pdfBatch make one call per batch,
+// with the values the single calls give.
+TEST(PluginLibrary, BatchEntryPointsAreCalledOncePerBatchAndAgreeWithSingleCalls) {
+    const std::string path = plugin("batch");
+    auto library = PluginLibrary::open(path);
+    const ModelEntry m = library->models().front();
+    const ModelHandle h = m.create(m.findPreset("typical")->values);
+    // The plugin's own counter, through a second handle to the same loaded library.
+    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_NOLOAD);
+    ASSERT_NE(handle, nullptr);
+    auto calls = reinterpret_cast<int (*)()>(::dlsym(handle, "test_plugin_batch_calls"));
+    ASSERT_NE(calls, nullptr);
+    std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs;
+    for (int k = 0; k < 100; ++k) {
+        const double t = 0.015 * k;
+        pairs.push_back({normalize(Vec3<double>{std::sin(t), 0.2, std::cos(t)}), normalize(Vec3<double>{-0.3, 0.1, 0.9})});
+    }
+    const int before = calls();
+    const std::vector<Rgb<double>> f = h.evalBatch(pairs);
+    const std::vector<double> p = h.pdfBatch(pairs);
+    EXPECT_EQ(calls(), before + 2) << "one call for each batch";
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        EXPECT_EQ(f[k].g, h.eval(pairs[k].first, pairs[k].second).g);
+        EXPECT_EQ(p[k], h.pdf(pairs[k].first, pairs[k].second));
+    }
+    ::dlclose(handle);
+}
+
+TEST(PluginLibrary, AVersionTwoPluginLoadsWithoutBatchEntryPoints) {
+    auto library = PluginLibrary::open(plugin("v2"));
+    const ModelEntry m = library->models().front();
+    EXPECT_EQ(m.info.name, "test-lambert");
+    const ModelHandle h = m.create(m.findPreset("typical")->values);
+    const std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs = {{{0, 0, 1}, {0, 0.6, 0.8}}};
+    EXPECT_EQ(h.evalBatch(pairs).front().g, h.eval(pairs[0].first, pairs[0].second).g);
 }
 
 }  // namespace

@@ -22,6 +22,9 @@ ValidationResult crashResult(const CrashedCase& c, const ChildOutcome& out) {
     if (function == "eval" || function == "pdf") {
         r.worst.wi = {a[0], a[1], a[2]};
         r.worst.wo = {a[3], a[4], a[5]};
+    } else if (function == "eval_batch" || function == "pdf_batch") {  // a[0] is the count
+        r.worst.wi = {a[1], a[2], a[3]};
+        r.worst.wo = {a[4], a[5], a[6]};
     } else if (function == "sample") {
         r.worst.wo = {a[0], a[1], a[2]};
     }

@@ -128,6 +128,34 @@ static const sc_model models[] = {
 /* Version 2's precision field holding none of the SC_PRECISION_* values. */
 static const sc_model models[] = {{"test-lambert", "Lambertian test plugin", "Lambert 1760", "f = kd / pi", {1, 1, 1, 0}, 1,
                                    parameters, 2, presets, create, destroy, eval, NULL, NULL, 7}};
+#elif defined(TEST_PLUGIN_KIND_batch) || defined(TEST_PLUGIN_KIND_batch_segfault)
+/* Version 3's batch entry points, each batch call counted for the test
+ * (test_plugin_batch_calls); the segfault kind crashes inside eval_batch. */
+static int batchCalls = 0;
+SHADECHECK_PLUGIN_EXPORT int test_plugin_batch_calls(void) { return batchCalls; }
+static double pdf(const void* p, sc_vec3 wi, sc_vec3 wo) {
+    (void)p;
+    return wi.z > 0 && wo.z > 0 ? wi.z / M_PI : 0.0;
+}
+static void evalBatch(const void* p, int count, const sc_vec3* wi, const sc_vec3* wo, sc_rgb* out) {
+    ++batchCalls;
+    for (int k = 0; k < count; ++k) {
+#if defined(TEST_PLUGIN_KIND_batch_segfault)
+        if (wi[k].z > 0 && wi[k].z < 0.5) {
+            volatile int* nowhere = 0;
+            *nowhere = 1;
+        }
+#endif
+        out[k] = eval(p, wi[k], wo[k]);
+    }
+}
+static void pdfBatch(const void* p, int count, const sc_vec3* wi, const sc_vec3* wo, double* out) {
+    ++batchCalls;
+    for (int k = 0; k < count; ++k) out[k] = pdf(p, wi[k], wo[k]);
+}
+static const sc_model models[] = {{"test-lambert", "Lambertian test plugin with batch entry points", "Lambert 1760",
+                                   "f = kd / pi", {1, 1, 1, 0}, 1, parameters, 2, presets, create, destroy, eval, pdf,
+                                   NULL, SC_PRECISION_FLOAT64, evalBatch, pdfBatch}};
 #else
 static const sc_model models[] = {{
     "test-lambert",

@@ -8,8 +8,10 @@
  * returns f in 1/sr without the cosine.
  *
  * Version 2: each model declares the precision it computes in (`precision`). A library built
- * against version 1 still loads, its models judged as float64. Another version is refused with a
- * message naming both.
+ * against version 1 still loads, its models judged as float64.
+ * Version 3: optional batch entry points (`eval_batch`, `pdf_batch`): the validators hand a
+ * model thousands of direction pairs at a time, which a plugin may evaluate with SIMD. A library
+ * built against version 1 or 2 still loads. Another version is refused with a message naming both.
  */
 #ifndef SHADECHECK_PLUGIN_H
 #define SHADECHECK_PLUGIN_H
@@ -18,7 +20,7 @@
 extern "C" {
 #endif
 
-#define SHADECHECK_PLUGIN_ABI_VERSION 2
+#define SHADECHECK_PLUGIN_ABI_VERSION 3
 
 #if defined(__GNUC__)
 #define SHADECHECK_PLUGIN_EXPORT __attribute__((visibility("default")))
@@ -94,6 +96,12 @@ typedef struct sc_model {
 
     /* Version 2: SC_PRECISION_FLOAT64, SC_PRECISION_FLOAT32 or SC_PRECISION_FLOAT16. */
     int precision;
+
+    /* Version 3, optional (NULL: eval and pdf are called once a pair): out[k] = eval(wi[k], wo[k])
+     * and pdf(wi[k], wo[k]) for k < count, with exactly the values the single calls return (the
+     * validators mix both). A crash inside one is reported with the batch's first pair only. */
+    void (*eval_batch)(const void* instance, int count, const sc_vec3* wi, const sc_vec3* wo, sc_rgb* out);
+    void (*pdf_batch)(const void* instance, int count, const sc_vec3* wi, const sc_vec3* wo, double* out);
 } sc_model;
 
 typedef struct sc_plugin {
