@@ -25,20 +25,16 @@ if(SHADECHECK_BUILD_TESTS)
     shadecheck_test_plugin(test_plugin_${kind} tests/test_plugin.c TEST_PLUGIN_KIND_${kind})
     list(APPEND test_plugins test_plugin_${kind})
   endforeach()
-  # A plugin built against version 1 of the header (frozen in tests/v1): it still loads, as float64.
-  add_library(test_plugin_v1 MODULE tests/test_plugin.c)
-  target_compile_definitions(test_plugin_v1 PRIVATE TEST_PLUGIN_KIND_good)
-  target_include_directories(test_plugin_v1 PRIVATE tests/v1)
-  target_link_libraries(test_plugin_v1 PRIVATE m)
-  set_target_properties(test_plugin_v1 PROPERTIES PREFIX "" OUTPUT_NAME "test_plugin_v1")
-  list(APPEND test_plugins test_plugin_v1)
-  # And one against version 2 (frozen in tests/v2): it loads without batch entry points.
-  add_library(test_plugin_v2 MODULE tests/test_plugin.c)
-  target_compile_definitions(test_plugin_v2 PRIVATE TEST_PLUGIN_KIND_good)
-  target_include_directories(test_plugin_v2 PRIVATE tests/v2)
-  target_link_libraries(test_plugin_v2 PRIVATE m)
-  set_target_properties(test_plugin_v2 PROPERTIES PREFIX "" OUTPUT_NAME "test_plugin_v2")
-  list(APPEND test_plugins test_plugin_v2)
+  # Plugins built against older versions of the header (frozen in tests/v1, tests/v2): they
+  # still load, version 1 as float64, neither with batch entry points.
+  foreach(version IN ITEMS 1 2)
+    add_library(test_plugin_v${version} MODULE tests/test_plugin.c)
+    target_compile_definitions(test_plugin_v${version} PRIVATE TEST_PLUGIN_KIND_good)
+    target_include_directories(test_plugin_v${version} PRIVATE tests/v${version})
+    target_link_libraries(test_plugin_v${version} PRIVATE m)
+    set_target_properties(test_plugin_v${version} PROPERTIES PREFIX "" OUTPUT_NAME "test_plugin_v${version}")
+    list(APPEND test_plugins test_plugin_v${version})
+  endforeach()
   # Lambert, normalised Phong and Oren-Nayar computed in float (declared float32) and in half
   # (_Float16, declared float16), correct and with one planted fault each (tests/float_plugin.c).
   foreach(kind IN ITEMS correct missing_inv_pi negative_grazing pdf_09 anisotropic asymmetric)
