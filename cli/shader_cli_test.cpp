@@ -105,6 +105,10 @@ TEST_F(ShaderCommands, TheGlslGgxPassesEveryValidatorWithItsOwnSampler) {
             << r.reproduce;
         validators.insert(r.validator);
         EXPECT_EQ(r.preset, "roughness-min");
+        // The report names the device and the driver each result was computed on.
+        ASSERT_FALSE(r.notes.empty());
+        EXPECT_NE(r.notes.front().find("on llvmpipe"), std::string::npos) << r.notes.front();
+        EXPECT_NE(r.notes.front().find(", driver "), std::string::npos) << r.notes.front();
     }
     for (const char* v : {"reciprocity", "energy", "furnace", "finiteness", "isotropy", "sampling", "stability"})
         EXPECT_TRUE(validators.count(v)) << v;

@@ -342,7 +342,10 @@ int runDifferentialWorker(int argc, char** argv) {
         for (const auto& m : models) {
             if (m.info.name != model) continue;
             ValidationResult r = compareOne(m, o, preset, tier, seed, plugin);
-            if (shader) r.reproduce = withShaderSource(r.reproduce, *shader);
+            if (shader) {
+                r.reproduce = withShaderSource(r.reproduce, *shader);
+                r.notes.insert(r.notes.begin(), shaderNote(m));
+            }
             writeProtocolLine(resultToJsonLine(r));
         }
         return 0;

@@ -38,6 +38,8 @@ ModelEntry loadShaderModel(const ShaderRunOptions& options) {
     return shaders::brdfExplorerModel(shaders::readBrdfExplorerFile(options.brdfExplorer), claims, options.vulkanDevice);
 }
 
+std::string shaderNote(const ModelEntry& shader) { return "shader: " + shader.info.summary; }
+
 std::string withShaderSource(const std::string& reproduce, const ShaderRunOptions& options) {
     // The suite's lines begin "shadecheck validate"; the shader's options follow that word.
     const std::string prefix = "shadecheck validate";
@@ -109,6 +111,7 @@ std::vector<ValidationResult> runShaderCases(const ShaderRunOptions& options, co
             const std::string reproduce = withShaderSource(
                 reproduceCommand(model, preset, validator, caseSeedValue, tier, {}, judgedAt), options);
             results.push_back(crashResult({validator, model, preset, tier, reproduce, judgedAt, "shader"}, out));
+            results.back().notes.insert(results.back().notes.begin(), shaderNote(*cases[first].model));
             remaining.erase(remaining.begin());
         }
         first = last;
@@ -147,6 +150,7 @@ int runShaderWorker(int argc, char** argv) {
             const std::uint64_t seed = seedText != "derived" ? std::stoull(seedText) : caseSeed(name, entry.info.name, preset->name);
             ValidationResult r = runValidator(*spec, handle, *preset, entry.info.name, tier, seed, preset->name == "typical");
             r.reproduce = withShaderSource(r.reproduce, options);
+            r.notes.insert(r.notes.begin(), shaderNote(entry));
             writeProtocolLine(resultToJsonLine(r));
         }
         return 0;

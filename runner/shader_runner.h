@@ -57,6 +57,10 @@ std::vector<ValidationResult> runShaderCases(const ShaderRunOptions& options, co
 // The hidden `shadecheck __shader-worker` entry point run in the child.
 int runShaderWorker(int argc, char** argv);
 
+// The note every result of a shader carries: what it is and the Vulkan device and driver it ran
+// on ("shader: GLSL file ggx.glsl on llvmpipe (LLVM 15.0.6, 256 bits), driver llvmpipe Mesa ...").
+std::string shaderNote(const ModelEntry& shader);
+
 // Makes a reproduce line of the suite ("shadecheck validate --model ...") name the shader file,
 // its claims and its device.
 std::string withShaderSource(const std::string& reproduce, const ShaderRunOptions& options);

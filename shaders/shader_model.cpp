@@ -130,10 +130,15 @@ struct ShaderBackend final : ModelHandle::Backend {
 }  // namespace
 
 ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector<Preset> presets,
-                       const std::string& device) {
+                       const std::string& deviceName) {
     const std::vector<std::uint32_t> spirv = compileComputeShader(computeShader(program), program.file.string(), program.language);
-    auto shared = std::make_shared<SharedEvaluator>(spirv, parameterLayout(program.parameters).size, device);
-    info.summary += " on " + shared->evaluator.device().name;
+    auto shared = std::make_shared<SharedEvaluator>(spirv, parameterLayout(program.parameters).size, deviceName);
+    // The report names the device and its driver ("on llvmpipe (LLVM 15.0.6, 256 bits), driver
+    // llvmpipe Mesa 22.3.6 (LLVM 15.0.6)"): a finding may hold on one driver only.
+    const VulkanDeviceInfo& device = shared->evaluator.device();
+    info.summary += " on " + device.name;
+    if (!device.driver.empty()) info.summary += ", driver " + device.driver;
+    if (!device.driverInfo.empty()) info.summary += " " + device.driverInfo;
 
     ModelEntry entry;
     entry.info = std::move(info);

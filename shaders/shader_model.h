@@ -15,11 +15,12 @@
 namespace shadecheck::shaders {
 
 // The program as a model with this description and these presets (the defaults as "typical"
-// when there are none; each end of every parameter's range is added). Compiles the shader and
-// opens the device now: throws ShaderCompileError (naming the file and line),
+// when there are none; each end of every parameter's range is added), on the device `deviceName`
+// names (an index, a name or its start; empty: lavapipe), which its summary names with its driver.
+// Compiles the shader and opens the device now: throws ShaderCompileError (naming the file and line),
 // VulkanDeviceNotFound, VulkanError.
 ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector<Preset> presets,
-                       const std::string& device);
+                       const std::string& deviceName);
 
 // A BRDF Explorer file: named after the file ("ggx" for ggx.brdf), tagged "shader", claiming
 // what `claims` says (a .brdf file claims nothing).

@@ -40,7 +40,9 @@ TEST(ShaderModel, ACompileErrorNamesTheUsersFileAndLine) {
 TEST(ShaderModel, RunsOnLavapipeByDefaultAndNamesIt) {
     const ModelEntry model = brdfExplorerModel(readBrdfExplorerFile(kExamples / "ggx.brdf"), kGgxClaims, kDefaultVulkanDevice);
     EXPECT_EQ(model.info.name, "ggx");
-    EXPECT_NE(model.info.summary.find("llvmpipe"), std::string::npos) << model.info.summary;
+    EXPECT_NE(model.info.summary.find("on llvmpipe"), std::string::npos) << model.info.summary;
+    EXPECT_NE(model.info.summary.find(", driver "), std::string::npos) << "the driver is named too: " << model.info.summary;
+    EXPECT_NE(model.info.summary.find("Mesa"), std::string::npos) << model.info.summary;
     EXPECT_EQ(model.precision, DeclaredPrecision::Float32);
     EXPECT_THROW(brdfExplorerModel(readBrdfExplorerFile(kExamples / "ggx.brdf"), kGgxClaims, "no-such-gpu"),
                  VulkanDeviceNotFound);
