@@ -221,7 +221,8 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
     std::vector<ValidationResult> results;
     Enumeration enumeration;
     const auto failed = exitCodeIfItThrows(kCommand, err, [&] {
-        // A shader is compiled and put on its device once, for every case.
+        // A shader is compiled and put on its device here first: its compile errors are bad input
+        // before any case runs, and its cases (each in a child that loads it again) are its presets.
         std::vector<ModelEntry> shaderModels;
         if (options.shader.given()) shaderModels.push_back(loadShaderModel(options.shader));
         if (!request.differentialOnly) results = propertyResults(options, request, shaderModels, enumeration, err);
