@@ -3,6 +3,8 @@
 #include <cctype>
 #include <vector>
 
+#include "shaders/shader_source.h"
+
 namespace shadecheck::shaders {
 namespace {
 
@@ -36,7 +38,6 @@ bool isType(std::string_view word) {
 }
 
 bool isWordStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool isWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
 // An identifier of the code (not of a comment) and where it is.
 struct Word {
@@ -60,7 +61,7 @@ std::vector<Word> codeWords(std::string_view glsl) {
             continue;
         }
         if (std::isdigit(static_cast<unsigned char>(glsl[k]))) {  // a number: 1e5, 0x1F, 2.0f
-            while (k < glsl.size() && (isWordChar(glsl[k]) || glsl[k] == '.')) ++k;
+            while (k < glsl.size() && (isIdentifierChar(glsl[k]) || glsl[k] == '.')) ++k;
             continue;
         }
         if (!isWordStart(glsl[k])) {
@@ -68,7 +69,7 @@ std::vector<Word> codeWords(std::string_view glsl) {
             continue;
         }
         const std::size_t begin = k;
-        while (k < glsl.size() && isWordChar(glsl[k])) ++k;
+        while (k < glsl.size() && isIdentifierChar(glsl[k])) ++k;
         std::size_t next = k;
         while (next < glsl.size() && std::isspace(static_cast<unsigned char>(glsl[next]))) ++next;
         words.push_back({begin, glsl.substr(begin, k - begin), next < glsl.size() && glsl[next] == '('});

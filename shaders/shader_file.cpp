@@ -40,12 +40,16 @@ std::string lineOfText(const JsonNode& node) {
     return text;
 }
 
-// A model name: lower-case letters, digits and dashes ("my-ggx"), as a plugin's.
+// A model or preset name: lower-case letters, digits and dashes ("my-ggx"), at most 64, not
+// starting with a dash (it goes into reproduce lines and file names).
+bool isModelName(std::string_view name) {
+    return !name.empty() && name.size() <= 64 && name.front() != '-' &&
+           std::all_of(name.begin(), name.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-'; });
+}
+
 std::string modelName(const JsonNode& node) {
     const std::string name = lineOfText(node);
-    bool valid = !name.empty() && name.size() <= 64 && name.front() != '-';
-    for (char c : name) valid = valid && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-');
-    if (!valid) node.fail("\"" + name + "\" is not a model name (lower-case letters, digits and '-', at most 64)");
+    if (!isModelName(name)) node.fail("\"" + name + "\" is not a model name (lower-case letters, digits and '-', at most 64)");
     return name;
 }
 
@@ -208,9 +212,7 @@ ShaderFile parseShaderFile(std::string_view code, const std::filesystem::path& f
                  ": a sampler is both (float pdf(vec3 wi, vec3 wo); bool sampleBrdf(vec2 u, vec3 wo, out vec3 wi, out "
                  "float pdf)) or neither");
     out.program.hasSampler = pdf;
-    if (out.name.empty() || !std::all_of(out.name.begin(), out.name.end(), [](char c) {
-            return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
-        }))
+    if (!isModelName(out.name))
         fail(file, "the file's name \"" + out.name + "\" is no model name: give one as \"name\" in " +
                           descriptionFile.filename().string() + " (lower-case letters, digits and '-')");
     return out;

@@ -10,14 +10,13 @@ bool isShaderIdentifier(std::string_view name) {
     if (name.empty() || name.size() > 64) return false;
     if (std::isdigit(static_cast<unsigned char>(name.front()))) return false;
     for (char c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+        if (!isIdentifierChar(c)) return false;
     return !name.starts_with("gl_") && name.find("__") == std::string_view::npos && !name.starts_with("shadecheck");
 }
 
 bool definesFunction(std::string_view glsl, std::string_view name) {
-    const auto isWord = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
     for (std::size_t at = glsl.find(name); at != std::string_view::npos; at = glsl.find(name, at + 1)) {
-        if (at > 0 && isWord(glsl[at - 1])) continue;
+        if (at > 0 && isIdentifierChar(glsl[at - 1])) continue;
         std::size_t next = at + name.size();
         while (next < glsl.size() && isLineSpace(glsl[next])) ++next;
         if (next < glsl.size() && glsl[next] == '(') return true;

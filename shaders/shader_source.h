@@ -2,6 +2,7 @@
 // from (named in every message), the parameters it reads as uniforms, and the functions it defines.
 #pragma once
 
+#include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
@@ -65,6 +66,9 @@ struct ShaderProgram {
     ShaderLanguage language = ShaderLanguage::Glsl;
     bool hasSampler = false;  // defines pdf and sampleBrdf (a plain file only)
 };
+
+// A character of a GLSL or HLSL identifier: a letter, a digit or '_'.
+inline bool isIdentifierChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
 // An identifier a parameter may be named (in GLSL and HLSL): letters, digits and '_', not starting with a digit,
 // not reserved to GLSL ("gl_" prefixes, double underscores), not a name the generated shader uses

@@ -125,19 +125,12 @@ struct Allowance {
 // its own 230).
 double candidateStep(const Point& point) { return 4.0 * unitRoundoff(point.candidate.precision()); }
 
-std::vector<DirectionPair> perturbedPairs(const std::vector<DirectionPair>& pairs, double step) {
-    std::vector<DirectionPair> perturbed;
-    perturbed.reserve(6 * pairs.size());
-    for (const auto& [wi, wo] : pairs) appendRoundingPerturbations(perturbed, wi, wo, step);
-    return perturbed;
-}
-
 void compareEval(const Point& point, const std::vector<DirectionPair>& pairs, const DifferentialReference& reference,
                  const Allowance& allowance, ErrorTally& tally) {
     std::vector<Rgb<double>> values(pairs.size());
     const std::vector<Rgb<double>> candidates = point.candidate.evalBatch(pairs);
     const double step = candidateStep(point);
-    const std::vector<Rgb<double>> perturbed = point.candidate.evalBatch(perturbedPairs(pairs, step));
+    const std::vector<Rgb<double>> perturbed = point.candidate.evalBatch(roundingPerturbations(pairs, step));
     double peak = 0.0;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         values[k] = point.reference.eval(pairs[k].first, pairs[k].second);
@@ -180,7 +173,7 @@ void comparePdf(const Point& point, const std::vector<DirectionPair>& pairs, con
     std::vector<double> values(pairs.size());
     const std::vector<double> candidates = point.candidate.pdfBatch(pairs);
     const double step = candidateStep(point);
-    const std::vector<double> perturbed = point.candidate.pdfBatch(perturbedPairs(pairs, step));
+    const std::vector<double> perturbed = point.candidate.pdfBatch(roundingPerturbations(pairs, step));
     double peak = 0.0;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         values[k] = allowance.held(point.reference.pdf(pairs[k].first, pairs[k].second));

@@ -70,20 +70,22 @@ inline Rgb<double> evalConditionOf(std::span<const Rgb<double>> perturbed, const
     return condition;
 }
 
-// The six perturbed inputs of (wi, wo), appended to `pairs`: evalConditionOf and pdfConditionOf
-// take the model's values there, in this order, so that a caller can evaluate them in one batch.
-inline void appendRoundingPerturbations(std::vector<std::pair<Vec3<double>, Vec3<double>>>& pairs,
-                                        const Vec3<double>& wi, const Vec3<double>& wo,
-                                        double step = kFloatUnitRoundoff) {
-    forEachRoundingPerturbation(
-        wi, wo, [&](const Vec3<double>& a, const Vec3<double>& b) { pairs.emplace_back(a, b); }, step);
+// The six perturbed inputs of each pair, six after six: evalConditionOf and pdfConditionOf take
+// the model's values at six of them, in this order, so that a caller evaluates all in one batch.
+inline std::vector<std::pair<Vec3<double>, Vec3<double>>> roundingPerturbations(
+    std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs, double step = kFloatUnitRoundoff) {
+    std::vector<std::pair<Vec3<double>, Vec3<double>>> perturbed;
+    perturbed.reserve(6 * pairs.size());
+    for (const auto& [wi, wo] : pairs)
+        forEachRoundingPerturbation(
+            wi, wo, [&](const Vec3<double>& a, const Vec3<double>& b) { perturbed.emplace_back(a, b); }, step);
+    return perturbed;
 }
 
 inline Rgb<double> evalCondition(const ModelHandle& model, const Vec3<double>& wi, const Vec3<double>& wo,
                                  const Rgb<double>& value, double floor, double step = kFloatUnitRoundoff) {
-    std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs;
-    appendRoundingPerturbations(pairs, wi, wo, step);
-    return evalConditionOf(model.evalBatch(pairs), value, floor, step);
+    const std::pair<Vec3<double>, Vec3<double>> pair{wi, wo};
+    return evalConditionOf(model.evalBatch(roundingPerturbations({&pair, 1}, step)), value, floor, step);
 }
 
 // How far apart two evaluations of f, at (wi1, wo1) and at (wi2, wo2), may be relative to the
@@ -160,9 +162,8 @@ inline double pdfConditionOf(std::span<const double> perturbed, double value, do
 
 inline double pdfCondition(const ModelHandle& model, const Vec3<double>& wi, const Vec3<double>& wo, double value,
                            double floor, double step = kFloatUnitRoundoff) {
-    std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs;
-    appendRoundingPerturbations(pairs, wi, wo, step);
-    return pdfConditionOf(model.pdfBatch(pairs), value, floor, step);
+    const std::pair<Vec3<double>, Vec3<double>> pair{wi, wo};
+    return pdfConditionOf(model.pdfBatch(roundingPerturbations({&pair, 1}, step)), value, floor, step);
 }
 
 }  // namespace shadecheck

@@ -148,9 +148,8 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
         std::vector<double> pdfKappa(checked.size(), 0.0);
         std::vector<Rgb<double>> fKappa(checked.size(), Rgb<double>(0.0));
         if (gatherConditions) {
-            std::vector<std::pair<Vec3<double>, Vec3<double>>> perturbed;
-            perturbed.reserve(6 * checked.size());
-            for (const auto& [wi, w] : checkedPairs) appendRoundingPerturbations(perturbed, wi, w, 4.0 * roundoff);
+            const std::vector<std::pair<Vec3<double>, Vec3<double>>> perturbed =
+                roundingPerturbations(checkedPairs, 4.0 * roundoff);
             const std::vector<double> perturbedPdfs = model.pdfBatch(perturbed);
             std::vector<std::size_t> unsettled;
             std::vector<std::pair<Vec3<double>, Vec3<double>>> perturbedAgain;
