@@ -1,7 +1,7 @@
 # The jobs behind the shadecheck command, one entry point each (validate a request, compare scenes,
 # the main job, merge shards, run the benchmarks, list the models): case selection and sharding,
 # plugin and differential workers, the report outputs. cli/ parses arguments and calls these.
-add_library(shadecheck_runner STATIC bench.cpp crash_result.cpp differential.cpp install_layout.cpp list.cpp main_job.cpp
+add_library(shadecheck_runner STATIC bench.cpp crash_result.cpp differential.cpp install_layout.cpp isolated_validators.cpp list.cpp main_job.cpp
   merge.cpp outputs.cpp plugin_runner.cpp run_cases.cpp scene_compare.cpp scene_jobs.cpp shader_runner.cpp shard.cpp
   validate.cpp)
 add_library(shadecheck::runner ALIAS shadecheck_runner)

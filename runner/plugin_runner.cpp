@@ -10,9 +10,9 @@
 
 #include "plugin/isolated_process.h"
 #include "plugin/plugin_library.h"
-#include "report/json_report.h"
 #include "runner/crash_result.h"
 #include "runner/differential.h"
+#include "runner/isolated_validators.h"
 #include "validators/suite.h"
 
 namespace shadecheck::runner {
@@ -41,49 +41,34 @@ std::vector<ValidationResult> validatePlugin(const PluginRunOptions& o) {
         if (!o.model.empty() && declared.name != o.model) continue;
         for (const auto& preset : declared.presets) {
             if (!o.preset.empty() && preset != o.preset) continue;
-            std::vector<std::string> remaining = validators;
-            while (!remaining.empty()) {
-                std::string list;
-                for (const auto& v : remaining) list += (list.empty() ? "" : ",") + v;
-                const std::vector<std::string> argv = {o.self.string(),
-                                                       "__plugin-worker",
-                                                       o.plugin.string(),
-                                                       declared.name,
-                                                       preset,
-                                                       list,
-                                                       toString(o.tier),
-                                                       o.seed ? std::to_string(*o.seed) : "derived",
-                                                       o.precision ? toString(*o.precision) : "declared"};
-                ChildOutcome out = runIsolated(argv, o.timeout);
-                std::size_t done = 0;
-                for (const auto& line : out.protocolLines()) {
-                    if (done == remaining.size()) break;  // one line per validator asked for, no more
-                    results.push_back(parseResultJsonLine(line, "plugin worker for " + declared.name + "/" + preset));
-                    ++done;
-                }
-                remaining.erase(remaining.begin(), remaining.begin() + static_cast<std::ptrdiff_t>(done));
-                if (remaining.empty()) break;
-                // The validator it was running when it died, or when it exited early (a plugin
-                // that calls exit(0) ends the child as surely as a crash), fails; the rest run in a
-                // new child. A result is never lost because the process ended well. A hang in
-                // create() would hang every validator after it the same way: they all fail on this
-                // one timeout rather than each wait out its own.
-                const bool hungCreating =
-                    out.kind == ChildOutcome::Kind::TimedOut && std::string(out.lastCall.function) == "create";
-                const std::size_t failed = hungCreating ? remaining.size() : 1;
-                for (std::size_t k = 0; k < failed; ++k) {
-                    const std::string& validator = remaining[k];
-                    const std::string precision = o.precision ? toString(*o.precision) : declared.precision;
-                    results.push_back(crashResult(
-                        {validator, declared.name, preset, o.tier,
-                         reproduceCommand(declared.name, preset, validator,
-                                          o.seed.value_or(caseSeed(validator, declared.name, preset)), o.tier,
-                                          o.plugin.string(), o.precision ? precision : ""),
-                         precision},
-                        out));
-                }
-                remaining.erase(remaining.begin(), remaining.begin() + static_cast<std::ptrdiff_t>(failed));
-            }
+            auto argv = [&](const std::string& list) {
+                return std::vector<std::string>{o.self.string(),
+                                                "__plugin-worker",
+                                                o.plugin.string(),
+                                                declared.name,
+                                                preset,
+                                                list,
+                                                toString(o.tier),
+                                                o.seed ? std::to_string(*o.seed) : "derived",
+                                                o.precision ? toString(*o.precision) : "declared"};
+            };
+            auto crashed = [&](const std::string& validator, const ChildOutcome& out) {
+                const std::string precision = o.precision ? toString(*o.precision) : declared.precision;
+                return crashResult({validator, declared.name, preset, o.tier,
+                                    reproduceCommand(declared.name, preset, validator,
+                                                     o.seed.value_or(caseSeed(validator, declared.name, preset)), o.tier,
+                                                     o.plugin.string(), o.precision ? precision : ""),
+                                    precision},
+                                   out);
+            };
+            // A hang in create() would hang every validator after it the same way: they all fail
+            // on this one timeout rather than each wait out its own.
+            auto hungCreating = [](const ChildOutcome& out) {
+                return out.kind == ChildOutcome::Kind::TimedOut && std::string(out.lastCall.function) == "create";
+            };
+            const std::vector<ValidationResult> done = runValidatorsIsolated(
+                validators, argv, o.timeout, "plugin worker for " + declared.name + "/" + preset, crashed, hungCreating);
+            results.insert(results.end(), done.begin(), done.end());
         }
     }
     return results;
@@ -137,29 +122,11 @@ int runPluginWorker(int argc, char** argv) {
         for (const auto& m : models)
             if (m.info.name == argv[3]) entry = &m;
         if (!entry) throw PluginError(std::string(argv[2]) + ": no model named '" + argv[3] + "'");
-        const Preset* preset = entry->findPreset(argv[4]);
-        if (!preset) throw PluginError(std::string(argv[2]) + ": model '" + argv[3] + "' has no preset '" + argv[4] + "'");
-        Tier tier = Tier::Quick;
-        if (!parseTier(argv[6], tier)) throw PluginError(std::string("unknown tier '") + argv[6] + "'");
-        ModelHandle handle = entry->create(preset->values);
         const std::string precisionText = argv[8];
-        if (precisionText != "declared") {
-            const auto precision = parseDeclaredPrecision(precisionText);
-            if (!precision) throw PluginError("unknown precision '" + precisionText + "'");
-            handle = handle.judgedAt(*precision);
-        }
-        std::stringstream names(argv[5]);
-        for (std::string name; std::getline(names, name, ',');) {
-            const ValidatorSpec* spec = findValidator(name);
-            if (!spec) throw PluginError("unknown validator '" + name + "'");
-            const std::string seedText = argv[7];
-            std::uint64_t seed = seedText != "derived" ? std::stoull(seedText) : caseSeed(name, entry->info.name, preset->name);
-            ValidationResult r =
-                runValidator(*spec, handle, *preset, entry->info.name, tier, seed, preset->name == "typical");
-            r.reproduce = reproduceCommand(entry->info.name, preset->name, name, seed, tier, argv[2],
+        runValidatorsInWorker(*entry, argv[4], argv[5], argv[6], argv[7], precisionText, [&](ValidationResult& r, Tier tier) {
+            r.reproduce = reproduceCommand(entry->info.name, r.preset, r.validator, r.seed, tier, argv[2],
                                            precisionText == "declared" ? "" : precisionText);
-            writeProtocolLine(resultToJsonLine(r));
-        }
+        });
         return 0;
     } catch (const std::exception& e) {
         std::cerr << e.what() << "\n";

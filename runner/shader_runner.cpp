@@ -6,8 +6,8 @@
 
 #include "io/command_line.h"
 #include "plugin/isolated_process.h"
-#include "report/json_report.h"
 #include "runner/crash_result.h"
+#include "runner/isolated_validators.h"
 #include "shaders/shader_model.h"
 
 namespace shadecheck::runner {
@@ -91,29 +91,23 @@ std::vector<ValidationResult> runShaderCases(const ShaderRunOptions& options, co
         while (last < cases.size() && cases[last].preset == cases[first].preset) ++last;
         const std::string& model = cases[first].model->info.name;
         const std::string& preset = cases[first].preset->name;
-        std::vector<std::string> remaining;
-        for (std::size_t k = first; k < last; ++k) remaining.push_back(cases[k].validator->name);
-        while (!remaining.empty()) {
-            std::string list;
-            for (const auto& v : remaining) list += (list.empty() ? "" : ",") + v;
-            const ChildOutcome out = runIsolated(workerArguments(options, self, preset, list, tier, seed, precision), timeout);
-            std::size_t done = 0;
-            for (const auto& line : out.protocolLines()) {
-                if (done == remaining.size()) break;  // one line per validator asked for, no more
-                results.push_back(parseResultJsonLine(line, "shader worker for " + model + "/" + preset));
-                ++done;
-            }
-            remaining.erase(remaining.begin(), remaining.begin() + static_cast<std::ptrdiff_t>(done));
-            if (remaining.empty()) break;
-            // The validator it was running when it ended fails; the rest run in a new child.
-            const std::string& validator = remaining.front();
-            const std::uint64_t caseSeedValue = seed.value_or(caseSeed(validator, model, preset));
+        std::vector<std::string> validators;
+        for (std::size_t k = first; k < last; ++k) validators.push_back(cases[k].validator->name);
+        auto argv = [&](const std::string& list) {
+            return workerArguments(options, self, preset, list, tier, seed, precision);
+        };
+        auto crashed = [&](const std::string& validator, const ChildOutcome& out) {
             const std::string reproduce = withShaderSource(
-                reproduceCommand(model, preset, validator, caseSeedValue, tier, {}, judgedAt), options);
-            results.push_back(crashResult({validator, model, preset, tier, reproduce, judgedAt, "shader"}, out));
-            results.back().notes.insert(results.back().notes.begin(), shaderNote(*cases[first].model));
-            remaining.erase(remaining.begin());
-        }
+                reproduceCommand(model, preset, validator, seed.value_or(caseSeed(validator, model, preset)), tier, {},
+                                 judgedAt),
+                options);
+            ValidationResult r = crashResult({validator, model, preset, tier, reproduce, judgedAt, "shader"}, out);
+            r.notes.insert(r.notes.begin(), shaderNote(*cases[first].model));
+            return r;
+        };
+        const std::vector<ValidationResult> done =
+            runValidatorsIsolated(validators, argv, timeout, "shader worker for " + model + "/" + preset, crashed);
+        results.insert(results.end(), done.begin(), done.end());
         first = last;
     }
     return results;
@@ -132,27 +126,10 @@ int runShaderWorker(int argc, char** argv) {
         options.claims = fromDash(argv[4]);
         options.vulkanDevice = fromDash(argv[5]);
         const ModelEntry entry = loadShaderModel(options);
-        const Preset* preset = entry.findPreset(argv[6]);
-        if (!preset) throw std::invalid_argument("model '" + entry.info.name + "' has no preset '" + argv[6] + "'");
-        Tier tier = Tier::Quick;
-        if (!parseTier(argv[8], tier)) throw std::invalid_argument(std::string("unknown tier '") + argv[8] + "'");
-        const std::string seedText = argv[9];
-        ModelHandle handle = entry.create(preset->values);
-        if (std::string(argv[10]) != "declared") {
-            const auto precision = parseDeclaredPrecision(argv[10]);
-            if (!precision) throw std::invalid_argument(std::string("unknown precision '") + argv[10] + "'");
-            handle = handle.judgedAt(*precision);
-        }
-        std::stringstream names(argv[7]);
-        for (std::string name; std::getline(names, name, ',');) {
-            const ValidatorSpec* spec = findValidator(name);
-            if (!spec) throw std::invalid_argument("unknown validator '" + name + "'");
-            const std::uint64_t seed = seedText != "derived" ? std::stoull(seedText) : caseSeed(name, entry.info.name, preset->name);
-            ValidationResult r = runValidator(*spec, handle, *preset, entry.info.name, tier, seed, preset->name == "typical");
+        runValidatorsInWorker(entry, argv[6], argv[7], argv[8], argv[9], argv[10], [&](ValidationResult& r, Tier) {
             r.reproduce = withShaderSource(r.reproduce, options);
             r.notes.insert(r.notes.begin(), shaderNote(entry));
-            writeProtocolLine(resultToJsonLine(r));
-        }
+        });
         return 0;
     } catch (const std::exception& e) {
         std::cerr << e.what() << "\n";
