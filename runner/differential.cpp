@@ -183,24 +183,6 @@ ChildOutcome runWorker(const PluginRunOptions& p, const json& request) {
     return runWorker(p.self, p.timeout, p.plugin.string(), request);
 }
 
-json shaderJson(const ShaderRunOptions& shader) {
-    return {{"glsl", shader.glsl.string()},
-            {"hlsl", shader.hlsl.string()},
-            {"brdfExplorer", shader.brdfExplorer.string()},
-            {"claims", shader.claims},
-            {"vulkanDevice", shader.vulkanDevice}};
-}
-
-ShaderRunOptions shaderFromJson(const json& j) {
-    ShaderRunOptions shader;
-    shader.glsl = j.at("glsl").get<std::string>();
-    shader.hlsl = j.at("hlsl").get<std::string>();
-    shader.brdfExplorer = j.at("brdfExplorer").get<std::string>();
-    shader.claims = j.at("claims").get<std::string>();
-    shader.vulkanDevice = j.at("vulkanDevice").get<std::string>();
-    return shader;
-}
-
 }  // namespace
 
 void checkDifferentialOptions(const DifferentialOptions& o) {
@@ -237,7 +219,7 @@ ValidationResult runShaderDifferential(const DifferentialOptions& options, const
                                        std::optional<std::uint64_t> seed, std::chrono::milliseconds timeout,
                                        const std::filesystem::path& self) {
     json request = requestJson(options, model, preset, tier, seed, false);
-    request["shader"] = shaderJson(shader);
+    request["shader"] = shaderRunOptionsJson(shader);
     const ChildOutcome out = runWorker(self, timeout, "-", request);
     const std::vector<std::string> got = out.protocolLines();
     if (out.kind == ChildOutcome::Kind::Exited && out.exitCode == 0 && got.size() == 1)
@@ -251,7 +233,7 @@ void writeShaderReferenceValues(const DifferentialOptions& options, const Shader
                                 const std::string& preset, Tier tier, std::optional<std::uint64_t> seed,
                                 std::chrono::milliseconds timeout, const std::filesystem::path& self) {
     json request = requestJson(options, "", preset, tier, seed, true);
-    request["shader"] = shaderJson(shader);
+    request["shader"] = shaderRunOptionsJson(shader);
     const ChildOutcome out = runWorker(self, timeout, "-", request);
     if (out.kind != ChildOutcome::Kind::Exited || out.exitCode != 0)
         throw std::runtime_error(shader.file().string() + ": writing reference values failed: the shader's process " +
@@ -321,7 +303,7 @@ int runDifferentialWorker(int argc, char** argv) {
         std::vector<ModelEntry> models;
         std::optional<ShaderRunOptions> shader;
         if (request.contains("shader")) {
-            shader = shaderFromJson(request.at("shader"));
+            shader = shaderRunOptionsFromJson(request.at("shader"));
             models.push_back(loadShaderModel(*shader));
         } else {
             library = PluginLibrary::open(argv[3]);

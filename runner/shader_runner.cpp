@@ -25,6 +25,24 @@ Claims parseClaims(const std::string& text) {
     return claims;
 }
 
+nlohmann::json shaderRunOptionsJson(const ShaderRunOptions& o) {
+    return {{"glsl", o.glsl.string()},
+            {"hlsl", o.hlsl.string()},
+            {"brdfExplorer", o.brdfExplorer.string()},
+            {"claims", o.claims},
+            {"vulkanDevice", o.vulkanDevice}};
+}
+
+ShaderRunOptions shaderRunOptionsFromJson(const nlohmann::json& j) {
+    ShaderRunOptions o;
+    o.glsl = j.at("glsl").get<std::string>();
+    o.hlsl = j.at("hlsl").get<std::string>();
+    o.brdfExplorer = j.at("brdfExplorer").get<std::string>();
+    o.claims = j.at("claims").get<std::string>();
+    o.vulkanDevice = j.at("vulkanDevice").get<std::string>();
+    return o;
+}
+
 ModelEntry loadShaderModel(const ShaderRunOptions& options) {
     if (options.filesGiven() > 1)
         throw std::invalid_argument("--brdf-explorer, --glsl and --hlsl: give one shader at a time");
@@ -57,20 +75,15 @@ std::string withShaderSource(const std::string& reproduce, const ShaderRunOption
 
 namespace {
 
-// argv: __shader-worker glsl|hlsl|brdf-explorer FILE CLAIMS DEVICE PRESET VALIDATOR[,VALIDATOR...] TIER
-//       SEED|derived PRECISION|declared, "-" standing for empty claims or the default device.
-constexpr int kWorkerArguments = 11;
+// argv: __shader-worker SHADER-JSON PRESET VALIDATOR[,VALIDATOR...] TIER SEED|derived PRECISION|declared
+constexpr int kWorkerArguments = 8;
 
 std::vector<std::string> workerArguments(const ShaderRunOptions& o, const std::filesystem::path& self,
                                          const std::string& preset, const std::string& validators, Tier tier,
                                          std::optional<std::uint64_t> seed, std::optional<DeclaredPrecision> precision) {
-    auto orDash = [](const std::string& text) { return text.empty() ? std::string("-") : text; };
     return {self.string(),
             "__shader-worker",
-            !o.glsl.empty() ? "glsl" : !o.hlsl.empty() ? "hlsl" : "brdf-explorer",
-            o.file().string(),  // as given: the child runs in this folder, and reproduce lines name it so
-            orDash(o.claims),
-            orDash(o.vulkanDevice),
+            shaderRunOptionsJson(o).dump(),  // the files as given: the child runs in this folder, and reproduce lines name them so
             preset,
             validators,
             toString(tier),
@@ -119,14 +132,9 @@ int runShaderWorker(int argc, char** argv) {
             std::cerr << "shadecheck __shader-worker: internal use only\n";
             return 2;
         }
-        auto fromDash = [](const char* text) { return std::string(text) == "-" ? std::string() : std::string(text); };
-        ShaderRunOptions options;
-        const std::string kind = argv[2];
-        (kind == "glsl" ? options.glsl : kind == "hlsl" ? options.hlsl : options.brdfExplorer) = argv[3];
-        options.claims = fromDash(argv[4]);
-        options.vulkanDevice = fromDash(argv[5]);
+        const ShaderRunOptions options = shaderRunOptionsFromJson(nlohmann::json::parse(argv[2]));
         const ModelEntry entry = loadShaderModel(options);
-        runValidatorsInWorker(entry, argv[6], argv[7], argv[8], argv[9], argv[10], [&](ValidationResult& r, Tier) {
+        runValidatorsInWorker(entry, argv[3], argv[4], argv[5], argv[6], argv[7], [&](ValidationResult& r, Tier) {
             r.reproduce = withShaderSource(r.reproduce, options);
             r.notes.insert(r.notes.begin(), shaderNote(entry));
         });

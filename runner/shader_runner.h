@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "models/registry.h"
 #include "runner/run_cases.h"
 #include "validators/result.h"
@@ -34,6 +36,10 @@ struct ShaderRunOptions {
     // The shader file given.
     const std::filesystem::path& file() const { return plainFile().empty() ? brdfExplorer : plainFile(); }
 };
+
+// The options as a worker is handed them (both workers, the validators' and the differential's).
+nlohmann::json shaderRunOptionsJson(const ShaderRunOptions& options);
+ShaderRunOptions shaderRunOptionsFromJson(const nlohmann::json& json);
 
 // The claims a comma-separated list states: reciprocal, energy-conserving, isotropic, delta; none
 // for an empty list (a .brdf file claims nothing). Throws std::invalid_argument (bad usage)
