@@ -82,6 +82,7 @@ BatchEvaluator::BatchEvaluator(std::string_view model, const ParameterSet& value
         if (k.model != model) continue;
         model_ = std::shared_ptr<const void>(k.make(values), k.destroy);
         eval_ = k.evalGreen;
+        evalRgb_ = k.evalRgb;
         isa_ = table.isa;
         lanes_ = table.lanes;
         arch_ = table.arch;

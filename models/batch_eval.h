@@ -52,6 +52,10 @@ public:
     void evalGreen(DirectionArrays<float> wi, DirectionArrays<float> wo, float* out, std::size_t n) const {
         eval_(model_.get(), wi, wo, out, n);
     }
+    // All three channels of f(wi[k], wo[k]), under the same conditions.
+    void evalRgb(DirectionArrays<float> wi, DirectionArrays<float> wo, ChannelArrays<float> out, std::size_t n) const {
+        evalRgb_(model_.get(), wi, wo, out, n);
+    }
 
     Isa isa() const { return isa_; }  // the kernel's ISA (batchKernelIsa of the one asked for)
     int lanes() const { return lanes_; }
@@ -60,7 +64,9 @@ public:
 private:
     using Eval = void (*)(const void*, DirectionArrays<float>, DirectionArrays<float>, float*, std::size_t);
     std::shared_ptr<const void> model_;
+    using EvalRgb = void (*)(const void*, DirectionArrays<float>, DirectionArrays<float>, ChannelArrays<float>, std::size_t);
     Eval eval_ = nullptr;
+    EvalRgb evalRgb_ = nullptr;
     Isa isa_ = Isa::Sse2;
     int lanes_ = 0;
     std::string_view arch_;

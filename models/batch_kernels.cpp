@@ -32,6 +32,9 @@ Kernel kernel() {
         [](const void* model, DirectionArrays<float> wi, DirectionArrays<float> wo, float* out, std::size_t n) {
             evalGreenBatch<Batch>(*static_cast<const M<Batch>*>(model), wi, wo, out, n);
         },
+        [](const void* model, DirectionArrays<float> wi, DirectionArrays<float> wo, ChannelArrays<float> out, std::size_t n) {
+            evalRgbBatch<Batch>(*static_cast<const M<Batch>*>(model), wi, wo, out, n);
+        },
     };
 }
 

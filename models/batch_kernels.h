@@ -20,6 +20,8 @@ struct Kernel {
     void* (*make)(const ParameterSet& values);  // the batch model, on the heap
     void (*destroy)(void* model);
     void (*evalGreen)(const void* model, DirectionArrays<float> wi, DirectionArrays<float> wo, float* out, std::size_t n);
+    void (*evalRgb)(const void* model, DirectionArrays<float> wi, DirectionArrays<float> wo, ChannelArrays<float> out,
+                    std::size_t n);
 };
 
 struct KernelTable {

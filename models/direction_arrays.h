@@ -19,4 +19,12 @@ struct DirectionArrays {
     }
 };
 
+// Colours as three arrays, where a batch evaluation writes all three channels.
+template <typename T>
+struct ChannelArrays {
+    T* r;
+    T* g;
+    T* b;
+};
+
 }  // namespace shadecheck

@@ -133,4 +133,18 @@ void evalGreenBatch(const Model& model, DirectionArrays<typename Batch::value_ty
     }
 }
 
+// The same, writing all three channels.
+template <class Batch, class Model>
+void evalRgbBatch(const Model& model, DirectionArrays<typename Batch::value_type> wi,
+                  DirectionArrays<typename Batch::value_type> wo, ChannelArrays<typename Batch::value_type> out,
+                  std::size_t n) {
+    const Model local = model;
+    for (std::size_t i = 0; i < n; i += Batch::size) {
+        const auto f = local.eval(wi.template loadAligned<Batch>(i), wo.template loadAligned<Batch>(i));
+        f.r.store_aligned(out.r + i);
+        f.g.store_aligned(out.g + i);
+        f.b.store_aligned(out.b + i);
+    }
+}
+
 }  // namespace shadecheck

@@ -14,6 +14,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "runner/simd_handle.h"
+
 namespace shadecheck::runner {
 namespace {
 
@@ -114,7 +116,10 @@ std::vector<ValidationResult> runCases(const std::vector<SuiteCase>& cases, Tier
     std::mutex printing;
     const auto start = std::chrono::steady_clock::now();
     tbb::parallel_for(std::size_t(0), cases.size(), [&](std::size_t i) {
-        results[i] = runCase(cases[i], tier, seed, precision);
+        // A built-in model's float32 batches run on its SIMD kernel, as in the batch benchmarks.
+        ModelHandle handle = withSimdBatches(*cases[i].model, cases[i].model->create(cases[i].preset->values));
+        if (precision) handle = handle.judgedAt(*precision);
+        results[i] = runCase(cases[i], handle, tier, seed);
         std::size_t finished = ++done;
         if (!terminal) return;
         std::lock_guard lock(printing);

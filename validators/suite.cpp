@@ -115,9 +115,13 @@ ValidationResult runValidator(const ValidatorSpec& validator, const ModelHandle&
 
 ValidationResult runCase(const SuiteCase& c, Tier tier, std::optional<std::uint64_t> seed,
                          std::optional<DeclaredPrecision> precision) {
-    std::uint64_t s = seed ? *seed : caseSeed(c.validator->name, c.model->info.name, c.preset->name);
     ModelHandle handle = c.model->create(c.preset->values);
     if (precision) handle = handle.judgedAt(*precision);
+    return runCase(c, handle, tier, seed);
+}
+
+ValidationResult runCase(const SuiteCase& c, const ModelHandle& handle, Tier tier, std::optional<std::uint64_t> seed) {
+    std::uint64_t s = seed ? *seed : caseSeed(c.validator->name, c.model->info.name, c.preset->name);
     return runValidator(*c.validator, handle, *c.preset, c.model->info.name, tier, s, c.preset->name == "typical");
 }
 

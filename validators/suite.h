@@ -56,4 +56,8 @@ ValidationResult runValidator(const ValidatorSpec& validator, const ModelHandle&
 ValidationResult runCase(const SuiteCase& c, Tier tier, std::optional<std::uint64_t> seed = std::nullopt,
                          std::optional<DeclaredPrecision> precision = std::nullopt);
 
+// The same on a handle the caller made of c.model at c.preset (in its precision).
+ValidationResult runCase(const SuiteCase& c, const ModelHandle& handle, Tier tier,
+                         std::optional<std::uint64_t> seed = std::nullopt);
+
 }  // namespace shadecheck
