@@ -76,7 +76,8 @@ TEST_F(ShaderCommands, EachBrokenExampleFailsItsValidatorAndTheCorrectLambertPas
     const std::vector<std::pair<std::string, std::string>> broken = {{"lambert-no-inv-pi", "energy"},
                                                                       {"lambert-negative-at-grazing", "finiteness"},
                                                                       {"ggx-asymmetric", "reciprocity"},
-                                                                      {"ggx-anisotropic", "isotropy"}};
+                                                                      {"ggx-anisotropic", "isotropy"},
+                                                                      {"lambert-isfunc-no-inv-pi", "sampling"}};
     for (const auto& [name, validator] : broken) {
         const ChildOutcome run =
             runShadecheck({"validate", "--brdf-explorer", (kExamples / "broken" / (name + ".brdf")).string(), "--claims",
@@ -84,6 +85,26 @@ TEST_F(ShaderCommands, EachBrokenExampleFailsItsValidatorAndTheCorrectLambertPas
         EXPECT_EQ(run.exitCode, 1) << name << "\n" << run.output << run.errorOutput;
         EXPECT_NE(run.output.find("FAIL  " + validator + "  " + name + "/typical"), std::string::npos) << run.output;
     }
+}
+
+// The example Lambert's isFunc sampler is judged by its samples (it has no pdf(wi, wo)): the
+// sampling validator compares each cell's importance-sampled reflectance with its quadrature, and
+// the differential check compares eval and the sample distribution, not pdf.
+TEST_F(ShaderCommands, AnIsFuncSamplerIsJudgedByItsSamples) {
+    const ChildOutcome run =
+        runShadecheck({"validate", "--brdf-explorer", (kExamples / "lambert.brdf").string(), "--claims",
+                       "reciprocal,energy-conserving,isotropic", "--preset", "typical", "--validator", "sampling",
+                       "--reference", "lambert", "--verbose"});
+    EXPECT_EQ(run.exitCode, 0) << run.output << run.errorOutput;
+    EXPECT_NE(run.output.find("PASS  sampling  lambert/typical  [float32]  min p-value over incidences (reflectance per cell"),
+              std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find("reflectance estimate 0.8 vs quadrature 0.8"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("PASS  differential  lambert/typical"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("compared: eval, sample distribution at 1 parameter settings of the candidate (pdf not "
+                              "compared: the candidate's sampler reports its density only at its samples)"),
+              std::string::npos)
+        << run.output;
 }
 
 // Every validator on lavapipe, at the sharpest lobe the file allows (roughness 0.1, α = 0.01): all

@@ -49,6 +49,11 @@ struct Claims {
     bool hasDeltaLobe = false;     // part of f is a Dirac delta (never seen by eval or pdf)
 };
 
+// Where a model's sampling density is known. Every built-in model and plugin has pdf(wi, wo); a
+// BRDF Explorer isFunc sampler reports the density of each direction it draws and nothing more:
+// its pdf(wi, wo) is NaN, and the validators judge it from its samples alone.
+enum class SamplerDensity { Function, AtSamplesOnly };
+
 // Static description: what a model is called, where its formula comes from, what it claims.
 struct ModelInfo {
     std::string name;      // registry key, lower-case with dashes: "cook-torrance-ggx-..."
@@ -57,6 +62,7 @@ struct ModelInfo {
     std::string formula;   // f(wi, wo) in plain text, as the tests check it
     Claims claims;
     std::vector<std::string> tags;  // for selection: "diffuse", "microfacet", "lecture", ...
+    SamplerDensity samplerDensity = SamplerDensity::Function;
 };
 
 // A named parameter setting registered with a model. `lossless` marks a configuration that claims

@@ -214,7 +214,13 @@ BrdfExplorerFile readBrdfExplorerFile(const std::filesystem::path& file) {
 }
 
 ShaderProgram programOf(const BrdfExplorerFile& file) {
-    return {file.file, file.parameters, file.shader, ShaderConvention::BrdfExplorer, ShaderLanguage::Glsl, false};
+    return {file.file,
+            file.parameters,
+            file.shader,
+            ShaderConvention::BrdfExplorer,
+            ShaderLanguage::Glsl,
+            file.sampler ? ShaderSampler::SamplesOnly : ShaderSampler::None,
+            file.sampler.value_or(GlslSource{})};
 }
 
 }  // namespace shadecheck::shaders

@@ -38,7 +38,7 @@ BrdfExplorerFile readBrdfExplorerFile(const std::filesystem::path& file);
 // Parses the text of a .brdf file; `file` names it in messages.
 BrdfExplorerFile parseBrdfExplorer(std::string_view text, const std::filesystem::path& file);
 
-// The file's shader as the generated compute shader wraps it (its isFunc sampler is not used).
+// The file's shader, and its isFunc sampler if it has one, as the generated compute shader wraps them.
 ShaderProgram programOf(const BrdfExplorerFile& file);
 
 }  // namespace shadecheck::shaders

@@ -58,6 +58,9 @@ std::string glslComputeShader(const ShaderProgram& program) {
          "layout(push_constant) uniform ShadecheckBatch { uint shadecheckCount; uint shadecheckEntry; };\n";
     s << "#line " << program.source.firstLine << " \"" << lineDirectiveName(program.file) << "\"\n"
       << renameUserBuiltins(program.source.text).text;
+    if (program.sampler == ShaderSampler::SamplesOnly)
+        s << "\n#line " << program.samplerSource.firstLine << " \"" << lineDirectiveName(program.file) << "\"\n"
+          << renameUserBuiltins(program.samplerSource.text).text;
     const bool brdfExplorer = program.convention == ShaderConvention::BrdfExplorer;
     const char* evalCall = brdfExplorer ? "BRDF(wi, wo, vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0))"
                                         : "eval(wi, wo)";
@@ -74,14 +77,22 @@ std::string glslComputeShader(const ShaderProgram& program) {
          "    vec4 second = vec4(0.0);\n"
          "    if (shadecheckEntry == 0u) {\n"
          "        first = vec4(shadecheckEval(a.xyz, b.xyz), 0.0);\n";
-    if (program.hasSampler)
+    if (program.sampler == ShaderSampler::PdfAndSample)
         s << "    } else if (shadecheckEntry == 1u) {\n"
-             "        first.x = pdf(a.xyz, b.xyz);\n"
-             "    } else {\n"
+             "        first.x = pdf(a.xyz, b.xyz);\n";
+    // sampleBRDF's return value has no meaning in the format (BRDF Explorer itself never calls
+    // it); a direction is drawn where its density is positive.
+    const char* draw = program.sampler == ShaderSampler::SamplesOnly
+                           ? "        sampleBRDF(a.x, a.y, vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0), "
+                             "wi, density);\n"
+                             "        bool drawn = density > 0.0;\n"
+                           : "        bool drawn = sampleBrdf(a.xy, b.xyz, wi, density);\n";
+    if (program.sampler != ShaderSampler::None)
+        s << "    } else {\n"
              "        vec3 wi = vec3(0.0);\n"
              "        float density = 0.0;\n"
-             "        bool drawn = sampleBrdf(a.xy, b.xyz, wi, density);\n"
-             "        first = vec4(wi, drawn ? 1.0 : 0.0);\n"
+          << draw
+          << "        first = vec4(wi, drawn ? 1.0 : 0.0);\n"
              "        second = vec4(drawn ? shadecheckEval(wi, b.xyz) : vec3(0.0), density);\n";
     s << "    }\n"
          "    shadecheckOutputs[2u * i] = first;\n"
@@ -120,7 +131,7 @@ std::string hlslComputeShader(const ShaderProgram& program) {
          "    float4 second = float4(0.0, 0.0, 0.0, 0.0);\n"
          "    if (shadecheckEntry == 0) {\n"
          "        first = float4(eval(a.xyz, b.xyz), 0.0);\n";
-    if (program.hasSampler)
+    if (program.sampler == ShaderSampler::PdfAndSample)
         s << "    } else if (shadecheckEntry == 1) {\n"
              "        first.x = pdf(a.xyz, b.xyz);\n"
              "    } else {\n"

@@ -211,7 +211,7 @@ ShaderFile parseShaderFile(std::string_view code, const std::filesystem::path& f
         fail(file, std::string("defines ") + (pdf ? "pdf but no sampleBrdf" : "sampleBrdf but no pdf") +
                  ": a sampler is both (float pdf(vec3 wi, vec3 wo); bool sampleBrdf(vec2 u, vec3 wo, out vec3 wi, out "
                  "float pdf)) or neither");
-    out.program.hasSampler = pdf;
+    out.program.sampler = pdf ? ShaderSampler::PdfAndSample : ShaderSampler::None;
     if (!isModelName(out.name))
         fail(file, "the file's name \"" + out.name + "\" is no model name: give one as \"name\" in " +
                           descriptionFile.filename().string() + " (lower-case letters, digits and '-')");

@@ -29,7 +29,7 @@ TEST(ShaderFile, ReadsTheExampleAndItsDescription) {
     EXPECT_EQ(f.name, "ggx");
     EXPECT_TRUE(f.claims.reciprocal && f.claims.energyConserving && f.claims.isotropic);
     EXPECT_FALSE(f.claims.hasDeltaLobe);
-    EXPECT_TRUE(f.program.hasSampler);
+    EXPECT_EQ(f.program.sampler, ShaderSampler::PdfAndSample);
     EXPECT_EQ(f.program.convention, ShaderConvention::Plain);
     ASSERT_EQ(f.program.parameters.size(), 2u);
     EXPECT_EQ(f.program.parameters[0].kind, ShaderParameterKind::Float);
@@ -57,7 +57,7 @@ TEST(ShaderFile, WithoutADescriptionTheModelHasNoParametersAndClaimsNothing) {
     EXPECT_TRUE(f.program.parameters.empty());
     EXPECT_TRUE(f.presets.empty());
     EXPECT_FALSE(f.claims.reciprocal || f.claims.energyConserving || f.claims.isotropic || f.claims.hasDeltaLobe);
-    EXPECT_FALSE(f.program.hasSampler);
+    EXPECT_EQ(f.program.sampler, ShaderSampler::None);
 }
 
 TEST(ShaderFile, ADescriptionNamesTheModelAndItsPresets) {
@@ -145,7 +145,7 @@ TEST(ShaderFile, AnHlslFileIsReadAsHlslWithTheSameConvention) {
     const ShaderFile f = readShaderFile(kHlslExamples / "ggx.hlsl");
     EXPECT_EQ(f.program.language, ShaderLanguage::Hlsl);
     EXPECT_EQ(f.program.convention, ShaderConvention::Plain);
-    EXPECT_TRUE(f.program.hasSampler);
+    EXPECT_EQ(f.program.sampler, ShaderSampler::PdfAndSample);
     EXPECT_EQ(f.name, "ggx");
     EXPECT_EQ(f.program.parameters.size(), 2u);
     EXPECT_EQ(readShaderFile(kGlslExamples / "ggx.glsl").program.language, ShaderLanguage::Glsl);

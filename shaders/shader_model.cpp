@@ -1,6 +1,7 @@
 #include "shaders/shader_model.h"
 
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <span>
 
@@ -48,7 +49,7 @@ ShaderItem item(const Vec3<double>& a, const Vec3<double>& b) {
 struct ShaderBackend final : ModelHandle::Backend {
     std::shared_ptr<SharedEvaluator> shared;
     std::vector<std::byte> parameters;
-    bool hasSampler = false;
+    ShaderSampler sampler = ShaderSampler::None;
 
     std::vector<ShaderItem> run(ShaderEntry entry, const std::vector<ShaderItem>& inputs) const {
         std::vector<ShaderItem> out;
@@ -86,8 +87,12 @@ struct ShaderBackend final : ModelHandle::Backend {
     std::vector<double> pdfBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const override {
         std::vector<double> out;
         out.reserve(pairs.size());
-        if (!hasSampler) {
+        if (sampler == ShaderSampler::None) {
             for (const auto& [wi, wo] : pairs) out.push_back(wo.z > 0.0 ? cosineHemispherePdf(wi.z) : 0.0);
+            return out;
+        }
+        if (sampler == ShaderSampler::SamplesOnly) {  // SamplerDensity::AtSamplesOnly
+            out.assign(pairs.size(), std::numeric_limits<double>::quiet_NaN());
             return out;
         }
         for (const ShaderItem& r : runOnPairs(ShaderEntry::Pdf, pairs)) out.push_back(r[0]);
@@ -100,7 +105,7 @@ struct ShaderBackend final : ModelHandle::Backend {
                                                               std::span<const double>) const override {
         std::vector<std::optional<BrdfSample<double>>> out(u.size());
         if (!(wo.z > 0.0)) return out;
-        if (!hasSampler) {
+        if (sampler == ShaderSampler::None) {
             std::vector<std::pair<Vec3<double>, Vec3<double>>> pairs;
             pairs.reserve(u.size());
             for (const Vec2<double>& uk : u) pairs.emplace_back(sampleCosineHemisphere(uk), wo);
@@ -142,11 +147,12 @@ ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector
 
     ModelEntry entry;
     entry.info = std::move(info);
+    if (program.sampler == ShaderSampler::SamplesOnly) entry.info.samplerDensity = SamplerDensity::AtSamplesOnly;
     entry.schema = schemaOf(program.parameters);
     entry.precision = DeclaredPrecision::Float32;
     if (presets.empty()) presets.push_back({"typical", ParameterSet::defaults(entry.schema), false, "the file's defaults"});
     entry.presets = withRangeEndPresets(std::move(presets), entry.schema);
-    entry.create = [shared, parameters = program.parameters, hasSampler = program.hasSampler, schema = entry.schema,
+    entry.create = [shared, parameters = program.parameters, sampler = program.sampler, schema = entry.schema,
                     info = entry.info](const ParameterSet& values) {
         validateParameters(schema, values);
         auto backend = std::make_shared<ShaderBackend>();
@@ -155,7 +161,7 @@ ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector
         backend->values = values;
         backend->shared = shared;
         backend->parameters = parameterBytes(parameters, values);
-        backend->hasSampler = hasSampler;
+        backend->sampler = sampler;
         return ModelHandle(std::shared_ptr<const ModelHandle::Backend>(backend), DeclaredPrecision::Float32);
     };
     return entry;
@@ -165,7 +171,8 @@ ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims,
     ModelInfo info{file.file.stem().string(),
                    "BRDF Explorer file " + file.file.filename().string(),
                    "",
-                   "vec3 BRDF(L, V, N, X, Y) in GLSL",
+                   file.sampler ? "vec3 BRDF(L, V, N, X, Y) in GLSL, sampled by its isFunc sampleBRDF"
+                                : "vec3 BRDF(L, V, N, X, Y) in GLSL",
                    claims,
                    {"shader", "brdf-explorer"}};
     return shaderModel(programOf(file), std::move(info), {}, device);
@@ -177,7 +184,7 @@ ModelEntry shaderFileModel(const ShaderFile& file, const std::string& device) {
                    file.summary.empty() ? (hlsl ? "HLSL file " : "GLSL file ") + file.program.file.filename().string()
                                         : file.summary,
                    file.citation,
-                   std::string(file.program.hasSampler ? "eval(wi, wo), pdf(wi, wo), sampleBrdf(u, wo)" : "eval(wi, wo)") +
+                   std::string(file.program.sampler == ShaderSampler::PdfAndSample ? "eval(wi, wo), pdf(wi, wo), sampleBrdf(u, wo)" : "eval(wi, wo)") +
                        (hlsl ? " in HLSL" : " in GLSL"),
                    file.claims,
                    {"shader", hlsl ? "hlsl" : "glsl"}};

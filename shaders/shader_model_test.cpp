@@ -37,6 +37,58 @@ TEST(ShaderModel, ACompileErrorNamesTheUsersFileAndLine) {
     }
 }
 
+// A compile error in the isFunc block names its line in the .brdf file too.
+TEST(ShaderModel, ACompileErrorInTheSamplerNamesItsLine) {
+    const std::string text =
+        "analytic\n"
+        "::begin shader\n"
+        "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return vec3(0.3); }\n"
+        "::end shader\n"
+        "# the sampler\n"
+        "::begin isFunc\n"
+        "vec3 sampleBRDF(float u, float v, vec3 n, vec3 t, vec3 b, out vec3 wi, out float pdf) {\n"
+        "    wi = n; pdf = missingDensity;\n"
+        "    return wi;\n"
+        "}\n"
+        "::end isFunc\n";
+    try {
+        brdfExplorerModel(parseBrdfExplorer(text, "sampler.brdf"), kGgxClaims, kDefaultVulkanDevice);
+        ADD_FAILURE() << "compiled";
+    } catch (const ShaderCompileError& e) {
+        EXPECT_NE(std::string(e.what()).find("sampler.brdf:8:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("missingDensity"), std::string::npos) << e.what();
+    }
+}
+
+// The example Lambert's isFunc sampler draws its directions on the device: each record holds the
+// direction, the density the sampler reported (cosθ/π, to float rounding) and f from BRDF; the
+// model declares that it has no pdf(wi, wo), and pdf answers NaN.
+TEST(ShaderModel, AnIsFuncSamplerDrawsOnTheDeviceAndReportsItsDensityOnlyAtItsSamples) {
+    const ModelEntry model =
+        brdfExplorerModel(readBrdfExplorerFile(kExamples / "lambert.brdf"), kGgxClaims, kDefaultVulkanDevice);
+    EXPECT_EQ(model.info.samplerDensity, SamplerDensity::AtSamplesOnly);
+    const ModelHandle handle = model.create(model.findPreset("typical")->values);
+    EXPECT_EQ(handle.info().samplerDensity, SamplerDensity::AtSamplesOnly);
+    const Vec3<double> wo = normalize(Vec3<double>(0.3, -0.2, 0.9));
+    EXPECT_TRUE(std::isnan(handle.pdf({0.0, 0.0, 1.0}, wo)));
+    std::vector<Vec2<double>> u;
+    for (int i = 0; i < 64; ++i) u.push_back({(i + 0.5) / 64.0, std::fmod(i * 0.618034, 1.0)});
+    const std::vector<double> uLobe(u.size(), 0.5);
+    const auto drawn = handle.sampleBatch(wo, u, uLobe);
+    int samples = 0;
+    for (std::size_t k = 0; k < drawn.size(); ++k) {
+        ASSERT_TRUE(drawn[k].has_value()) << k;
+        const BrdfSample<double>& s = *drawn[k];
+        ++samples;
+        EXPECT_NEAR(length(s.wi), 1.0, 1e-6);
+        EXPECT_NEAR(s.wi.z, std::sqrt(1.0 - u[k].x), 1e-6) << k;  // the sampler's cosθ = √(1 − u)
+        EXPECT_NEAR(s.pdf, s.wi.z / kPi<double>, 1e-6) << k;
+        EXPECT_NEAR(s.f.g, 0.8 / kPi<double>, 1e-7) << k;
+        EXPECT_NEAR(s.weight.g, 0.8, 1e-5) << k;
+    }
+    EXPECT_EQ(samples, 64);
+}
+
 TEST(ShaderModel, RunsOnLavapipeByDefaultAndNamesIt) {
     const ModelEntry model = brdfExplorerModel(readBrdfExplorerFile(kExamples / "ggx.brdf"), kGgxClaims, kDefaultVulkanDevice);
     EXPECT_EQ(model.info.name, "ggx");

@@ -55,6 +55,13 @@ enum class ShaderConvention {
     Plain,
 };
 
+// The shader's own sampler, if it has one: a plain file's pdf and sampleBrdf, or a BRDF Explorer
+// file's isFunc block, whose sampleBRDF(u, v, normal, tangent, bitangent, out wi, out pdf) reports
+// the density of each direction it draws but has no pdf(wi, wo) (it is not given the viewer
+// direction either: it draws from one distribution for every wo). Without one, shadecheck samples
+// the cosine-weighted hemisphere.
+enum class ShaderSampler { None, PdfAndSample, SamplesOnly };
+
 // The language of the user's code: GLSL 4.50 for Vulkan, or HLSL (glslang's HLSL front end).
 enum class ShaderLanguage { Glsl, Hlsl };
 
@@ -64,7 +71,8 @@ struct ShaderProgram {
     GlslSource source;
     ShaderConvention convention = ShaderConvention::Plain;
     ShaderLanguage language = ShaderLanguage::Glsl;
-    bool hasSampler = false;  // defines pdf and sampleBrdf (a plain file only)
+    ShaderSampler sampler = ShaderSampler::None;
+    GlslSource samplerSource;  // the isFunc block of a BRDF Explorer file (SamplesOnly)
 };
 
 // A character of a GLSL or HLSL identifier: a letter, a digit or '_'.

@@ -28,6 +28,7 @@ if(SHADECHECK_BUILD_TESTS)
       validators_test.cpp
       broken_models_test.cpp
       differential_test.cpp
+      samples_only_test.cpp
     LIBRARIES shadecheck::validators)
   # The differential check's tolerance over every built-in model × preset (about a second): full tier.
   shadecheck_add_gtest(validators_differential_full_test TIER full AREA validators

@@ -353,7 +353,10 @@ ValidationResult compareWithReference(const ModelEntry& candidate, const std::ve
     const Allowance allowance = Allowance::of(config, candidate.precision);
     const double tolerance = allowance.tolerance;
     r.threshold = tolerance;
-    const bool withPdf = config.comparePdf && reference.comparePdf;
+    // A sampler known by its samples only (a BRDF Explorer isFunc) has no pdf(wi, wo) to compare;
+    // its distribution is compared by the sampling test.
+    const bool candidateHasPdf = candidate.info.samplerDensity == SamplerDensity::Function;
+    const bool withPdf = config.comparePdf && reference.comparePdf && candidateHasPdf;
     const bool withSampling = config.compareSampling && reference.compareSampling;
 
     // Every mapped setting first: a bad map is bad input, reported before anything is evaluated.
@@ -369,6 +372,7 @@ ValidationResult compareWithReference(const ModelEntry& candidate, const std::ve
         std::ostringstream s;
         s << "compared: eval" << (withPdf ? ", pdf" : "") << (withSampling ? ", sample distribution" : "")
           << " at " << presets.size() << " parameter settings of the candidate";
+        if (!candidateHasPdf && config.comparePdf) s << " (pdf not compared: the candidate's sampler reports its density only at its samples)";
         r.notes.push_back(s.str());
     }
 

@@ -41,6 +41,10 @@ ValidationResult validateFiniteness(const ModelHandle& model, const ValidatorCon
             pairs.emplace_back(directionFromCosine(c2, 0.4), directionFromCosine(c, 2.5));
         }
     const std::vector<Rgb<double>> values = model.evalBatch(pairs);
+    // A sampler known by its samples only has no pdf(wi, wo) to sweep; its samples' densities are
+    // checked below.
+    const bool pdfKnown = model.info().samplerDensity == SamplerDensity::Function;
+    if (!pdfKnown) r.notes.push_back("pdf(wi, wo) not swept: the sampler reports its density only at its samples");
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const auto& [wi, wo] = pairs[k];
         const Rgb<double>& f = values[k];
@@ -49,10 +53,11 @@ ValidationResult validateFiniteness(const ModelHandle& model, const ValidatorCon
             what << "eval = " << f;
             bad.add(wi, wo, what.str());
         }
+        if (!pdfKnown) continue;
         double pdf = model.pdf(wi, wo);
         if (!finiteNonNegative(pdf)) bad.add(wi, wo, "pdf = " + std::to_string(pdf));
     }
-    r.samples = 2 * pairs.size();
+    r.samples = (pdfKnown ? 2 : 1) * pairs.size();
 
     // sample: every sweep wo (horizon included) × random numbers at the ends of [0, 1).
     const double edges[] = {0.0, 0x1.0p-53, 1e-7, 0.25, 0.5, 1.0 - 0x1.0p-24, 1.0 - 0x1.0p-53};

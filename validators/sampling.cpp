@@ -58,6 +58,9 @@ struct Tally {
     // Per cell: the sum and number of kPdfRoundings·u·(1 + κ) over the checked samples in it
     // (sampling.h); not gathered in double, where it is below 1e-12.
     std::vector<double> pdfRoundingSum, pdfRoundingCount;
+    // Per cell: the sum of the samples' weights f·cosθi/pdf (the mean over the channels) and of
+    // their squares, for the importance-sampled estimate of the cell's reflectance.
+    std::vector<double> weightSum, weightSquareSum;
     std::uint64_t none = 0, delta = 0, continuous = 0, nonFinite = 0;
     double pdfMax = 0.0;
     Mismatch pdf, f, weight, deltaDirection, deltaWeight;
@@ -69,6 +72,9 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
     const double roundoff = unitRoundoff(model.precision()), normal = smallestNormal(model.precision());
     const double floor = std::max(1e-300, normal);
     const bool gatherConditions = model.precision() != DeclaredPrecision::Float64;
+    // A sampler known by its samples only has no pdf(wi, wo): its records' densities are taken
+    // as they are, and only f and the weight are checked.
+    const bool pdfKnown = model.info().samplerDensity == SamplerDensity::Function;
     const double consistency = consistencyTolerance(model.precision());
     std::vector<Tally> parts(kBlocks);
     tbb::parallel_for(std::uint64_t(0), kBlocks, [&](std::uint64_t block) {
@@ -76,6 +82,8 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
         t.counts.assign(grid.cells(), 0.0);
         t.pdfRoundingSum.assign(grid.cells(), 0.0);
         t.pdfRoundingCount.assign(grid.cells(), 0.0);
+        t.weightSum.assign(grid.cells(), 0.0);
+        t.weightSquareSum.assign(grid.cells(), 0.0);
         const std::uint64_t begin = samples * block / kBlocks, end = samples * (block + 1) / kBlocks;
         // The block's samples in one batch, and the evaluations checking them in another.
         const std::vector<std::optional<BrdfSample<double>>> drawn = drawSampleBlock(model, wo, seed, begin, end);
@@ -109,6 +117,9 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
             ++t.continuous;
             const int cell = grid.cellOf(s->wi);
             t.counts[cell] += 1.0;
+            const double weight = (s->weight.r + s->weight.g + s->weight.b) / 3.0;
+            t.weightSum[cell] += weight;
+            t.weightSquareSum[cell] += weight * weight;
             t.pdfMax = std::max(t.pdfMax, s->pdf);
             // The record is checked against eval and pdf on every kConsistencyStride-th sample:
             // still tens of thousands of directions per incidence, spread like the lobe.
@@ -117,7 +128,9 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
             checkedCells.push_back(cell);
             checkedPairs.emplace_back(s->wi, wo);
         }
-        const std::vector<double> pdfs = model.pdfBatch(checkedPairs);
+        std::vector<double> pdfs(checked.size());
+        if (pdfKnown) pdfs = model.pdfBatch(checkedPairs);
+        else std::transform(checked.begin(), checked.end(), pdfs.begin(), [](const BrdfSample<double>& s) { return s.pdf; });
         const std::vector<Rgb<double>> evaluated = model.evalBatch(checkedPairs);
         // What the record and eval/pdf differ by, relative, per sample and channel. Whichever order
         // the model forms f·cosθi/pdf in, an intermediate below the smallest normal n of its
@@ -150,12 +163,12 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
         if (gatherConditions) {
             const std::vector<std::pair<Vec3<double>, Vec3<double>>> perturbed =
                 roundingPerturbations(checkedPairs, 4.0 * roundoff);
-            const std::vector<double> perturbedPdfs = model.pdfBatch(perturbed);
+            const std::vector<double> perturbedPdfs = pdfKnown ? model.pdfBatch(perturbed) : std::vector<double>();
             std::vector<std::size_t> unsettled;
             std::vector<std::pair<Vec3<double>, Vec3<double>>> perturbedAgain;
             for (std::size_t k = 0; k < checked.size(); ++k) {
                 const double pdf = pdfs[k];
-                if (std::isfinite(pdf) && pdf > 0.0) {
+                if (pdfKnown && std::isfinite(pdf) && pdf > 0.0) {
                     pdfKappa[k] = pdfConditionOf(std::span(perturbedPdfs).subspan(6 * k, 6), pdf, normal, 4.0 * roundoff);
                     t.pdfRoundingSum[checkedCells[k]] += kPdfRoundings * roundoff * (1.0 + pdfKappa[k]);
                     t.pdfRoundingCount[checkedCells[k]] += 1.0;
@@ -193,6 +206,8 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
             total.counts[c] += t.counts[c];
             total.pdfRoundingSum[c] += t.pdfRoundingSum[c];
             total.pdfRoundingCount[c] += t.pdfRoundingCount[c];
+            total.weightSum[c] += t.weightSum[c];
+            total.weightSquareSum[c] += t.weightSquareSum[c];
         }
         total.none += t.none;
         total.delta += t.delta;
@@ -208,7 +223,8 @@ Tally drawSamples(const ModelHandle& model, const Vec3<double>& wo, std::uint64_
     return total;
 }
 
-// ∫cell pdf dω for every cell, adaptively: each cell is integrated with the 3- and 4-point
+// ∫cell g dω for every cell (g the pdf, or a sampler known by its samples only the reflectance
+// density mean(f)·cosθi), adaptively: each cell is integrated with the 3- and 4-point
 // Gauss-Legendre rules on m×m sub-cells, doubling m until the two agree to
 // a tolerance set by the cell's expected count (below); the last difference is kept as the cell's quadrature
 // uncertainty. Discontinuities (the edge of a lobe clipped by max(0, ·), the horizon) converge
@@ -235,21 +251,39 @@ constexpr std::size_t kMaxNodesPerRound = std::size_t(1) << 14;
 // Pairs per pdfBatch call: the batches of a round are evaluated in parallel.
 constexpr std::size_t kPdfBatch = std::size_t(1) << 12;
 
-// The pdf at every pair, in batches evaluated in parallel (a shader model runs one dispatch per
-// batch).
-std::vector<double> pdfAt(const ModelHandle& model, const std::vector<std::pair<Vec3<double>, Vec3<double>>>& pairs) {
+using DirectionPairs = std::span<const std::pair<Vec3<double>, Vec3<double>>>;
+
+// What a cell integrates, evaluated over a batch of (wi, wo) pairs.
+enum class Integrand { Pdf, Reflectance };
+
+std::vector<double> integrandAt(const ModelHandle& model, Integrand integrand, DirectionPairs pairs) {
+    if (integrand == Integrand::Pdf) return model.pdfBatch(pairs);
+    const std::vector<Rgb<double>> f = model.evalBatch(pairs);
+    std::vector<double> values(pairs.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const double cosThetaI = pairs[k].first.z;
+        values[k] = cosThetaI > 0.0 ? (f[k].r + f[k].g + f[k].b) / 3.0 * cosThetaI : 0.0;
+    }
+    return values;
+}
+
+// The integrand at every pair, in batches evaluated in parallel (a shader model runs one dispatch
+// per batch).
+std::vector<double> valuesAt(const ModelHandle& model, Integrand integrand,
+                             const std::vector<std::pair<Vec3<double>, Vec3<double>>>& pairs) {
     std::vector<double> values(pairs.size());
     const std::size_t batches = (pairs.size() + kPdfBatch - 1) / kPdfBatch;
     tbb::parallel_for(std::size_t(0), batches, [&](std::size_t b) {
         const std::size_t begin = b * kPdfBatch, count = std::min(kPdfBatch, pairs.size() - begin);
-        const std::vector<double> batch = model.pdfBatch(std::span(pairs).subspan(begin, count));
+        const std::vector<double> batch = integrandAt(model, integrand, std::span(pairs).subspan(begin, count));
         std::copy(batch.begin(), batch.end(), values.begin() + static_cast<std::ptrdiff_t>(begin));
     });
     return values;
 }
 
-ExpectedTable integratePdf(const ModelHandle& model, const Vec3<double>& wo, const SphereGrid& grid,
-                           const std::vector<double>& counts, double pdfMax, double absoluteTolerance) {
+ExpectedTable integrateCells(const ModelHandle& model, Integrand integrand, const Vec3<double>& wo,
+                             const SphereGrid& grid, const std::vector<double>& counts, double pdfMax,
+                             double absoluteTolerance) {
     ExpectedTable table;
     table.probability.assign(grid.cells(), 0.0);
     table.uncertainty.assign(grid.cells(), 0.0);
@@ -292,7 +326,7 @@ ExpectedTable integratePdf(const ModelHandle& model, const Vec3<double>& wo, con
                 quadrature(c, m, rule).forEachNode(store);
                 quadrature(c, m, higher).forEachNode(store);
             });
-            const std::vector<double> values = pdfAt(model, pairs);
+            const std::vector<double> values = valuesAt(model, integrand, pairs);
             std::vector<char> refine(last - first, 0);
             tbb::parallel_for(first, last, [&](std::size_t k) {
                 const int c = active[k], m = subdivisions[c];
@@ -356,7 +390,8 @@ IncidenceOutcome runIncidence(const ModelHandle& model, const Vec3<double>& wo, 
     out.wo = wo;
     out.tally = drawSamples(model, wo, seed, samples, grid);
     // A tenth of a sample per cell: an error that adds at most 0.01/5 to a cell's chi-square.
-    out.table = integratePdf(model, wo, grid, out.tally.counts, out.tally.pdfMax, 0.1 / static_cast<double>(samples));
+    out.table = integrateCells(model, Integrand::Pdf, wo, grid, out.tally.counts, out.tally.pdfMax,
+                               0.1 / static_cast<double>(samples));
     const double n = static_cast<double>(samples);
     std::vector<double> expected(grid.cells()), expectedVariance(grid.cells());
     double integralUncertainty = 0.0;
@@ -412,6 +447,179 @@ IncidenceOutcome runIncidence(const ModelHandle& model, const Vec3<double>& wo, 
     return out;
 }
 
+// The pilot draw that chooses the regions of the samples-only test is this share of its samples.
+constexpr std::uint64_t kPilotShare = 4;
+
+// One incidence of a sampler known by its samples only (sampling.h): each tested region's
+// importance-sampled reflectance against its quadrature.
+struct ReflectanceOutcome {
+    Tally tally;
+    ExpectedTable table;  // ∫cell mean(f)·cosθi dω
+    double pValue = 1.0;  // the smallest two-sided p-value of the tests, Šidák-corrected over them
+    int tests = 0;
+    std::string worst;    // the region that gave it
+    double estimate = 0.0, quadrature = 0.0;  // over the upper hemisphere
+};
+
+// The count per cell of `samples` draws from an independent stream: which cells are tested alone
+// is decided from these, not from the tested samples (whose own counts would select the cells
+// that fluctuated up and pool those that fluctuated down: measured, z of 4.3 on correct samplers).
+std::vector<double> pilotCounts(const ModelHandle& model, const Vec3<double>& wo, std::uint64_t seed,
+                                std::uint64_t samples, const SphereGrid& grid) {
+    std::vector<double> counts(grid.cells(), 0.0);
+    for (const std::optional<BrdfSample<double>>& s : drawSampleBlock(model, wo, seed, 0, samples))
+        if (s && !s->isDelta() && std::isfinite(s->wi.x) && std::isfinite(s->wi.y) && std::isfinite(s->wi.z))
+            counts[grid.cellOf(s->wi)] += 1.0;
+    return counts;
+}
+
+ReflectanceOutcome runReflectanceIncidence(const ModelHandle& model, const Vec3<double>& wo, std::uint64_t seed,
+                                           std::uint64_t samples, const SphereGrid& grid) {
+    ReflectanceOutcome out;
+    const std::uint64_t pilotSamples = samples / kPilotShare;
+    const std::vector<double> pilot = pilotCounts(model, wo, hashCombine(seed, hashString("regions")), pilotSamples, grid);
+    out.tally = drawSamples(model, wo, seed, samples, grid);
+    out.table = integrateCells(model, Integrand::Reflectance, wo, grid, out.tally.counts, out.tally.pdfMax,
+                               0.1 / static_cast<double>(samples));
+    const double n = static_cast<double>(samples);
+    const double rounding = consistencyTolerance(model.precision());
+    struct Region {
+        std::string name;
+        double count = 0.0, sum = 0.0, squares = 0.0, quadrature = 0.0, uncertainty = 0.0;
+        void add(const Tally& t, const ExpectedTable& table, int c) {
+            count += t.counts[c];
+            sum += t.weightSum[c];
+            squares += t.weightSquareSum[c];
+            quadrature += table.probability[c];
+            uncertainty += table.uncertainty[c];
+        }
+    };
+    std::vector<Region> regions;
+    Region pooled{"the cells expected to hold fewer than " + std::to_string(static_cast<int>(kMinSamplesPerRegion)) +
+                  " samples"};
+    Region hemisphere{"the upper hemisphere"};
+    for (int c = 0; c < grid.cells() / 2; ++c) {  // the upper rows
+        hemisphere.add(out.tally, out.table, c);
+        if (pilot[c] * static_cast<double>(kPilotShare) >= kMinSamplesPerRegion) {
+            std::ostringstream name;
+            name << "cell(theta " << (c / grid.phiBins + 0.5) * 180.0 / grid.thetaBins << " deg, phi "
+                 << (c % grid.phiBins + 0.5) * 360.0 / grid.phiBins << " deg)";
+            regions.push_back({name.str()});
+            regions.back().add(out.tally, out.table, c);
+        } else {
+            pooled.add(out.tally, out.table, c);
+        }
+    }
+    if (pooled.count >= kMinSamplesPerRegion) regions.push_back(pooled);
+    regions.push_back(hemisphere);
+    out.estimate = hemisphere.sum / n;
+    out.quadrature = hemisphere.quadrature;
+    double minP = 1.0;
+    for (const Region& region : regions) {
+        // The estimate's variance if its mean is the quadrature A: (E[X²] − A²)/N, with X the
+        // weight in the region (0 outside) and E[X²] = A·E[w²]/E[w] over the region's samples.
+        // The plain sample variance would shrink with a low count and inflate the z of low
+        // estimates (measured: GGX rejected 3 times in 100 at 0.01, 18 at 0.1); the ratio
+        // E[w²]/E[w] hardly depends on the count. The quadrature's uncertainty and the records'
+        // rounding (correlated over the region) are further standard deviations.
+        const double mean = region.sum / n;
+        const double expected = std::max(region.quadrature, 0.0);
+        const double secondMoment = region.sum > 0.0 ? expected * region.squares / region.sum : 0.0;
+        const double variance = std::max(0.0, secondMoment - expected * expected) / n;
+        const double sd = std::sqrt(variance + sqr(region.uncertainty) + sqr(rounding * region.quadrature));
+        const double difference = std::abs(mean - region.quadrature);
+        const double z = difference == 0.0 ? 0.0 : difference / sd;
+        const double p = std::isfinite(z) ? std::min(1.0, 2.0 * normalUpperTail(z)) : 0.0;
+        if (p < minP || out.worst.empty()) {
+            minP = std::min(minP, p);
+            std::ostringstream s;
+            s << region.name << ": estimate " << mean << " from " << region.count
+              << " samples, quadrature " << region.quadrature << " +- " << sd << ", z = " << z;
+            out.worst = s.str();
+        }
+    }
+    out.tests = static_cast<int>(regions.size());
+    out.pValue = -std::expm1(static_cast<double>(out.tests) * std::log1p(-minP));
+    return out;
+}
+
+// The sampling validator for a sampler known by its samples only (sampling.h).
+ValidationResult validateSamplingFromSamples(const ModelHandle& model, const ValidatorConfig& config,
+                                             const std::vector<Vec3<double>>& wos) {
+    ValidationResult r;
+    r.validator = "sampling";
+    r.claimed = true;
+    r.figureName = "min p-value over incidences (reflectance per cell, importance-sampled vs quadrature)";
+    const bool strict = config.strict || config.tier == Tier::Full;
+    const SphereGrid grid = strict ? kReflectanceGridStrict : kReflectanceGridLoose;
+    const std::uint64_t samples = static_cast<std::uint64_t>((strict ? 1e6 : 2e4) * config.sampleScale);
+    const double alpha = sidakLevel(kSamplingSignificance, static_cast<int>(wos.size()));
+    r.threshold = alpha;
+    {
+        std::ostringstream t;
+        t << ">= " << alpha << " (0.01 Sidak-corrected over " << wos.size() << " incidences)";
+        r.thresholdText = t.str();
+    }
+    r.notes.push_back("the sampler reports its density only at its samples (no pdf(wi, wo)): each cell's reflectance "
+                      "estimated from the samples, mean of f cos/pdf, is compared with its quadrature");
+    bool statisticalOk = true, deterministicOk = true;
+    double minP = 1.0;
+    for (std::size_t k = 0; k < wos.size(); ++k) {
+        const ReflectanceOutcome out = runReflectanceIncidence(model, wos[k], hashCombine(config.seed, k), samples, grid);
+        r.samples += samples;
+        const Tally& t = out.tally;
+        const bool gated = out.table.resolved;
+        statisticalOk = statisticalOk && (out.pValue >= alpha || !gated);
+        std::ostringstream m;
+        m << "wo=" << wos[k] << ": p=" << out.pValue << " over " << out.tests << " regions; reflectance estimate "
+          << out.estimate << " vs quadrature " << out.quadrature << "; least likely: " << out.worst;
+        if (!gated) m << "; lobe narrower than this grid resolves: reported, not gated";
+        r.notes.push_back(m.str());
+        r.measures.push_back({"p-value at incidence " + std::to_string(k), out.pValue});
+        r.measures.push_back({"reflectance estimate at incidence " + std::to_string(k), out.estimate});
+        r.measures.push_back({"reflectance quadrature at incidence " + std::to_string(k), out.quadrature});
+        for (const Mismatch* mismatch : {&t.f, &t.weight}) {
+            if (mismatch->ratio <= 1.0) continue;
+            if (deterministicOk) r.worst = {mismatch->wi, wos[k], "", mismatch->what};
+            deterministicOk = false;
+            std::ostringstream e;
+            e << "wo=" << wos[k] << ": " << mismatch->what << " (relative error " << mismatch->error << " > "
+              << mismatch->allowed << ")";
+            r.notes.push_back(e.str());
+        }
+        if (t.nonFinite > 0) {
+            deterministicOk = false;
+            r.notes.push_back("wo=" + std::to_string(k) + ": " + std::to_string(t.nonFinite) + " non-finite samples");
+        }
+        if (k == 0 || out.pValue < minP) {
+            minP = std::min(minP, out.pValue);
+            if (deterministicOk) r.worst = {{}, wos[k], "", gated && out.pValue < alpha ? out.worst : "lowest p-value"};
+            Curve estimated{"reflectance per theta bin, importance-sampled", "theta (deg)", "f cos/pdf", {}, {}, {}, {}};
+            Curve integrated{"reflectance per theta bin, quadrature", "theta (deg)", "f cos", {}, {}, {}, {}};
+            for (int i = 0; i < grid.thetaBins / 2; ++i) {
+                double e = 0.0, q = 0.0;
+                for (int j = 0; j < grid.phiBins; ++j) {
+                    e += t.weightSum[i * grid.phiBins + j] / static_cast<double>(samples);
+                    q += out.table.probability[i * grid.phiBins + j];
+                }
+                const double theta = (i + 0.5) * 180.0 / grid.thetaBins;
+                estimated.x.push_back(theta);
+                estimated.y.push_back(e);
+                integrated.x.push_back(theta);
+                integrated.y.push_back(q);
+            }
+            r.curves = {estimated, integrated};
+        }
+    }
+    r.figure = minP;
+    r.holds = statisticalOk && deterministicOk;
+    r.statisticalFailure = deterministicOk && !statisticalOk;
+    r.measures.push_back({"grid theta bins", static_cast<double>(grid.thetaBins)});
+    r.measures.push_back({"grid phi bins", static_cast<double>(grid.phiBins)});
+    decide(r);
+    return r;
+}
+
 std::vector<Vec3<double>> incidences(Tier tier) {
     // A grazing incidence is always included: cosθo = 0.01 (Falcor's z = 0.01), θo ≈ 89.43°.
     if (tier == Tier::Quick) return {directionAtDegrees(37.0, 20.0), directionFromCosine(0.01, 1.1)};
@@ -428,12 +636,13 @@ double samplingPValue(const ModelHandle& model, const Vec3<double>& wo, std::uin
 }
 
 ValidationResult validateSampling(const ModelHandle& model, const ValidatorConfig& config) {
+    const std::vector<Vec3<double>> wos = incidences(config.tier);
+    if (model.info().samplerDensity == SamplerDensity::AtSamplesOnly) return validateSamplingFromSamples(model, config, wos);
     ValidationResult r;
     r.validator = "sampling";
     r.claimed = true;
     r.figureName = "min chi-square p-value over incidences";
 
-    const std::vector<Vec3<double>> wos = incidences(config.tier);
     const bool strict = config.strict || config.tier == Tier::Full;
     // The strict test (typical preset, or the full tier): 80×160 as pbrt-v4, 1e6 samples; the
     // quick tier's other presets: 2e4 samples on 20×40 (about 50 per hemisphere cell, well

@@ -9,11 +9,25 @@
 //   equal to eval·cosθi/pdf (the check whose absence mitsuba3#134 reports);
 // - delta samples checked exactly: the mirror direction, weight = f·cosθi/pdf, finite values.
 // A grazing incidence (cosθo = 0.01) is always among the incidences.
+//
+// A sampler known by its samples only (SamplerDensity::AtSamplesOnly: a BRDF Explorer isFunc,
+// which reports each direction's density but has no pdf(wi, wo)) cannot be tested against its
+// pdf. It is judged by what a renderer does with it: the estimate of each cell's reflectance from
+// the samples, (1/N) Σ 1_cell(wi)·f cosθi/pdf (the weights' mean over channels), must agree with
+// the cell's quadrature ∫cell f cosθi dω (an unbiased estimator, whatever density the sampler
+// draws from, if and only if the density it reports is the density it draws and it reaches every
+// direction where f cosθi > 0). Per incidence: every upper-hemisphere cell with at least
+// kMinSamplesPerRegion samples, the other cells pooled, and the whole hemisphere (which also sees
+// directions the sampler never reaches) are each a two-sided z-test, the standard deviation
+// estimated from the weights' own spread (plus the quadrature's uncertainty and the records'
+// rounding), Šidák-corrected over the tests and then over the incidences. Each record's f and
+// weight are checked against eval as for any sampler.
 #pragma once
 
 #include "models/model_handle.h"
 #include "validators/config.h"
 #include "validators/result.h"
+#include "validators/sphere_grid.h"
 #include "validators/statistics.h"
 
 namespace shadecheck {
@@ -84,6 +98,16 @@ inline constexpr double kPdfRoundings = 2.0;
 // cells are integrated with Gauss-Legendre at a quarter of the lobe width, accurate to 1e-5
 // for smooth lobes; 1e-3 also covers lobes at the resolution limit.
 inline constexpr double kPdfIntegralTolerance = 1e-3;
+
+// The grids of the samples-only test over the sphere (the upper half tested): 16×64 cells over
+// the hemisphere with 1e6 samples (about 1000 a cell; strict), 4×16 with 2e4 samples (about 300).
+inline constexpr SphereGrid kReflectanceGridStrict{32, 64}, kReflectanceGridLoose{8, 16};
+
+// A region of the samples-only test holds at least this many samples: the z-test's normal
+// approximation of a sum of that many weights (and of their spread's estimate) is then good to
+// the tails the Šidák level reaches; the false-alarm rate is measured in
+// validators/samples_only_test.cpp.
+inline constexpr double kMinSamplesPerRegion = 100.0;
 
 ValidationResult validateSampling(const ModelHandle& model, const ValidatorConfig& config);
 
