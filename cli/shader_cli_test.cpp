@@ -4,6 +4,7 @@
 // .brdf file is reported unclaimed; each broken example fails the validator of its fault.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -197,6 +198,41 @@ TEST_F(ShaderCommands, AShaderThatHangsFailsItsCaseAndTheRunGoesOn) {
         EXPECT_EQ(r.reproduce.rfind("shadecheck validate --glsl " + glsl.string() + " --model slow --preset " + r.preset, 0), 0u)
             << r.reproduce;
     }
+}
+
+// A shader whose pipeline the driver takes minutes to make (lavapipe's LLVM compiling 30000
+// unrolled sines: not done after 120 s on this 2-core machine, 2 GB by then): the parent only
+// compiles it to SPIR-V, so the run does not wait on the driver; each case's child is stopped at
+// the limit, and every validator of the shader fails on that one hang; the report holds them all.
+TEST_F(ShaderCommands, AShaderWhosePipelineNeverFinishesFailsItsCasesAndTheReportIsWritten) {
+    const fs::path glsl = dir_ / "unrolled.glsl";
+    std::ofstream(glsl) << "#extension GL_EXT_control_flow_attributes : require\n"
+                           "vec3 eval(vec3 wi, vec3 wo)\n"
+                           "{\n"
+                           "    float x = wi.z;\n"
+                           "    [[unroll]] for (int i = 0; i < 30000; ++i) x = sin(x * 1.0001 + float(i));\n"
+                           "    return vec3(0.3 + 1e-30 * abs(x));\n"
+                           "}\n";
+    std::ofstream(dir_ / "unrolled.json") << R"({"parameters": []})";
+    const fs::path json = dir_ / "unrolled-report.json";
+    const auto start = std::chrono::steady_clock::now();
+    const ChildOutcome run =
+        runShadecheck({"validate", "--glsl", glsl.string(), "--plugin-timeout", "2", "--json", json.string()});
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(run.exitCode, 1) << run.output << run.errorOutput;
+    const Report report = readJsonReport(json);
+    ASSERT_EQ(report.results.size(), 7u) << run.output;  // every validator of its one preset
+    for (const auto& r : report.results) {
+        EXPECT_EQ(r.verdict, Verdict::Fail) << r.validator << ": " << r.message;
+        EXPECT_NE(r.message.find("the shader's process did not finish within the time limit while the driver was "
+                                 "making the compute pipeline"),
+                  std::string::npos)
+            << r.message;
+    }
+    // Not a speed figure: a run that waited for the pipeline in the parent would take the
+    // driver's minutes; one child stopped at 2 s (the validators after it fail on the same hang)
+    // takes seconds.
+    EXPECT_LT(seconds, 60.0) << run.output;
 }
 
 // Pinned values of the GLSL GGX: the same shader passes against them; a changed one under the

@@ -3,6 +3,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -62,6 +63,15 @@ void writeProtocolLine(std::string_view line) {
     text.push_back('\n');
     if (const int error = writeAll(fd, text); error != 0)
         throw std::runtime_error(std::string("writing to the parent: ") + std::strerror(error));
+}
+
+void recordStep(PluginCallRecord* record, std::string_view step) {
+    if (!record) return;
+    const std::size_t n = std::min(step.size(), sizeof record->function - 1);
+    std::memcpy(record->function, step.data(), n);
+    record->function[n] = '\0';
+    std::fill(std::begin(record->arguments), std::end(record->arguments), 0.0);
+    ++record->calls;
 }
 
 PluginCallRecord* sharedCallRecordFromEnvironment() {

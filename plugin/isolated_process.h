@@ -35,6 +35,11 @@ void writeProtocolLine(std::string_view line);
 // In the child: the shared call record, or nullptr when not run by runIsolated.
 PluginCallRecord* sharedCallRecordFromEnvironment();
 
+// In the child: records the step it is in, as a plugin's calls are recorded (a shader worker:
+// kPipelineStep while the driver makes the compute pipeline). Does nothing without a record.
+void recordStep(PluginCallRecord* record, std::string_view step);
+inline constexpr std::string_view kPipelineStep = "pipeline";
+
 std::string describeCall(const PluginCallRecord& call);
 
 }  // namespace shadecheck

@@ -13,10 +13,12 @@ ValidationResult crashResult(const CrashedCase& c, const ChildOutcome& out) {
     r.figureName = c.candidate + " process";
     r.figure = out.kind == ChildOutcome::Kind::Signaled ? out.signal : -1;
     r.thresholdText = "runs to completion";
-    // A plugin's worker records the call it is in; a shader's evaluates on the device, which
-    // records nothing: its verdict says only how the process ended.
+    // A plugin's worker records the call it is in; a shader's only whether the driver was making
+    // its pipeline (it evaluates on the device, which records nothing).
     const bool plugin = c.candidate == "plugin";
-    r.worst.what = plugin ? describeCall(out.lastCall) : "in the shader's process";
+    const bool inPipeline = !plugin && out.lastCall.function == kPipelineStep;
+    const std::string where = inPipeline ? " while the driver was making the compute pipeline" : "";
+    r.worst.what = plugin ? describeCall(out.lastCall) : "in the shader's process" + where;
     const std::string function = out.lastCall.function;
     const double* a = out.lastCall.arguments;
     if (function == "eval" || function == "pdf") {
@@ -34,7 +36,8 @@ ValidationResult crashResult(const CrashedCase& c, const ChildOutcome& out) {
     const bool hung = out.kind == ChildOutcome::Kind::TimedOut;
     r.message = "the " + c.candidate + "'s process " +
                 (plugin ? out.describe()
-                        : exit.describe() + (hung ? " (a hang or an endless loop; --plugin-timeout sets the limit)" : ""));
+                        : exit.describe() + where +
+                              (hung ? " (a hang or an endless loop; --plugin-timeout sets the limit)" : ""));
     const std::string stderrTail = out.errorTail(3);
     if (!stderrTail.empty()) r.notes.push_back(c.candidate + " stderr: " + stderrTail);
     r.reproduce = c.reproduce;

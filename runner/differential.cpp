@@ -304,7 +304,10 @@ int runDifferentialWorker(int argc, char** argv) {
         std::optional<ShaderRunOptions> shader;
         if (request.contains("shader")) {
             shader = shaderRunOptionsFromJson(request.at("shader"));
+            PluginCallRecord* step = sharedCallRecordFromEnvironment();
+            recordStep(step, kPipelineStep);
             models.push_back(loadShaderModel(*shader));
+            recordStep(step, "differential");
         } else {
             library = PluginLibrary::open(argv[3]);
             models = library->models(sharedCallRecordFromEnvironment());

@@ -43,17 +43,18 @@ ShaderRunOptions shaderRunOptionsFromJson(const nlohmann::json& j) {
     return o;
 }
 
-ModelEntry loadShaderModel(const ShaderRunOptions& options) {
+ModelEntry loadShaderModel(const ShaderRunOptions& options, shaders::ShaderPlacement placement) {
     if (options.filesGiven() > 1)
         throw std::invalid_argument("--brdf-explorer, --glsl and --hlsl: give one shader at a time");
     if (!options.plainFile().empty()) {
         if (!options.claims.empty())
             throw std::invalid_argument("--claims: only with --brdf-explorer (a GLSL or HLSL file states its claims in " +
                                         shaders::descriptionPath(options.plainFile()).filename().string() + ")");
-        return shaders::shaderFileModel(shaders::readShaderFile(options.plainFile()), options.vulkanDevice);
+        return shaders::shaderFileModel(shaders::readShaderFile(options.plainFile()), options.vulkanDevice, placement);
     }
     const Claims claims = parseClaims(options.claims);
-    return shaders::brdfExplorerModel(shaders::readBrdfExplorerFile(options.brdfExplorer), claims, options.vulkanDevice);
+    return shaders::brdfExplorerModel(shaders::readBrdfExplorerFile(options.brdfExplorer), claims, options.vulkanDevice,
+                                      placement);
 }
 
 std::string shaderNote(const ModelEntry& shader) { return "shader: " + shader.info.summary; }
@@ -118,8 +119,13 @@ std::vector<ValidationResult> runShaderCases(const ShaderRunOptions& options, co
             r.notes.insert(r.notes.begin(), shaderNote(*cases[first].model));
             return r;
         };
-        const std::vector<ValidationResult> done =
-            runValidatorsIsolated(validators, argv, timeout, "shader worker for " + model + "/" + preset, crashed);
+        // A child that hung or crashed while the driver made the pipeline would do so again for
+        // every validator left: they all fail on that one outcome.
+        auto inPipeline = [](const ChildOutcome& out) {
+            return out.kind != ChildOutcome::Kind::Exited && out.lastCall.function == kPipelineStep;
+        };
+        const std::vector<ValidationResult> done = runValidatorsIsolated(
+            validators, argv, timeout, "shader worker for " + model + "/" + preset, crashed, inPipeline);
         results.insert(results.end(), done.begin(), done.end());
         first = last;
     }
@@ -133,7 +139,12 @@ int runShaderWorker(int argc, char** argv) {
             return 2;
         }
         const ShaderRunOptions options = shaderRunOptionsFromJson(nlohmann::json::parse(argv[2]));
+        // The parent tells a hang or crash in the driver's pipeline creation (the same for every
+        // validator of the shader) from one in a validator by this step.
+        PluginCallRecord* step = sharedCallRecordFromEnvironment();
+        recordStep(step, kPipelineStep);
         const ModelEntry entry = loadShaderModel(options);
+        recordStep(step, "validators");
         runValidatorsInWorker(entry, argv[3], argv[4], argv[5], argv[6], argv[7], [&](ValidationResult& r, Tier) {
             r.reproduce = withShaderSource(r.reproduce, options);
             r.notes.insert(r.notes.begin(), shaderNote(entry));

@@ -16,6 +16,7 @@
 
 #include "models/registry.h"
 #include "runner/run_cases.h"
+#include "shaders/shader_model.h"
 #include "validators/result.h"
 #include "validators/suite.h"
 
@@ -46,10 +47,13 @@ ShaderRunOptions shaderRunOptionsFromJson(const nlohmann::json& json);
 // naming an unknown one.
 Claims parseClaims(const std::string& text);
 
-// The file's model on its device. Throws std::invalid_argument for two files or --claims with a
-// plain file (whose claims are in its description), ShaderFileError or ShaderCompileError (bad input,
-// naming the file and line), VulkanDeviceNotFound (bad usage), VulkanError.
-ModelEntry loadShaderModel(const ShaderRunOptions& options);
+// The file's model, on its device (InProcess: a worker) or only compiled with its device looked
+// up (InWorkers: the parent, which enumerates the cases its workers run). Throws
+// std::invalid_argument for two files or --claims with a plain file (whose claims are in its
+// description), ShaderFileError or ShaderCompileError (bad input, naming the file and line),
+// VulkanDeviceNotFound (bad usage), VulkanError.
+ModelEntry loadShaderModel(const ShaderRunOptions& options,
+                           shaders::ShaderPlacement placement = shaders::ShaderPlacement::InProcess);
 
 // The results of `cases` (of the model loadShaderModel gave), in their order: the cases of each
 // run of consecutive ones with the same preset in one child process (`self __shader-worker`),

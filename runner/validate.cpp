@@ -221,10 +221,12 @@ int runValidate(const ValidateOptions& options, const std::filesystem::path& sel
     std::vector<ValidationResult> results;
     Enumeration enumeration;
     const auto failed = exitCodeIfItThrows(kCommand, err, [&] {
-        // A shader is compiled and put on its device here first: its compile errors are bad input
-        // before any case runs, and its cases (each in a child that loads it again) are its presets.
+        // A shader is compiled and its device looked up here first: its compile errors are bad
+        // input before any case runs, and its cases (each in a child that loads it on the device)
+        // are its presets. No pipeline is made here: a driver that crashes making it fails the
+        // cases, in their children, and the report is still written.
         std::vector<ModelEntry> shaderModels;
-        if (options.shader.given()) shaderModels.push_back(loadShaderModel(options.shader));
+        if (options.shader.given()) shaderModels.push_back(loadShaderModel(options.shader, shaders::ShaderPlacement::InWorkers));
         if (!request.differentialOnly) results = propertyResults(options, request, shaderModels, enumeration, err);
         // The differential results belong to the first shard.
         if (differential.comparing() && request.shard.owns(0)) {

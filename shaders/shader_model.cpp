@@ -4,6 +4,7 @@
 #include <limits>
 #include <mutex>
 #include <span>
+#include <stdexcept>
 
 #include "models/warps.h"
 #include "shaders/glsl_program.h"
@@ -135,12 +136,14 @@ struct ShaderBackend final : ModelHandle::Backend {
 }  // namespace
 
 ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector<Preset> presets,
-                       const std::string& deviceName) {
+                       const std::string& deviceName, ShaderPlacement placement) {
     const std::vector<std::uint32_t> spirv = compileComputeShader(computeShader(program), program.file.string(), program.language);
-    auto shared = std::make_shared<SharedEvaluator>(spirv, parameterLayout(program.parameters).size, deviceName);
+    std::shared_ptr<SharedEvaluator> shared;
+    if (placement == ShaderPlacement::InProcess)
+        shared = std::make_shared<SharedEvaluator>(spirv, parameterLayout(program.parameters).size, deviceName);
     // The report names the device and its driver ("on llvmpipe (LLVM 15.0.6, 256 bits), driver
     // llvmpipe Mesa 22.3.6 (LLVM 15.0.6)"): a finding may hold on one driver only.
-    const VulkanDeviceInfo& device = shared->evaluator.device();
+    const VulkanDeviceInfo device = shared ? shared->evaluator.device() : findVulkanDevice(deviceName);
     info.summary += " on " + device.name;
     if (!device.driver.empty()) info.summary += ", driver " + device.driver;
     if (!device.driverInfo.empty()) info.summary += " " + device.driverInfo;
@@ -152,6 +155,12 @@ ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector
     entry.precision = DeclaredPrecision::Float32;
     if (presets.empty()) presets.push_back({"typical", ParameterSet::defaults(entry.schema), false, "the file's defaults"});
     entry.presets = withRangeEndPresets(std::move(presets), entry.schema);
+    if (!shared) {
+        entry.create = [name = entry.info.name](const ParameterSet&) -> ModelHandle {
+            throw std::logic_error("shader model '" + name + "' was loaded to run in worker processes only");
+        };
+        return entry;
+    }
     entry.create = [shared, parameters = program.parameters, sampler = program.sampler, schema = entry.schema,
                     info = entry.info](const ParameterSet& values) {
         validateParameters(schema, values);
@@ -167,7 +176,8 @@ ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector
     return entry;
 }
 
-ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims, const std::string& device) {
+ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims, const std::string& device,
+                             ShaderPlacement placement) {
     ModelInfo info{file.file.stem().string(),
                    "BRDF Explorer file " + file.file.filename().string(),
                    "",
@@ -175,10 +185,10 @@ ModelEntry brdfExplorerModel(const BrdfExplorerFile& file, const Claims& claims,
                                 : "vec3 BRDF(L, V, N, X, Y) in GLSL",
                    claims,
                    {"shader", "brdf-explorer"}};
-    return shaderModel(programOf(file), std::move(info), {}, device);
+    return shaderModel(programOf(file), std::move(info), {}, device, placement);
 }
 
-ModelEntry shaderFileModel(const ShaderFile& file, const std::string& device) {
+ModelEntry shaderFileModel(const ShaderFile& file, const std::string& device, ShaderPlacement placement) {
     const bool hlsl = file.program.language == ShaderLanguage::Hlsl;
     ModelInfo info{file.name,
                    file.summary.empty() ? (hlsl ? "HLSL file " : "GLSL file ") + file.program.file.filename().string()
@@ -188,7 +198,7 @@ ModelEntry shaderFileModel(const ShaderFile& file, const std::string& device) {
                        (hlsl ? " in HLSL" : " in GLSL"),
                    file.claims,
                    {"shader", hlsl ? "hlsl" : "glsl"}};
-    return shaderModel(file.program, std::move(info), file.presets, device);
+    return shaderModel(file.program, std::move(info), file.presets, device, placement);
 }
 
 }  // namespace shadecheck::shaders

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <tuple>
+#include <utility>
 
 #include "shaders/glsl_program.h"
 
@@ -178,17 +180,37 @@ struct BrdfEvaluator::Vulkan {
     }
 };
 
+namespace {
+
+// The physical device `wanted` names on `instance`, with its description.
+std::pair<VkPhysicalDevice, VulkanDeviceInfo> choosePhysicalDevice(VkInstance instance, const std::string& wanted) {
+    const std::vector<VkPhysicalDevice> devices = physicalDevices(instance);
+    std::vector<VulkanDeviceInfo> infos;
+    for (std::uint32_t k = 0; k < devices.size(); ++k) infos.push_back(describe(devices[k], k));
+    const std::uint32_t chosen = chooseDevice(infos, wanted);
+    return {devices[chosen], infos[chosen]};
+}
+
+}  // namespace
+
+VulkanDeviceInfo findVulkanDevice(const std::string& wanted) {
+    const VkInstance instance = createInstance();
+    try {
+        VulkanDeviceInfo info = choosePhysicalDevice(instance, wanted).second;
+        vkDestroyInstance(instance, nullptr);
+        return info;
+    } catch (...) {
+        vkDestroyInstance(instance, nullptr);
+        throw;
+    }
+}
+
 BrdfEvaluator::BrdfEvaluator(const std::vector<std::uint32_t>& spirv, std::uint32_t parameterBytes,
                              const std::string& wanted)
     : vk_(std::make_unique<Vulkan>()) {
     Vulkan& v = *vk_;
     v.instance = createInstance();
-    const std::vector<VkPhysicalDevice> devices = physicalDevices(v.instance);
-    std::vector<VulkanDeviceInfo> infos;
-    for (std::uint32_t k = 0; k < devices.size(); ++k) infos.push_back(describe(devices[k], k));
-    const std::uint32_t chosen = chooseDevice(infos, wanted);
-    v.physical = devices[chosen];
-    v.info = infos[chosen];
+    std::tie(v.physical, v.info) = choosePhysicalDevice(v.instance, wanted);
     v.family = computeQueueFamily(v.physical);
 
     const float priority = 1.0f;

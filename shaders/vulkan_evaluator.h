@@ -43,6 +43,10 @@ using ShaderItem = std::array<float, 8>;
 // The default device: the first whose name starts with "llvmpipe" (lavapipe), else the first.
 inline constexpr const char* kDefaultVulkanDevice = "";
 
+// The device `wanted` names (see BrdfEvaluator), looked up without opening it: an instance, its
+// physical devices and their properties, nothing more. Throws as BrdfEvaluator does.
+VulkanDeviceInfo findVulkanDevice(const std::string& wanted);
+
 // One compute pipeline on one device, with buffers that grow to the largest batch seen.
 class BrdfEvaluator {
 public:
