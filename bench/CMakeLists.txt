@@ -55,7 +55,7 @@ endif()
 # ratios, the image checked): a plain timed tool writing JSON, since it times whole processes.
 add_library(shadecheck_bench_timing STATIC power_law_fit.cpp povray_statistics.cpp)
 target_link_libraries(shadecheck_bench_timing PUBLIC shadecheck::options)
-add_executable(shadecheck_bench_render tool/render_bench.cpp)
+add_executable(shadecheck_bench_render tool/render_bench.cpp tool/trace_limit.cpp)
 target_link_libraries(shadecheck_bench_render PRIVATE shadecheck_bench_timing shadecheck::render_io embree TBB::tbb
   nlohmann_json::nlohmann_json shadecheck::options)
 target_compile_definitions(shadecheck_bench_render PRIVATE SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
@@ -80,6 +80,13 @@ if(SHADECHECK_BUILD_TESTS)
     set_tests_properties(bench.Tools.${tool}RefusesAnUnknownIsa PROPERTIES LABELS quick
       PASS_REGULAR_EXPRESSION "--isa = 'avx3': not an instruction set[^\n]*\nexit 2")
   endforeach()
+  # The trace-limit measurement traces one primary ray per pixel (32 × 24) and shadow rays from
+  # the lit hits.
+  add_test(NAME bench.Tools.shadecheck_bench_renderTracesOnePrimaryRayPerPixelAlone
+    COMMAND $<TARGET_FILE:shadecheck_bench_render> ${PROJECT_SOURCE_DIR}/references/01_diffuse_sphere --ours-only
+      --size 32 24 --threads 1 --repetitions 1)
+  set_tests_properties(bench.Tools.shadecheck_bench_renderTracesOnePrimaryRayPerPixelAlone PROPERTIES LABELS quick
+    PASS_REGULAR_EXPRESSION "\"primary_rays\": 768,\n *\"shadow_rays\": [1-9][0-9]*,")
 endif()
 
 # No baseline code calls into code built for a wider ISA (tests/isa_leak_check.py): checked in the

@@ -7,7 +7,8 @@
 //                           [--repetitions N] [--json FILE] [--work-dir DIR] [--ours-only]
 //                           [--isa sse2|sse4.2|avx|avx2|avx512|native]
 //
-// Defaults: references/19_mesh_100k, 1024×1024, threads 1 and 2, 5 repetitions. --ours-only skips
+// Defaults: references/19_mesh_100k, 1024×1024, threads 1 and 2, 5 repetitions. Each scene also
+// gets the rate of tracing alone (bench/tool/trace_limit.h) and the share of it the render reaches. --ours-only skips
 // POV-Ray (no ratios, no image check): our times alone, e.g. under a profiler. --isa holds Embree
 // to an instruction set (default $SHADECHECK_ISA, else native); the JSON names it and the CPU.
 // Times (seconds, medians over the repetitions):
@@ -40,6 +41,7 @@
 
 #include "bench/median.h"
 #include "bench/povray_statistics.h"
+#include "bench/tool/trace_limit.h"
 #include "bench/tool_arguments.h"
 #include "io/child_process.h"
 #include "io/command_line.h"
@@ -297,6 +299,33 @@ void printRow(const std::string& scene, const Json& r) {
               << std::defaultfloat;
 }
 
+// The rate of tracing alone (bench/tool/trace_limit.h) and, per thread count, the share of it
+// the whole render reaches per core: the same primary and shadow rays over its trace time.
+void addTraceLimit(const Options& o, const Scene& scene, Json& s) {
+    const RayTracer tracer(scene);
+    const bench::TraceLimit limit = bench::measureTraceLimit(scene, tracer, o.width, o.height, o.repetitions);
+    const double mega = 1e-6;
+    s["trace_limit"] = {{"what", "RayTracer packet queries alone on prepared packets, one thread, no shading"},
+                        {"primary_rays", limit.primaryRays},
+                        {"shadow_rays", limit.shadowRays},
+                        {"primary_s", limit.primarySeconds},
+                        {"shadow_s", limit.shadowSeconds},
+                        {"primary_rays_per_s", double(limit.primaryRays) / limit.primarySeconds},
+                        {"shadow_rays_per_s", double(limit.shadowRays) / limit.shadowSeconds}};
+    std::cout << std::fixed << std::setprecision(1) << "  tracing alone, 1 thread: primary "
+              << mega * double(limit.primaryRays) / limit.primarySeconds << " M rays/s, shadow "
+              << mega * double(limit.shadowRays) / limit.shadowSeconds << " M rays/s";
+    for (Json& r : s["runs"]) {
+        const int threads = r["threads"].get<int>();
+        const double perCore = double(limit.rays()) / (r["ours"]["trace_s"]["median"].get<double>() * threads);
+        const double share = perCore / (double(limit.rays()) / limit.seconds());
+        r["trace_limit_share"] = {{"rays_per_s_per_core", perCore}, {"share", share}};
+        std::cout << "; render wt " << threads << ": " << mega * perCore << " M rays/s per core, " << 100.0 * share
+                  << " % of that";
+    }
+    std::cout << "\n" << std::defaultfloat;
+}
+
 int run(const Options& o) {
     const std::string isa = runIsa();  // a bad SHADECHECK_ISA is a usage error before any work
     const bool ownWorkDir = o.workDir.empty();
@@ -333,6 +362,7 @@ int run(const Options& o) {
             printRow(scene.name.substr(0, 15), r);
             s["runs"].push_back(std::move(r));
         }
+        addTraceLimit(o, scene, s);
         out["scenes"].push_back(std::move(s));
     }
     if (!o.json.empty()) {

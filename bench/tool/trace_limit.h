@@ -1,0 +1,28 @@
+// The ray rate of tracing alone on a scene, the limit a renderer's own work is measured against:
+// the povray integrator's primary packets and, from their first hits, one shadow packet per light,
+// prepared beforehand and traced with RayTracer's packet queries (Embree's rtcIntersect16 and
+// rtcOccluded16 with the double-precision shapes and hit refinement; no shading), on one thread.
+#pragma once
+
+#include <cstddef>
+
+#include "render/ray_tracer.h"
+#include "render/scene.h"
+
+namespace shadecheck::bench {
+
+struct TraceLimit {
+    std::size_t primaryRays = 0, shadowRays = 0;
+    double primarySeconds = 0.0, shadowSeconds = 0.0;  // medians over the repetitions
+
+    std::size_t rays() const { return primaryRays + shadowRays; }
+    double seconds() const { return primarySeconds + shadowSeconds; }
+};
+
+// Primary rays of 4×4 pixel blocks as the renderer traces them; shadow rays toward every light
+// from each hit that faces it (N·L ≥ 1e-10 with N toward the viewer), as the renderer casts them,
+// shadowless lights and non-shadow-casting objects included as the tracer treats them.
+TraceLimit measureTraceLimit(const render::Scene& scene, const render::RayTracer& tracer, int width, int height,
+                             int repetitions);
+
+}  // namespace shadecheck::bench
