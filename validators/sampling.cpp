@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 
@@ -447,6 +448,27 @@ IncidenceOutcome runIncidence(const ModelHandle& model, const Vec3<double>& wo, 
     return out;
 }
 
+// Fails the result on each of `checks` beyond its allowance at incidence wo, and on non-finite
+// samples; the first failure found is the result's worst case.
+void reportRecordChecks(const Tally& t, std::initializer_list<const Mismatch*> checks, const Vec3<double>& wo,
+                        ValidationResult& r, bool& deterministicOk) {
+    for (const Mismatch* mismatch : checks) {
+        if (mismatch->ratio <= 1.0) continue;
+        if (deterministicOk) r.worst = {mismatch->wi, wo, "", mismatch->what};
+        deterministicOk = false;
+        std::ostringstream e;
+        e << "wo=" << wo << ": " << mismatch->what << " (relative error " << mismatch->error << " > " << mismatch->allowed
+          << ")";
+        r.notes.push_back(e.str());
+    }
+    if (t.nonFinite > 0) {
+        deterministicOk = false;
+        std::ostringstream e;
+        e << "wo=" << wo << ": " << t.nonFinite << " non-finite samples";
+        r.notes.push_back(e.str());
+    }
+}
+
 // The pilot draw that chooses the regions of the samples-only test is this share of its samples.
 constexpr std::uint64_t kPilotShare = 4;
 
@@ -578,19 +600,7 @@ ValidationResult validateSamplingFromSamples(const ModelHandle& model, const Val
         r.measures.push_back({"p-value at incidence " + std::to_string(k), out.pValue});
         r.measures.push_back({"reflectance estimate at incidence " + std::to_string(k), out.estimate});
         r.measures.push_back({"reflectance quadrature at incidence " + std::to_string(k), out.quadrature});
-        for (const Mismatch* mismatch : {&t.f, &t.weight}) {
-            if (mismatch->ratio <= 1.0) continue;
-            if (deterministicOk) r.worst = {mismatch->wi, wos[k], "", mismatch->what};
-            deterministicOk = false;
-            std::ostringstream e;
-            e << "wo=" << wos[k] << ": " << mismatch->what << " (relative error " << mismatch->error << " > "
-              << mismatch->allowed << ")";
-            r.notes.push_back(e.str());
-        }
-        if (t.nonFinite > 0) {
-            deterministicOk = false;
-            r.notes.push_back("wo=" + std::to_string(k) + ": " + std::to_string(t.nonFinite) + " non-finite samples");
-        }
+        reportRecordChecks(t, {&t.f, &t.weight}, wos[k], r, deterministicOk);
         if (k == 0 || out.pValue < minP) {
             minP = std::min(minP, out.pValue);
             if (deterministicOk) r.worst = {{}, wos[k], "", gated && out.pValue < alpha ? out.worst : "lowest p-value"};
@@ -688,20 +698,7 @@ ValidationResult validateSampling(const ModelHandle& model, const ValidatorConfi
         r.measures.push_back({"pdf integral at incidence " + std::to_string(k), out.pdfIntegral});
         r.measures.push_back({"max weight mismatch at incidence " + std::to_string(k), t.weight.error});
 
-        for (const Mismatch* mismatch : {&t.pdf, &t.f, &t.weight, &t.deltaDirection, &t.deltaWeight}) {
-            if (mismatch->ratio > 1.0) {
-                if (deterministicOk) r.worst = {mismatch->wi, wos[k], "", mismatch->what};
-                deterministicOk = false;
-                std::ostringstream e;
-                e << "wo=" << wos[k] << ": " << mismatch->what << " (relative error " << mismatch->error << " > "
-                  << mismatch->allowed << ")";
-                r.notes.push_back(e.str());
-            }
-        }
-        if (t.nonFinite > 0) {
-            deterministicOk = false;
-            r.notes.push_back("wo=" + std::to_string(k) + ": " + std::to_string(t.nonFinite) + " non-finite samples");
-        }
+        reportRecordChecks(t, {&t.pdf, &t.f, &t.weight, &t.deltaDirection, &t.deltaWeight}, wos[k], r, deterministicOk);
         if (k == 0 || p < minP) {
             minP = std::min(minP, p);
             worstIncidence = k;
