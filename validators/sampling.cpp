@@ -517,6 +517,7 @@ ReflectanceOutcome runReflectanceIncidence(const ModelHandle& model, const Vec3<
         }
     };
     std::vector<Region> regions;
+    double pooledPilot = 0.0;  // the pooled cells' pilot count: whether they are tested, decided as for a cell
     Region pooled{"the cells expected to hold fewer than " + std::to_string(static_cast<int>(kMinSamplesPerRegion)) +
                   " samples"};
     Region hemisphere{"the upper hemisphere"};
@@ -530,9 +531,10 @@ ReflectanceOutcome runReflectanceIncidence(const ModelHandle& model, const Vec3<
             regions.back().add(out.tally, out.table, c);
         } else {
             pooled.add(out.tally, out.table, c);
+            pooledPilot += pilot[c];
         }
     }
-    if (pooled.count >= kMinSamplesPerRegion) regions.push_back(pooled);
+    if (pooledPilot * static_cast<double>(kPilotShare) >= kMinSamplesPerRegion) regions.push_back(pooled);
     regions.push_back(hemisphere);
     out.estimate = hemisphere.sum / n;
     out.quadrature = hemisphere.quadrature;
@@ -588,7 +590,7 @@ ValidationResult validateSamplingFromSamples(const ModelHandle& model, const Val
     double minP = 1.0;
     for (std::size_t k = 0; k < wos.size(); ++k) {
         const ReflectanceOutcome out = runReflectanceIncidence(model, wos[k], hashCombine(config.seed, k), samples, grid);
-        r.samples += samples;
+        r.samples += samples + samples / kPilotShare;
         const Tally& t = out.tally;
         const bool gated = out.table.resolved;
         statisticalOk = statisticalOk && (out.pValue >= alpha || !gated);
