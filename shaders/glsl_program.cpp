@@ -64,7 +64,7 @@ std::string glslComputeShader(const ShaderProgram& program) {
     const bool brdfExplorer = program.convention == ShaderConvention::BrdfExplorer;
     const char* evalCall = brdfExplorer ? "BRDF(wi, wo, vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0))"
                                         : "eval(wi, wo)";
-    s << "\n#line 1 \"shadecheck-generated-main\"\n"
+    s << "\n#line 1 \"" << kGeneratedMainName << "\"\n"
          "vec3 shadecheckEval(vec3 wi, vec3 wo) { return "
       << evalCall
       << "; }\n"
@@ -118,7 +118,7 @@ std::string hlslComputeShader(const ShaderProgram& program) {
     s << "};\n"
          "[[vk::push_constant]] cbuffer ShadecheckBatch { uint shadecheckCount; uint shadecheckEntry; };\n";
     s << "#line " << program.source.firstLine << " \"" << lineDirectiveName(program.file) << "\"\n" << program.source.text;
-    s << "\n#line 1 \"shadecheck-generated-main\"\n"
+    s << "\n#line 1 \"" << kGeneratedMainName << "\"\n"
          "[numthreads("
       << kWorkGroupSize
       << ", 1, 1)]\n"
@@ -147,7 +147,38 @@ std::string hlslComputeShader(const ShaderProgram& program) {
     return s.str();
 }
 
+// The functions the generated main calls, as the file's convention declares them.
+std::string expectedSignatures(const ShaderProgram& program) {
+    const bool hlsl = program.language == ShaderLanguage::Hlsl;
+    if (program.convention == ShaderConvention::BrdfExplorer) {
+        std::string s = "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)";
+        if (program.sampler == ShaderSampler::SamplesOnly)
+            s += " and, in the isFunc block, vec3 sampleBRDF(float u, float v, vec3 normal, vec3 tangent, vec3 bitangent, "
+                 "out vec3 wi, out float pdf)";
+        return s;
+    }
+    std::string s = hlsl ? "float3 eval(float3 wi, float3 wo)" : "vec3 eval(vec3 wi, vec3 wo)";
+    if (program.sampler == ShaderSampler::PdfAndSample)
+        s += hlsl ? ", float pdf(float3 wi, float3 wo) and bool sampleBrdf(float2 u, float3 wo, out float3 wi, out float pdf)"
+                  : ", float pdf(vec3 wi, vec3 wo) and bool sampleBrdf(vec2 u, vec3 wo, out vec3 wi, out float pdf)";
+    return s;
+}
+
 }  // namespace
+
+std::vector<std::uint32_t> compileProgram(const ShaderProgram& program) {
+    try {
+        return compileComputeShader(computeShader(program), program.file.string(), program.language);
+    } catch (const ShaderCompileError& e) {
+        // An error in the generated main is a call it makes that the file's functions do not
+        // match: say which functions it calls, since its lines are not the user's.
+        const std::string message = e.what();
+        if (message.find(kGeneratedMainName) == std::string::npos) throw;
+        throw ShaderCompileError(message + "\n(" + kGeneratedMainName +
+                                 " is the code shadecheck adds, which calls the file's functions: it expects " +
+                                 expectedSignatures(program) + ")");
+    }
+}
 
 std::string computeShader(const ShaderProgram& program) {
     return program.language == ShaderLanguage::Hlsl ? hlslComputeShader(program) : glslComputeShader(program);

@@ -49,4 +49,12 @@ std::string computeShader(const ShaderProgram& program);
 std::vector<std::uint32_t> compileComputeShader(const std::string& source, const std::string& name,
                                                 ShaderLanguage language = ShaderLanguage::Glsl);
 
+// The name the generated main's lines carry in compiler messages (#line).
+inline constexpr const char* kGeneratedMainName = "shadecheck-generated-main";
+
+// The program's compute shader compiled: compileComputeShader(computeShader(program), ...), with
+// an error in the generated main (a call the file's functions do not match: a wrong signature)
+// explained by the signatures the convention expects.
+std::vector<std::uint32_t> compileProgram(const ShaderProgram& program);
+
 }  // namespace shadecheck::shaders

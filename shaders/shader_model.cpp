@@ -137,7 +137,7 @@ struct ShaderBackend final : ModelHandle::Backend {
 
 ModelEntry shaderModel(const ShaderProgram& program, ModelInfo info, std::vector<Preset> presets,
                        const std::string& deviceName, ShaderPlacement placement) {
-    const std::vector<std::uint32_t> spirv = compileComputeShader(computeShader(program), program.file.string(), program.language);
+    const std::vector<std::uint32_t> spirv = compileProgram(program);
     std::shared_ptr<SharedEvaluator> shared;
     if (placement == ShaderPlacement::InProcess)
         shared = std::make_shared<SharedEvaluator>(spirv, parameterLayout(program.parameters).size, deviceName);

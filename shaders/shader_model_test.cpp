@@ -60,6 +60,48 @@ TEST(ShaderModel, ACompileErrorInTheSamplerNamesItsLine) {
     }
 }
 
+// A function with the wrong signature fails where the generated main calls it, a line that is
+// not the user's: the message then says what the convention expects.
+TEST(ShaderModel, AWrongSignatureIsExplainedByTheSignaturesExpected) {
+    const std::string brdf =
+        "analytic\n"
+        "::begin shader\n"
+        "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return vec3(0.3); }\n"
+        "::end shader\n"
+        "::begin isFunc\n"
+        "vec3 sampleBRDF(float u, float v, out vec3 wi) { wi = vec3(0.0, 0.0, 1.0); return wi; }\n"
+        "::end isFunc\n";
+    try {
+        brdfExplorerModel(parseBrdfExplorer(brdf, "wrong.brdf"), kGgxClaims, kDefaultVulkanDevice);
+        ADD_FAILURE() << "compiled";
+    } catch (const ShaderCompileError& e) {
+        EXPECT_NE(std::string(e.what()).find("'sampleBRDF' : no matching overloaded function"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("it expects vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) and, in the "
+                                             "isFunc block, vec3 sampleBRDF(float u, float v, vec3 normal, vec3 tangent, "
+                                             "vec3 bitangent, out vec3 wi, out float pdf)"),
+                  std::string::npos)
+            << e.what();
+    }
+    const ShaderProgram plain{"wrong.glsl", {}, {"vec3 eval(vec3 wi) { return wi; }\n", 1}, ShaderConvention::Plain,
+                              ShaderLanguage::Glsl, ShaderSampler::None, {}};
+    try {
+        compileProgram(plain);
+        ADD_FAILURE() << "compiled";
+    } catch (const ShaderCompileError& e) {
+        EXPECT_NE(std::string(e.what()).find("it expects vec3 eval(vec3 wi, vec3 wo))"), std::string::npos) << e.what();
+    }
+    // An error in the user's own lines gets no such note.
+    const ShaderProgram broken{"broken.glsl", {}, {"vec3 eval(vec3 wi, vec3 wo) { return wi * undefinedThing; }\n", 1},
+                               ShaderConvention::Plain, ShaderLanguage::Glsl, ShaderSampler::None, {}};
+    try {
+        compileProgram(broken);
+        ADD_FAILURE() << "compiled";
+    } catch (const ShaderCompileError& e) {
+        EXPECT_NE(std::string(e.what()).find("broken.glsl:1:"), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()).find("it expects"), std::string::npos) << e.what();
+    }
+}
+
 // The example Lambert's isFunc sampler draws its directions on the device: each record holds the
 // direction, the density the sampler reported (cosθ/π, to float rounding) and f from BRDF; the
 // model declares that it has no pdf(wi, wo), and pdf answers NaN.
