@@ -469,6 +469,16 @@ void reportRecordChecks(const Tally& t, std::initializer_list<const Mismatch*> c
     }
 }
 
+// The verdict of either test from its smallest p-value and its two kinds of check, with its grid.
+void finishResult(ValidationResult& r, double minP, bool statisticalOk, bool deterministicOk, const SphereGrid& grid) {
+    r.figure = minP;
+    r.holds = statisticalOk && deterministicOk;
+    r.statisticalFailure = deterministicOk && !statisticalOk;
+    r.measures.push_back({"grid theta bins", static_cast<double>(grid.thetaBins)});
+    r.measures.push_back({"grid phi bins", static_cast<double>(grid.phiBins)});
+    decide(r);
+}
+
 // The pilot draw that chooses the regions of the samples-only test is this share of its samples.
 constexpr std::uint64_t kPilotShare = 4;
 
@@ -623,12 +633,7 @@ ValidationResult validateSamplingFromSamples(const ModelHandle& model, const Val
             r.curves = {estimated, integrated};
         }
     }
-    r.figure = minP;
-    r.holds = statisticalOk && deterministicOk;
-    r.statisticalFailure = deterministicOk && !statisticalOk;
-    r.measures.push_back({"grid theta bins", static_cast<double>(grid.thetaBins)});
-    r.measures.push_back({"grid phi bins", static_cast<double>(grid.phiBins)});
-    decide(r);
+    finishResult(r, minP, statisticalOk, deterministicOk, grid);
     return r;
 }
 
@@ -730,12 +735,7 @@ ValidationResult validateSampling(const ModelHandle& model, const ValidatorConfi
         r.worst.wo = wos[worstIncidence];
         r.worst.what = "lowest p-value";
     }
-    r.figure = minP;
-    r.holds = statisticalOk && deterministicOk;
-    r.statisticalFailure = deterministicOk && !statisticalOk;
-    r.measures.push_back({"grid theta bins", static_cast<double>(grid.thetaBins)});
-    r.measures.push_back({"grid phi bins", static_cast<double>(grid.phiBins)});
-    decide(r);
+    finishResult(r, minP, statisticalOk, deterministicOk, grid);
     return r;
 }
 
