@@ -127,6 +127,27 @@ private:
     DeclaredPrecision precision_ = DeclaredPrecision::Float64;
 };
 
+// A backend that passes each single call to the handle it wraps, for one that changes only
+// some. Its batches go through its own single calls (Interface's defaults), so a change to one
+// call reaches its batches too; it has no other precision unless it says how to wrap one.
+struct ModelDecorator : ModelHandle::Backend {
+    ModelHandle inner;
+    explicit ModelDecorator(ModelHandle wrapped) : inner(std::move(wrapped)) {
+        info = inner.info();
+        schema = inner.schema();
+        values = inner.parameters();
+    }
+    Rgb<double> eval(const Vec3<double>& wi, const Vec3<double>& wo) const override { return inner.eval(wi, wo); }
+    double pdf(const Vec3<double>& wi, const Vec3<double>& wo) const override { return inner.pdf(wi, wo); }
+    std::optional<BrdfSample<double>> sample(const Vec3<double>& wo, Vec2<double> u, double uLobe) const override {
+        return inner.sample(wo, u, uLobe);
+    }
+    Rgb<long double> evalAt(Precision p, const Vec3<long double>& wi, const Vec3<long double>& wo) const override {
+        return inner.evalAt(p, wi, wo);
+    }
+    bool hasPrecision(Precision p) const override { return inner.hasPrecision(p); }
+};
+
 template <template <typename> class M, HalfInstantiation H>
 struct ModelHandle::Concrete final : ModelHandle::Interface {
     static_assert(ReflectionModel<M<float>> && ReflectionModel<M<double>> &&

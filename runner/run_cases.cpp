@@ -116,9 +116,10 @@ std::vector<ValidationResult> runCases(const std::vector<SuiteCase>& cases, Tier
     std::mutex printing;
     const auto start = std::chrono::steady_clock::now();
     tbb::parallel_for(std::size_t(0), cases.size(), [&](std::size_t i) {
-        // A built-in model's float32 batches run on its SIMD kernel, as in the batch benchmarks.
-        ModelHandle handle = withSimdBatches(*cases[i].model, cases[i].model->create(cases[i].preset->values));
+        ModelHandle handle = cases[i].model->create(cases[i].preset->values);
         if (precision) handle = handle.judgedAt(*precision);
+        // A built-in model's float32 batches run on its SIMD kernel, as in the batch benchmarks.
+        handle = withSimdBatches(*cases[i].model, std::move(handle));
         results[i] = runCase(cases[i], handle, tier, seed);
         std::size_t finished = ++done;
         if (!terminal) return;

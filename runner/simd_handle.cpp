@@ -14,41 +14,22 @@ namespace {
 template <typename T>
 using Aligned = std::vector<T, xsimd::aligned_allocator<T, 64>>;
 
-// Forwards every call to the handle it wraps, except float32 batches of eval.
-class SimdBatches final : public ModelHandle::Backend {
-public:
-    SimdBatches(ModelHandle inner, std::shared_ptr<const BatchEvaluator> kernel)
-        : inner_(std::move(inner)), kernel_(std::move(kernel)) {
-        info = inner_.info();
-        schema = inner_.schema();
-        values = inner_.parameters();
-    }
+// Passes every call to the handle it wraps, except its float32 batches of eval.
+struct SimdBatches final : ModelDecorator {
+    std::shared_ptr<const BatchEvaluator> kernel;
 
-    std::shared_ptr<const Interface> withPrecision(DeclaredPrecision p) const override {
-        return std::make_shared<SimdBatches>(inner_.judgedAt(p), kernel_);
-    }
-    Rgb<double> eval(const Vec3<double>& wi, const Vec3<double>& wo) const override { return inner_.eval(wi, wo); }
-    double pdf(const Vec3<double>& wi, const Vec3<double>& wo) const override { return inner_.pdf(wi, wo); }
-    std::optional<BrdfSample<double>> sample(const Vec3<double>& wo, Vec2<double> u, double uLobe) const override {
-        return inner_.sample(wo, u, uLobe);
-    }
-    Rgb<long double> evalAt(Precision p, const Vec3<long double>& wi, const Vec3<long double>& wo) const override {
-        return inner_.evalAt(p, wi, wo);
-    }
-    bool hasPrecision(Precision p) const override { return inner_.hasPrecision(p); }
-    std::vector<double> pdfBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const override {
-        return inner_.pdfBatch(pairs);
-    }
-    std::vector<std::optional<BrdfSample<double>>> sampleBatch(const Vec3<double>& wo, std::span<const Vec2<double>> u,
-                                                              std::span<const double> uLobe) const override {
-        return inner_.sampleBatch(wo, u, uLobe);
+    SimdBatches(ModelHandle wrapped, std::shared_ptr<const BatchEvaluator> batch)
+        : ModelDecorator(std::move(wrapped)), kernel(std::move(batch)) {}
+
+    std::shared_ptr<const ModelHandle::Backend> withPrecision(DeclaredPrecision p) const override {
+        return std::make_shared<SimdBatches>(inner.judgedAt(p), kernel);
     }
 
     // The pairs rounded to float, as the scalar instantiation rounds them, in arrays padded to a
     // whole number of lanes (the padding evaluates a valid pair and is dropped).
     std::vector<Rgb<double>> evalBatch(std::span<const std::pair<Vec3<double>, Vec3<double>>> pairs) const override {
-        if (inner_.precision() != DeclaredPrecision::Float32 || pairs.empty()) return inner_.evalBatch(pairs);
-        const std::size_t lanes = static_cast<std::size_t>(kernel_->lanes());
+        if (inner.precision() != DeclaredPrecision::Float32 || pairs.empty()) return inner.evalBatch(pairs);
+        const std::size_t lanes = static_cast<std::size_t>(kernel->lanes());
         const std::size_t padded = (pairs.size() + lanes - 1) / lanes * lanes;
         Aligned<float> in[6], out[3];
         for (auto& a : in) a.assign(padded, 0.0f);
@@ -58,16 +39,12 @@ public:
             const double c[6] = {wi.x, wi.y, wi.z, wo.x, wo.y, wo.z};
             for (int j = 0; j < 6; ++j) in[j][k] = static_cast<float>(c[j]);
         }
-        kernel_->evalRgb({in[0].data(), in[1].data(), in[2].data()}, {in[3].data(), in[4].data(), in[5].data()},
+        kernel->evalRgb({in[0].data(), in[1].data(), in[2].data()}, {in[3].data(), in[4].data(), in[5].data()},
                          {out[0].data(), out[1].data(), out[2].data()}, padded);
         std::vector<Rgb<double>> f(pairs.size());
         for (std::size_t k = 0; k < pairs.size(); ++k) f[k] = {out[0][k], out[1][k], out[2][k]};
         return f;
     }
-
-private:
-    ModelHandle inner_;
-    std::shared_ptr<const BatchEvaluator> kernel_;
 };
 
 bool hasBatchKernel(const ModelEntry& entry) {
@@ -79,7 +56,7 @@ bool hasBatchKernel(const ModelEntry& entry) {
 }  // namespace
 
 ModelHandle withSimdBatches(const ModelEntry& entry, ModelHandle handle, Isa isa) {
-    if (!hasBatchKernel(entry)) return handle;
+    if (handle.precision() != DeclaredPrecision::Float32 || !hasBatchKernel(entry)) return handle;
     auto kernel = std::make_shared<const BatchEvaluator>(entry.info.name, handle.parameters(), isa);
     const DeclaredPrecision precision = handle.precision();
     return ModelHandle(std::make_shared<SimdBatches>(std::move(handle), std::move(kernel)), precision);

@@ -8,8 +8,8 @@
 
 namespace shadecheck {
 
-// `handle` (made by `entry`, a built-in model with batch kernels) evaluating its float32 batches
-// on `isa`'s kernel; any other handle, and every other call, as it was. The kernels equal the
+// `handle` (made by `entry`, a built-in model with batch kernels, judged in float32) evaluating its
+// batches on `isa`'s kernel; any other handle, and every other call, as it was. The kernels equal the
 // scalar float instantiation to the bit except where they call xsimd::pow for std::pow
 // (batchCallsLibraryPow). Throws IsaError when the CPU lacks `isa`.
 ModelHandle withSimdBatches(const ModelEntry& entry, ModelHandle handle, Isa isa = selectedIsa());

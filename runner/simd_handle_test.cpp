@@ -40,8 +40,7 @@ TEST_P(SimdHandle, Float32BatchesEqualTheScalarPathOnEveryPresetOfEveryBatchMode
         ++models;
         for (const Preset& preset : entry->presets) {
             const ModelHandle scalar = entry->create(preset.values).judgedAt(DeclaredPrecision::Float32);
-            const ModelHandle simd =
-                withSimdBatches(*entry, entry->create(preset.values), GetParam()).judgedAt(DeclaredPrecision::Float32);
+            const ModelHandle simd = withSimdBatches(*entry, scalar, GetParam());
             EXPECT_EQ(simd.precision(), DeclaredPrecision::Float32);
             const std::vector<Rgb<double>> batch = simd.evalBatch(pairs);
             ASSERT_EQ(batch.size(), pairs.size());
@@ -59,8 +58,8 @@ TEST_P(SimdHandle, Float32BatchesEqualTheScalarPathOnEveryPresetOfEveryBatchMode
 
 INSTANTIATE_TEST_SUITE_P(EveryIsa, SimdHandle, ::testing::ValuesIn(kAllIsas), testing::isaTestName);
 
-// The wrapper changes float32 batches only: in float64 the model's own double instantiation
-// answers, and a model without a kernel is returned as it was.
+// The wrapper changes float32 batches only: a float64 handle is returned as it was, as is a model
+// without a kernel; a wrapped handle judged in float64 again answers with its double instantiation.
 TEST(SimdHandleTest, Float64BatchesAndModelsWithoutKernelsAreUnchanged) {
     const auto pairs = randomPairs();
     const ModelEntry* ggx = findModel("cook-torrance-ggx-smith-correlated-schlick");
@@ -70,6 +69,11 @@ TEST(SimdHandleTest, Float64BatchesAndModelsWithoutKernelsAreUnchanged) {
     const std::vector<Rgb<double>> a = plain.evalBatch(pairs), b = wrapped.evalBatch(pairs);
     for (std::size_t k = 0; k < pairs.size(); ++k)
         for (int c = 0; c < 3; ++c) ASSERT_EQ(a[k][c], b[k][c]) << k;
+    const ModelHandle back = withSimdBatches(*ggx, plain.judgedAt(DeclaredPrecision::Float32)).judgedAt(DeclaredPrecision::Float64);
+    EXPECT_EQ(back.precision(), DeclaredPrecision::Float64);
+    const std::vector<Rgb<double>> c = back.evalBatch(pairs);
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+        for (int channel = 0; channel < 3; ++channel) ASSERT_EQ(a[k][channel], c[k][channel]) << k;
     const ModelEntry* mirror = findModel("mirror");
     ASSERT_NE(mirror, nullptr);
     const ModelHandle handle = withSimdBatches(*mirror, mirror->create(mirror->presets.front().values));

@@ -20,18 +20,11 @@ namespace {
 // A built-in model seen as a samples-only sampler: pdf(wi, wo) is NaN; each sample's reported
 // density may be changed by `density` (its weight recomputed from it) or the sample dropped by
 // `keep`.
-struct SamplesOnly final : ModelHandle::Backend {
-    ModelHandle inner;
+struct SamplesOnly final : ModelDecorator {
     std::function<double(const BrdfSample<double>&, const Vec3<double>& wo)> density;
     std::function<bool(const Vec3<double>& wi)> keep;
 
-    explicit SamplesOnly(ModelHandle m) : inner(std::move(m)) {
-        info = inner.info();
-        info.samplerDensity = SamplerDensity::AtSamplesOnly;
-        schema = inner.schema();
-        values = inner.parameters();
-    }
-    Rgb<double> eval(const Vec3<double>& wi, const Vec3<double>& wo) const override { return inner.eval(wi, wo); }
+    explicit SamplesOnly(ModelHandle m) : ModelDecorator(std::move(m)) { info.samplerDensity = SamplerDensity::AtSamplesOnly; }
     double pdf(const Vec3<double>&, const Vec3<double>&) const override { return std::numeric_limits<double>::quiet_NaN(); }
     std::optional<BrdfSample<double>> sample(const Vec3<double>& wo, Vec2<double> u, double uLobe) const override {
         std::optional<BrdfSample<double>> s = inner.sample(wo, u, uLobe);
@@ -40,10 +33,6 @@ struct SamplesOnly final : ModelHandle::Backend {
         if (density) return makeSample(s->wi, s->f, density(*s, wo), s->lobe);
         return s;
     }
-    Rgb<long double> evalAt(Precision p, const Vec3<long double>& wi, const Vec3<long double>& wo) const override {
-        return inner.evalAt(p, wi, wo);
-    }
-    bool hasPrecision(Precision p) const override { return inner.hasPrecision(p); }
 };
 
 ModelHandle typical(const char* model) {
