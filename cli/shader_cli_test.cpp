@@ -4,7 +4,6 @@
 // .brdf file is reported unclaimed; each broken example fails the validator of its fault.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -204,6 +203,8 @@ TEST_F(ShaderCommands, AShaderThatHangsFailsItsCaseAndTheRunGoesOn) {
 // unrolled sines: not done after 120 s on this 2-core machine, 2 GB by then): the parent only
 // compiles it to SPIR-V, so the run does not wait on the driver; each case's child is stopped at
 // the limit, and every validator of the shader fails on that one hang; the report holds them all.
+// (That the parent makes no pipeline is shaders.ShaderModel.InWorkersTheParentCompilesButOpensNoDevice;
+// a parent that did would hang here until CTest's timeout.)
 TEST_F(ShaderCommands, AShaderWhosePipelineNeverFinishesFailsItsCasesAndTheReportIsWritten) {
     const fs::path glsl = dir_ / "unrolled.glsl";
     std::ofstream(glsl) << "#extension GL_EXT_control_flow_attributes : require\n"
@@ -215,10 +216,8 @@ TEST_F(ShaderCommands, AShaderWhosePipelineNeverFinishesFailsItsCasesAndTheRepor
                            "}\n";
     std::ofstream(dir_ / "unrolled.json") << R"({"parameters": []})";
     const fs::path json = dir_ / "unrolled-report.json";
-    const auto start = std::chrono::steady_clock::now();
     const ChildOutcome run =
         runShadecheck({"validate", "--glsl", glsl.string(), "--plugin-timeout", "2", "--json", json.string()});
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(run.exitCode, 1) << run.output << run.errorOutput;
     const Report report = readJsonReport(json);
     ASSERT_EQ(report.results.size(), 7u) << run.output;  // every validator of its one preset
@@ -229,10 +228,6 @@ TEST_F(ShaderCommands, AShaderWhosePipelineNeverFinishesFailsItsCasesAndTheRepor
                   std::string::npos)
             << r.message;
     }
-    // Not a speed figure: a run that waited for the pipeline in the parent would take the
-    // driver's minutes; one child stopped at 2 s (the validators after it fail on the same hang)
-    // takes seconds.
-    EXPECT_LT(seconds, 60.0) << run.output;
 }
 
 // Pinned values of the GLSL GGX: the same shader passes against them; a changed one under the

@@ -131,6 +131,24 @@ TEST(ShaderModel, AnIsFuncSamplerDrawsOnTheDeviceAndReportsItsDensityOnlyAtItsSa
     EXPECT_EQ(samples, 64);
 }
 
+// Loaded for worker processes, a shader is compiled (errors surface) and its device looked up
+// (the summary names it), but no evaluator exists: create throws instead of evaluating.
+TEST(ShaderModel, InWorkersTheParentCompilesButOpensNoDevice) {
+    const ModelEntry model = brdfExplorerModel(readBrdfExplorerFile(kExamples / "ggx.brdf"), kGgxClaims,
+                                               kDefaultVulkanDevice, ShaderPlacement::InWorkers);
+    EXPECT_NE(model.info.summary.find("on llvmpipe"), std::string::npos) << model.info.summary;
+    ASSERT_NE(model.findPreset("typical"), nullptr);
+    EXPECT_THROW(model.create(model.findPreset("typical")->values), std::logic_error);
+    EXPECT_THROW(brdfExplorerModel(readBrdfExplorerFile(kExamples / "ggx.brdf"), kGgxClaims, "no-such-gpu",
+                                   ShaderPlacement::InWorkers),
+                 VulkanDeviceNotFound);
+    const std::string broken = "analytic\n::begin shader\nvec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return q; }\n"
+                               "::end shader\n";
+    EXPECT_THROW(brdfExplorerModel(parseBrdfExplorer(broken, "q.brdf"), kGgxClaims, kDefaultVulkanDevice,
+                                   ShaderPlacement::InWorkers),
+                 ShaderCompileError);
+}
+
 TEST(ShaderModel, RunsOnLavapipeByDefaultAndNamesIt) {
     const ModelEntry model = brdfExplorerModel(readBrdfExplorerFile(kExamples / "ggx.brdf"), kGgxClaims, kDefaultVulkanDevice);
     EXPECT_EQ(model.info.name, "ggx");
