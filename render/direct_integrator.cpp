@@ -5,15 +5,9 @@
 #include "models/frame.h"
 #include "models/registry.h"
 #include "render/lights.h"
+#include "render/povray_depths.h"
 
 namespace shadecheck::render {
-namespace {
-
-constexpr double kEpsilon = 1e-10;         // POV-Ray's back-face light test
-constexpr double kMinIsectDepth = 1e-4;    // POV-Ray's minimum hit distance
-constexpr double kShadowTolerance = 1e-3;  // POV-Ray's shadow window (1e-3, dist − 1e-3)
-
-}  // namespace
 
 std::vector<ModelHandle> materialHandles(const Scene& scene, const char* integrator) {
     std::vector<ModelHandle> handles;
@@ -43,7 +37,7 @@ Rgbd DirectIntegrator::trace(const Ray& ray) const {
     for (const Light& light : scene_.lights) {
         const LightSample ls = sampleLight(light, point);
         const double cosThetaI = dot(normal, ls.toLight);
-        if (cosThetaI < kEpsilon) continue;
+        if (cosThetaI < kBackFaceEpsilon) continue;
         if (!light.shadowless &&
             tracer_.occluded({point, ls.toLight}, kShadowTolerance, ls.distance - kShadowTolerance))
             continue;

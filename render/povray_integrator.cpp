@@ -7,13 +7,12 @@
 #include <utility>
 
 #include "render/lights.h"
+#include "render/povray_depths.h"
 
 namespace shadecheck::render {
 namespace {
 
 constexpr double kEpsilon = 1e-10;
-constexpr double kMinIsectDepth = 1e-4;    // every ray's minimum hit distance
-constexpr double kShadowTolerance = 1e-3;  // shadow window (1e-3, dist − 1e-3)
 
 bool nearZero(const Rgbd& c) { return std::abs(c.r) < kEpsilon && std::abs(c.g) < kEpsilon && std::abs(c.b) < kEpsilon; }
 
@@ -84,7 +83,7 @@ void PovrayIntegrator::queryLight(const Light& light, const SurfacePoint& s, Lig
     if (nearZero(q.sample.color)) return;
     // §2.4: lights behind the (viewer-facing) surface contribute nothing at all.
     q.cosThetaI = dot(s.normal, q.sample.toLight);
-    if (q.cosThetaI < kEpsilon) return;
+    if (q.cosThetaI < kBackFaceEpsilon) return;
     q.contributes = true;
     q.needsShadowRay = (Features & kShadows) && !light.shadowless;
 }

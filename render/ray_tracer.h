@@ -39,6 +39,9 @@ struct Primitive {
 // Up to kPacketSize rays traced together (Embree's rtcIntersect16 / rtcOccluded16): coherent rays,
 // such as a block of pixels or their shadow rays toward one light, share one BVH traversal.
 inline constexpr int kPacketSize = 16;
+// A packet of primary rays is a square block of pixels this many on a side.
+inline constexpr int kPacketSide = 4;
+static_assert(kPacketSide * kPacketSide == kPacketSize);
 
 struct RayPacket {
     std::array<Ray, kPacketSize> rays{};

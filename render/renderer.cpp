@@ -43,27 +43,25 @@ Image renderScene(const Scene& scene, const RayTracer& tracer, const RenderOptio
             });
         return image;
     }
-    // povray: blocks of kBlockSide × kBlockSide pixels traced as one packet of primary rays.
-    constexpr int kBlockSide = 4;
-    static_assert(kBlockSide * kBlockSide == kPacketSize);
+    // povray: blocks of kPacketSide × kPacketSide pixels traced as one packet of primary rays.
     const PovrayPacketPath path = povrayPacketPathFor(features);
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, height, tile, 0, width, tile), [&](const tbb::blocked_range2d<int>& r) {
             RayPacket packet;
             PovrayIntegrator::PacketScratch scratch;
             std::array<Rgbd, kPacketSize> colors;
-            for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += kBlockSide) {
-                for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += kBlockSide) {
+            for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += kPacketSide) {
+                for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += kPacketSide) {
                     packet.active = 0;
                     for (int k = 0; k < kPacketSize; ++k) {
-                        const int x = x0 + k % kBlockSide, y = y0 + k / kBlockSide;
+                        const int x = x0 + k % kPacketSide, y = y0 + k / kPacketSide;
                         if (x >= r.cols().end() || y >= r.rows().end()) continue;
                         packet.rays[k] = camera.primaryRay(x, y);
                         packet.active |= 1u << k;
                     }
                     (povray.*path)(packet, scratch, colors);
                     for (int k = 0; k < kPacketSize; ++k)
-                        if ((packet.active >> k) & 1u) store(x0 + k % kBlockSide, y0 + k / kBlockSide, colors[k]);
+                        if ((packet.active >> k) & 1u) store(x0 + k % kPacketSide, y0 + k / kPacketSide, colors[k]);
                 }
             }
         });

@@ -1,11 +1,13 @@
 #include "bench/tool/trace_limit.h"
 
 #include <chrono>
+#include <cmath>
 #include <vector>
 
 #include "bench/median.h"
 #include "render/camera.h"
 #include "render/lights.h"
+#include "render/povray_depths.h"
 
 namespace shadecheck::bench {
 
@@ -13,20 +15,14 @@ using namespace render;
 
 namespace {
 
-// The povray integrator's constants (render/povray_integrator.cpp).
-constexpr double kMinIsectDepth = 1e-4;
-constexpr double kShadowTolerance = 1e-3;
-constexpr double kEpsilon = 1e-10;
-constexpr int kBlockSide = 4;
-
 std::vector<RayPacket> primaryPackets(const Scene& scene, int width, int height) {
     const Camera camera = makeCamera(scene.camera, width, height);
     std::vector<RayPacket> packets;
-    for (int y0 = 0; y0 < height; y0 += kBlockSide)
-        for (int x0 = 0; x0 < width; x0 += kBlockSide) {
+    for (int y0 = 0; y0 < height; y0 += kPacketSide)
+        for (int x0 = 0; x0 < width; x0 += kPacketSide) {
             RayPacket& p = packets.emplace_back();
             for (int k = 0; k < kPacketSize; ++k) {
-                const int x = x0 + k % kBlockSide, y = y0 + k / kBlockSide;
+                const int x = x0 + k % kPacketSide, y = y0 + k / kPacketSide;
                 if (x >= width || y >= height) continue;
                 p.rays[k] = camera.primaryRay(x, y);
                 p.active |= 1u << k;
@@ -49,7 +45,9 @@ std::vector<RayPacket> shadowPackets(const Scene& scene, const std::vector<RayPa
                 const Vec3d point = ray.origin + hit->t * ray.direction;
                 const Vec3d normal = dot(hit->normal, ray.direction) > 0.0 ? -hit->normal : hit->normal;
                 const LightSample s = sampleLight(light, point);
-                if (dot(normal, s.toLight) < kEpsilon) continue;
+                const bool black = std::abs(s.color.r) < kBackFaceEpsilon && std::abs(s.color.g) < kBackFaceEpsilon &&
+                                   std::abs(s.color.b) < kBackFaceEpsilon;
+                if (black || dot(normal, s.toLight) < kBackFaceEpsilon) continue;
                 shadow.rays[k] = {point, s.toLight};
                 shadow.tMax[k] = s.distance - kShadowTolerance;
                 shadow.active |= 1u << k;

@@ -20,8 +20,8 @@ struct TraceLimit {
 };
 
 // Primary rays of 4×4 pixel blocks as the renderer traces them; shadow rays toward every light
-// from each hit that faces it (N·L ≥ 1e-10 with N toward the viewer), as the renderer casts them,
-// shadowless lights and non-shadow-casting objects included as the tracer treats them.
+// that casts shadows from each hit that faces it and that it lights (N·L ≥ 1e-10 with N toward
+// the viewer, colour not black), as the renderer casts them.
 TraceLimit measureTraceLimit(const render::Scene& scene, const render::RayTracer& tracer, int width, int height,
                              int repetitions);
 
