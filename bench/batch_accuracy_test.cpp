@@ -88,7 +88,7 @@ TEST_P(BatchAccuracy, BlinnPhongNormalizedPolyPow47) {
     expectWithin(nameOf<BlinnPhongNormalizedPolyPow47>(), PolynomialPow<4, 7>::errorBound(kBlinnPhongExponent) + kBlinnPhongRoundingBound);
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIsa, BatchAccuracy, ::testing::ValuesIn(kBatchIsas), testing::isaTestName);
+INSTANTIATE_TEST_SUITE_P(EveryIsa, BatchAccuracy, ::testing::ValuesIn(kKernelIsas), testing::isaTestName);
 
 }  // namespace
 }  // namespace shadecheck

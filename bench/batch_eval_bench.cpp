@@ -111,13 +111,13 @@ void sizes(benchmark::internal::Benchmark* b) { b->Arg(kL1Pairs)->Arg(kL2Pairs)-
 std::vector<Isa> isasToRun(std::string& skipped) {
     const char* requested = std::getenv(kIsaVariable);
     if (requested && *requested && std::string_view(requested) != "native") {
-        const Isa isa = batchKernelIsa(selectedIsa());
+        const Isa isa = kernelIsa(selectedIsa());
         skipped = "every ISA but " + std::string(isaName(isa)) + " (" + kIsaVariable + "=" + requested + ")";
         return {isa};
     }
     std::vector<Isa> isas;
     std::string lacking;
-    for (Isa isa : kBatchIsas) {
+    for (Isa isa : kKernelIsas) {
         if (cpuSupports(isa)) {
             isas.push_back(isa);
             continue;

@@ -143,7 +143,7 @@ TradeAxis simdAxis(TradeSize size) {
         {"polypow24", BlinnPhongNormalizedPolyPow24<double>::info().name},
         {"polypow35", BlinnPhongNormalizedPolyPow35<double>::info().name},
         {"polypow47", BlinnPhongNormalizedPolyPow47<double>::info().name}};
-    for (Isa isa : kBatchIsas) {
+    for (Isa isa : kKernelIsas) {
         if (!cpuSupports(isa)) continue;
         for (const auto& [pow, model] : pows) {
             const BatchEvaluator batch(model, values, isa);

@@ -64,8 +64,6 @@ bool callsLibraryPow(std::string_view name, batch::ModelList<M...>) {
 
 bool batchCallsLibraryPow(std::string_view model) { return callsLibraryPow(model, batch::BatchModels{}); }
 
-Isa batchKernelIsa(Isa isa) { return isa == Isa::Avx ? Isa::Sse42 : isa; }
-
 std::vector<std::string> batchModelNames() {
     std::vector<std::string> names;
     for (const batch::Kernel& k : tableFor(Isa::Sse2).kernels) names.push_back(k.model);
@@ -77,7 +75,7 @@ BatchEvaluator::BatchEvaluator(std::string_view model, const ParameterSet& value
     const ModelEntry* entry = findModel(model);
     if (!entry) throw std::invalid_argument("batch evaluation: no built-in model '" + std::string(model) + "'");
     entry->create(values);  // the registry's parameter checks, in baseline code, before any kernel runs
-    const batch::KernelTable& table = tableFor(batchKernelIsa(isa));
+    const batch::KernelTable& table = tableFor(kernelIsa(isa));
     for (const batch::Kernel& k : table.kernels) {
         if (k.model != model) continue;
         model_ = std::shared_ptr<const void>(k.make(values), k.destroy);
@@ -93,7 +91,7 @@ BatchEvaluator::BatchEvaluator(std::string_view model, const ParameterSet& value
 
 void batchPolynomialPow35(Isa isa, const float* x, const float* n, float* out, std::size_t count) {
     requireCpuSupport(isa);
-    tableFor(batchKernelIsa(isa)).polynomialPow35(x, n, out, count);
+    tableFor(kernelIsa(isa)).polynomialPow35(x, n, out, count);
 }
 
 }  // namespace shadecheck

@@ -19,12 +19,6 @@
 
 namespace shadecheck {
 
-// The instruction sets with batch kernels of their own: 4, 4, 8 and 16 float lanes.
-inline constexpr std::array kBatchIsas{Isa::Sse2, Isa::Sse42, Isa::Avx2, Isa::Avx512};
-
-// The kernel an ISA runs: its own, or for AVX (no FMA, no 8-wide integers) the SSE4.2 one.
-Isa batchKernelIsa(Isa isa);
-
 // The built-in models that have batch kernels, by registry name.
 std::vector<std::string> batchModelNames();
 
@@ -57,7 +51,7 @@ public:
         evalRgb_(model_.get(), wi, wo, out, n);
     }
 
-    Isa isa() const { return isa_; }  // the kernel's ISA (batchKernelIsa of the one asked for)
+    Isa isa() const { return isa_; }  // the kernel's ISA (kernelIsa of the one asked for)
     int lanes() const { return lanes_; }
     std::string_view arch() const { return arch_; }  // xsimd's name for it ("avx512bw", "fma3<avx2>")
 

@@ -4,7 +4,6 @@
 #include "models/batch_kernels.h"
 
 #include <array>
-#include <type_traits>
 
 #include "models/batch_models.h"
 #include "models/simd.h"
@@ -15,13 +14,7 @@ namespace {
 using Arch = xsimd::default_arch;
 using Batch = xsimd::batch<float, Arch>;
 
-constexpr Isa isaOf() {
-    if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) return Isa::Avx512;
-    else if constexpr (std::is_base_of_v<xsimd::avx2, Arch>) return Isa::Avx2;
-    else if constexpr (std::is_base_of_v<xsimd::sse4_2, Arch>) return Isa::Sse42;
-    else return Isa::Sse2;
-}
-constexpr Isa kThisIsa = isaOf();
+constexpr Isa kThisIsa = isaOfArch<Arch>();
 
 template <template <typename> class M>
 Kernel kernel() {

@@ -34,7 +34,7 @@ struct KernelTable {
     void (*polynomialPow35)(const float* x, const float* n, float* out, std::size_t count);
 };
 
-// Defined by the translation unit built for `isa` (one object library per ISA in kBatchIsas).
+// Defined by the translation unit built for `isa` (one object library per ISA in kKernelIsas).
 template <Isa isa>
 const KernelTable& kernelTable();
 

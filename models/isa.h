@@ -18,6 +18,13 @@ enum class Isa { Sse2, Sse42, Avx, Avx2, Avx512 };
 
 inline constexpr std::array kAllIsas{Isa::Sse2, Isa::Sse42, Isa::Avx, Isa::Avx2, Isa::Avx512};
 
+// The instruction sets that per-ISA kernels (shadecheck_add_isa_kernels: the batch evaluation, the
+// renderer's shape lists) are built for: 4, 4, 8 and 16 float lanes, half as many doubles.
+inline constexpr std::array kKernelIsas{Isa::Sse2, Isa::Sse42, Isa::Avx2, Isa::Avx512};
+
+// The kernels an ISA runs: its own, or for AVX (no FMA, no 8-wide integers) the SSE4.2 ones.
+constexpr Isa kernelIsa(Isa isa) { return isa == Isa::Avx ? Isa::Sse42 : isa; }
+
 inline constexpr const char* kIsaVariable = "SHADECHECK_ISA";
 
 // "sse2", "sse4.2", "avx", "avx2", "avx512": the names SHADECHECK_ISA takes, and Embree's.

@@ -13,11 +13,21 @@
 #include <type_traits>
 
 #include "models/direction_arrays.h"
+#include "models/isa.h"
 #include "models/pow.h"
 #include "models/scalar.h"
 #include "models/vec.h"
 
 namespace shadecheck {
+
+// The ISA an xsimd architecture stands for: how a per-ISA kernel translation unit names itself.
+template <class Arch>
+constexpr Isa isaOfArch() {
+    if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) return Isa::Avx512;
+    else if constexpr (std::is_base_of_v<xsimd::avx2, Arch>) return Isa::Avx2;
+    else if constexpr (std::is_base_of_v<xsimd::sse4_2, Arch>) return Isa::Sse42;
+    else return Isa::Sse2;
+}
 
 template <class T, class A>
 inline const xsimd::batch<T, A> kPi<xsimd::batch<T, A>>(std::numbers::pi_v<T>);

@@ -59,7 +59,7 @@ TEST_P(Simd, EveryModelsBatchEqualsScalarToTheBit) {
         ASSERT_NE(entry, nullptr) << name;
         const ParameterSet values = ParameterSet::defaults(entry->schema);
         const BatchEvaluator batch(name, values, GetParam());
-        EXPECT_EQ(batch.isa(), batchKernelIsa(GetParam()));
+        EXPECT_EQ(batch.isa(), kernelIsa(GetParam()));
         batch.evalGreen(wi, wo, out.data(), kPairs);
         const FloatGreen scalar = scalarFloatGreen(name, values);
         for (std::size_t i = 0; i < kPairs; ++i) {

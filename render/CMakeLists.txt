@@ -5,6 +5,7 @@ add_library(shadecheck_render STATIC
   mesh.cpp
   camera.cpp
   ray_tracer.cpp
+  shape_list.cpp
   lights.cpp
   povray_integrator.cpp
   direct_integrator.cpp
@@ -14,6 +15,8 @@ add_library(shadecheck_render STATIC
   image_compare.cpp
   povray_export.cpp)
 add_library(shadecheck::render ALIAS shadecheck_render)
+# The shape list's packet queries, one build per ISA, chosen at run time (shape_list_kernels.h).
+shadecheck_add_isa_kernels(shadecheck_render SOURCE shape_list_kernels.cpp LIBRARIES shadecheck::models)
 target_link_libraries(shadecheck_render
   PUBLIC shadecheck::models shadecheck::options
   PRIVATE shadecheck::io embree TBB::tbb nlohmann_json::nlohmann_json)

@@ -37,6 +37,21 @@ const char* kMixedScene = R"({
   ]
 })";
 
+// Every analytic shape and no mesh: a RayTracer tests them as a shape list, no BVH.
+const char* kAnalyticScene = R"({
+  "image": {"width": 8, "height": 8},
+  "camera": {"location": [0, 2, -6], "look_at": [0, 0.5, 0]},
+  "lights": [{"position": [-3, 6, -4]}],
+  "objects": [
+    {"type": "plane", "normal": [0, 1, 0], "distance": 0, "pigment": 0.8},
+    {"type": "plane", "normal": [0.3, 0, -1], "distance": 5, "pigment": 0.8, "no_shadow": true},
+    {"type": "sphere", "center": [-1.5, 1, 0], "radius": 0.8, "pigment": 0.5},
+    {"type": "sphere", "center": [0.2, 1.2, 1.5], "radius": 0.7, "pigment": 0.5, "no_shadow": true},
+    {"type": "box", "corner1": [0.5, 0, -0.5], "corner2": [1.5, 1, 0.5], "pigment": 0.5},
+    {"type": "box", "corner1": [-0.5, 2, 1], "corner2": [0.5, 2.5, -1], "pigment": 0.5, "no_shadow": true}
+  ]
+})";
+
 // Rays from points around the scene toward points inside it: many hit each shape, some miss.
 std::vector<Ray> randomRays(std::size_t count, unsigned seed) {
     std::mt19937 rng(seed);
@@ -61,8 +76,11 @@ TEST_F(Packets, EmbreeRunsTheSelectedInstructionSet) {
         << isaName(tracer.isa());
 }
 
-TEST_F(Packets, EveryLaneGetsTheSingleRayHit) {
-    const Scene scene = parseScene(kMixedScene, "mixed.json", ".");
+// The scenes whose packets are checked: Embree's (kMixedScene has a mesh) and the shape list's.
+class PacketQueries : public shadecheck::testing::UnderSelectedIsa, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(PacketQueries, EveryLaneGetsTheSingleRayHit) {
+    const Scene scene = parseScene(GetParam(), "scene.json", ".");
     const RayTracer tracer(scene);
     const std::vector<Ray> rays = randomRays(16 * 200, 7);
     int hits = 0;
@@ -94,8 +112,8 @@ TEST_F(Packets, EveryLaneGetsTheSingleRayHit) {
     EXPECT_GT(hits, 16 * 100);  // the rays do reach the shapes
 }
 
-TEST_F(Packets, EveryLaneGetsTheSingleRayOcclusion) {
-    const Scene scene = parseScene(kMixedScene, "mixed.json", ".");
+TEST_P(PacketQueries, EveryLaneGetsTheSingleRayOcclusion) {
+    const Scene scene = parseScene(GetParam(), "scene.json", ".");
     const RayTracer tracer(scene);
     const std::vector<Ray> rays = randomRays(16 * 200, 11);
     std::uniform_real_distribution<double> length(0.5, 8.0);
@@ -121,6 +139,47 @@ TEST_F(Packets, EveryLaneGetsTheSingleRayOcclusion) {
     EXPECT_LT(blocked, 16 * 190);
 }
 
+INSTANTIATE_TEST_SUITE_P(EmbreeAndShapeList, PacketQueries, ::testing::Values(kMixedScene, kAnalyticScene),
+                         [](const ::testing::TestParamInfo<const char*>& param) { return param.index == 0 ? std::string("Embree") : std::string("ShapeList"); });
+
+TEST_F(Packets, AnAnalyticSceneIsAShapeListAndAMeshSceneIsInEmbree) {
+    EXPECT_TRUE(RayTracer(parseScene(kAnalyticScene, "analytic.json", ".")).usesShapeList());
+    EXPECT_FALSE(RayTracer(parseScene(kAnalyticScene, "analytic.json", "."), selectedIsa(), Acceleration::Bvh).usesShapeList());
+    EXPECT_FALSE(RayTracer(parseScene(kMixedScene, "mixed.json", ".")).usesShapeList());
+}
+
+// The shape list evaluates the formulas Embree's user geometry calls back, so both give the same
+// hits to the bit; only which of two shapes at exactly the same root wins could differ (the list
+// takes them in a fixed order, Embree in its traversal's), which random rays never meet.
+TEST_F(Packets, TheShapeListGivesEmbreesHits) {
+    const Scene scene = parseScene(kAnalyticScene, "analytic.json", ".");
+    const RayTracer list(scene), bvh(scene, selectedIsa(), Acceleration::Bvh);
+    ASSERT_TRUE(list.usesShapeList());
+    const std::vector<Ray> rays = randomRays(4000, 5);
+    int hits = 0, blocked = 0;
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> length(0.5, 8.0);
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+        const auto a = list.intersect(rays[k], 1e-4), b = bvh.intersect(rays[k], 1e-4);
+        ASSERT_EQ(a.has_value(), b.has_value()) << "ray " << k;
+        if (a) {
+            ++hits;
+            EXPECT_EQ(a->object, b->object) << "ray " << k;
+            EXPECT_EQ(a->t, b->t) << "ray " << k;
+            EXPECT_EQ(a->normal.x, b->normal.x) << "ray " << k;
+            EXPECT_EQ(a->normal.y, b->normal.y) << "ray " << k;
+            EXPECT_EQ(a->normal.z, b->normal.z) << "ray " << k;
+        }
+        const double tMax = length(rng);
+        const bool occluded = list.occluded(rays[k], 1e-3, tMax);
+        EXPECT_EQ(occluded, bvh.occluded(rays[k], 1e-3, tMax)) << "ray " << k;
+        blocked += occluded;
+    }
+    EXPECT_GT(hits, 2000);
+    EXPECT_GT(blocked, 200);
+    EXPECT_LT(blocked, 3800);
+}
+
 // The renderer's packet path against the one-ray general path (PovrayIntegrator::trace) on every
 // reference scene. Both evaluate the same double formulas in the same order on the same hits, so
 // the images agree to the bit wherever the same triangle is hit; at a shared mesh edge the float
@@ -134,6 +193,14 @@ TEST_F(Packets, RendererMatchesTheOneRayGeneralPathOnEveryReferenceScene) {
         const Scene scene = loadScene(std::filesystem::path(SHADECHECK_REFERENCES_DIR) / name / "scene.json");
         const RayTracer tracer(scene);
         const Image packed = renderScene(scene, tracer);
+        if (tracer.usesShapeList()) {
+            // The shape list's image is Embree's, to the bit.
+            const RayTracer bvh(scene, selectedIsa(), Acceleration::Bvh);
+            const Image embree = renderScene(scene, bvh);
+            std::size_t differing = 0;
+            for (std::size_t i = 0; i < packed.pixels.size(); ++i) differing += packed.pixels[i] != embree.pixels[i];
+            EXPECT_EQ(differing, 0u) << name << ": channels that differ from Embree's render";
+        }
         const PovrayIntegrator povray(scene, tracer);
         const Camera camera = makeCamera(scene.camera, scene.width, scene.height);
         double worst = 0.0;

@@ -8,12 +8,6 @@
 namespace shadecheck::render {
 namespace {
 
-// POV-Ray 3.7 constants (backend/configbackend.h): per-shape minimum and maximum roots and the
-// degeneracy threshold.
-constexpr double kDepthTolerance = 1e-6;
-constexpr double kMaxDistance = 1e7;
-constexpr double kEpsilon = 1e-10;
-
 constexpr unsigned kMaskVisible = 1u;
 constexpr unsigned kMaskShadow = 2u;
 
@@ -40,100 +34,11 @@ struct DoubleContext {
     }
 };
 
-// Roots of a shape along a ray, nearest first, with their normals; at most two.
-struct Roots {
-    int count = 0;
-    double t[2]{};
-    Vec3d normal[2];
-    void add(double depth, const Vec3d& n) {
-        if (depth > kDepthTolerance && depth < kMaxDistance) {
-            t[count] = depth;
-            normal[count] = n;
-            ++count;
-        }
-    }
-};
-
-// POV-Ray's Sphere::Intersect (backend/shape/spheres.cpp).
-Roots sphereRoots(const Primitive& s, const Ray& ray) {
-    Roots roots;
-    const Vec3d oc = s.center - ray.origin;
-    const double ocSquared = dot(oc, oc);
-    const double tClosest = dot(oc, ray.direction);
-    const double r2 = s.radius * s.radius;
-    if (ocSquared >= r2 && tClosest < kEpsilon) return roots;
-    const double halfChord2 = r2 - ocSquared + tClosest * tClosest;
-    if (!(halfChord2 > kEpsilon)) return roots;
-    const double halfChord = std::sqrt(halfChord2);
-    for (double depth : {tClosest - halfChord, tClosest + halfChord})
-        roots.add(depth, (ray.origin + depth * ray.direction - s.center) / s.radius);
-    return roots;
-}
-
-// POV-Ray's Plane::Intersect: normal·P = distance. The root, or +∞ for none.
-inline double planeDepth(const Primitive& p, const Ray& ray) {
-    const double nd = dot(p.normal, ray.direction);
-    if (std::abs(nd) < kEpsilon) return std::numeric_limits<double>::infinity();
-    const double depth = (p.distance - dot(p.normal, ray.origin)) / nd;
-    return depth >= kDepthTolerance && depth <= kMaxDistance ? depth : std::numeric_limits<double>::infinity();
-}
-
-Roots planeRoots(const Primitive& p, const Ray& ray) {
-    Roots roots;
-    const double depth = planeDepth(p, ray);
-    if (depth < std::numeric_limits<double>::infinity()) {
-        roots.t[0] = depth;
-        roots.normal[0] = p.normal;
-        roots.count = 1;
-    }
-    return roots;
-}
-
-// POV-Ray's Box::Intersect: slabs, entering and leaving faces.
-Roots boxRoots(const Primitive& b, const Ray& ray) {
-    Roots roots;
-    double tEnter = -std::numeric_limits<double>::infinity();
-    double tLeave = std::numeric_limits<double>::infinity();
-    Vec3d nEnter, nLeave;
-    const double o[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
-    const double d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
-    const double lo[3] = {b.lower.x, b.lower.y, b.lower.z};
-    const double hi[3] = {b.upper.x, b.upper.y, b.upper.z};
-    for (int axis = 0; axis < 3; ++axis) {
-        if (std::abs(d[axis]) < kEpsilon) {
-            if (o[axis] < lo[axis] || o[axis] > hi[axis]) return roots;
-            continue;
-        }
-        double t1 = (lo[axis] - o[axis]) / d[axis];
-        double t2 = (hi[axis] - o[axis]) / d[axis];
-        double sign1 = -1.0, sign2 = 1.0;  // faces at the lower and upper corner
-        if (t1 > t2) {
-            std::swap(t1, t2);
-            std::swap(sign1, sign2);
-        }
-        if (t1 > tEnter) {
-            tEnter = t1;
-            nEnter = Vec3d{};
-            (axis == 0 ? nEnter.x : axis == 1 ? nEnter.y : nEnter.z) = sign1;
-        }
-        if (t2 < tLeave) {
-            tLeave = t2;
-            nLeave = Vec3d{};
-            (axis == 0 ? nLeave.x : axis == 1 ? nLeave.y : nLeave.z) = sign2;
-        }
-        if (tEnter > tLeave) return roots;
-    }
-    if (tLeave < kDepthTolerance) return roots;
-    roots.add(tEnter, nEnter);
-    roots.add(tLeave, nLeave);
-    return roots;
-}
-
 Roots shapeRoots(const Primitive& p, const Ray& ray) {
     switch (p.shape) {
-        case ShapeType::Sphere: return sphereRoots(p, ray);
-        case ShapeType::Plane: return planeRoots(p, ray);
-        case ShapeType::Box: return boxRoots(p, ray);
+        case ShapeType::Sphere: return sphereRoots(p.sphere, ray);
+        case ShapeType::Plane: break;  // tested beside the BVH, never user geometry
+        case ShapeType::Box: return boxRoots(p.box, ray);
         case ShapeType::Mesh: break;
     }
     return {};
@@ -143,11 +48,12 @@ void boundsCallback(const RTCBoundsFunctionArguments* args) {
     const auto& p = *static_cast<const Primitive*>(args->geometryUserPtr);
     Vec3d lo{-kMaxDistance, -kMaxDistance, -kMaxDistance}, hi{kMaxDistance, kMaxDistance, kMaxDistance};
     if (p.shape == ShapeType::Sphere) {
-        lo = p.center - Vec3d{p.radius, p.radius, p.radius};
-        hi = p.center + Vec3d{p.radius, p.radius, p.radius};
+        const double r = p.sphere.radius;
+        lo = p.sphere.center - Vec3d{r, r, r};
+        hi = p.sphere.center + Vec3d{r, r, r};
     } else if (p.shape == ShapeType::Box) {
-        lo = p.lower;
-        hi = p.upper;
+        lo = p.box.lower;
+        hi = p.box.upper;
     }
     // Pad outward by a relative float step so float bounds never cut a double-precision hit.
     auto down = [](double v) { return std::nextafter(std::nextafter(float(v), -INFINITY), -INFINITY); };
@@ -270,7 +176,11 @@ RTCRay floatRay(const Ray& ray, double tMin, double tMax, unsigned mask) {
 
 }  // namespace
 
-RayTracer::RayTracer(const Scene& scene, Isa isa) : isa_(isa), device_(isa) {
+RayTracer::RayTracer(const Scene& scene, Isa isa, Acceleration acceleration) : isa_(isa), device_(isa) {
+    if (acceleration == Acceleration::Automatic && ShapeList::suits(scene)) {
+        shapes_.emplace(scene, isa);
+        return;
+    }
     RTCDevice device = device_.get();
     scene_ = SceneHandle(rtcNewScene(device));
     rtcSetSceneFlags(scene_.get(), RTC_SCENE_FLAG_ROBUST);
@@ -279,12 +189,9 @@ RayTracer::RayTracer(const Scene& scene, Isa isa) : isa_(isa), device_(isa) {
         const Object& o = scene.objects[k];
         Primitive p;
         p.shape = o.shape;
-        p.center = o.center;
-        p.radius = o.radius;
-        p.normal = o.normal;
-        p.distance = o.distance;
-        p.lower = {std::min(o.corner1.x, o.corner2.x), std::min(o.corner1.y, o.corner2.y), std::min(o.corner1.z, o.corner2.z)};
-        p.upper = {std::max(o.corner1.x, o.corner2.x), std::max(o.corner1.y, o.corner2.y), std::max(o.corner1.z, o.corner2.z)};
+        p.sphere = sphereOf(o);
+        p.plane = planeOf(o);
+        p.box = boxOf(o);
         p.mesh = o.mesh.get();
         if (p.mesh && p.mesh->smooth) {
             p.unitNormals.reserve(p.mesh->normals.size());
@@ -377,7 +284,7 @@ void takeNearer(std::optional<Hit>& hit, double tPlane, int plane, const std::ve
     Hit& h = hit.emplace();
     h.t = tPlane;
     h.object = plane;
-    h.normal = primitives[unsigned(plane)].normal;
+    h.normal = primitives[unsigned(plane)].plane.normal;
 }
 
 }  // namespace
@@ -385,7 +292,7 @@ void takeNearer(std::optional<Hit>& hit, double tPlane, int plane, const std::ve
 RayTracer::PlaneHit RayTracer::nearestPlane(const Ray& ray, double tMin) const {
     PlaneHit best;
     for (unsigned object : planes_) {
-        const double t = planeDepth(primitives_[object], ray);
+        const double t = planeDepth(primitives_[object].plane, ray);
         if (t >= tMin && t < best.t) {
             best.t = t;
             best.object = int(object);
@@ -398,13 +305,14 @@ bool RayTracer::planeOccludes(const Ray& ray, double tMin, double tMax) const {
     for (unsigned object : planes_) {
         const Primitive& p = primitives_[object];
         if (!p.castsShadow) continue;
-        const double t = planeDepth(p, ray);
+        const double t = planeDepth(p.plane, ray);
         if (t > tMin && t < tMax) return true;
     }
     return false;
 }
 
 std::optional<Hit> RayTracer::intersect(const Ray& ray, double tMin) const {
+    if (shapes_) return shapes_->intersect(ray, tMin);
     const PlaneHit plane = nearestPlane(ray, tMin);
     // User geometry accepts only roots nearer than the plane.
     DoubleContext ctx(&ray, &plane.t, tMin);
@@ -422,6 +330,7 @@ std::optional<Hit> RayTracer::intersect(const Ray& ray, double tMin) const {
 }
 
 bool RayTracer::occluded(const Ray& ray, double tMin, double tMax) const {
+    if (shapes_) return shapes_->occluded(ray, tMin, tMax);
     if (!(tMax > tMin)) return false;
     if (planeOccludes(ray, tMin, tMax)) return true;
     DoubleContext ctx(&ray, &tMax, tMin);
@@ -464,6 +373,7 @@ void setInactiveLane(FloatPacket& r, int k, int* valid, unsigned mask) {
 }  // namespace
 
 void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits) const {
+    if (shapes_) return shapes_->intersect(packet, tMin, hits);
     // The nearest plane hit per lane, as nearestPlane computes it.
     std::array<double, kPacketSize> tMax;
     std::array<int, kPacketSize> plane;
@@ -472,7 +382,7 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
     for (unsigned object : planes_) {
         const Primitive& p = primitives_[object];
         for (int k = 0; k < kPacketSize; ++k) {
-            const double t = planeDepth(p, packet.rays[k]);
+            const double t = planeDepth(p.plane, packet.rays[k]);
             if (t >= tMin && t < tMax[k]) {
                 tMax[k] = t;
                 plane[k] = int(object);
@@ -507,6 +417,7 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
 }
 
 std::uint32_t RayTracer::occluded(const RayPacket& packet, double tMin) const {
+    if (shapes_) return shapes_->occluded(packet, tMin);
     DoubleContext ctx(packet.rays.data(), packet.tMax.data(), tMin);
     ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacketSize];
@@ -517,7 +428,7 @@ std::uint32_t RayTracer::occluded(const RayPacket& packet, double tMin) const {
         const Primitive& p = primitives_[object];
         if (!p.castsShadow) continue;
         for (int k = 0; k < kPacketSize; ++k) {
-            const double t = planeDepth(p, packet.rays[k]);
+            const double t = planeDepth(p.plane, packet.rays[k]);
             if (t > tMin && t < packet.tMax[k]) byPlane |= 1u << k;
         }
     }

@@ -1,6 +1,7 @@
-// Ray queries over a scene with Embree 3: spheres and boxes as user geometry intersected in double
-// precision (as POV-Ray does), meshes as Embree triangles with the hit refined in double, planes
-// (unbounded) in double beside the BVH; single rays and 16-ray packets.
+// Ray queries over a scene, single rays and 16-ray packets: with Embree 3, spheres and boxes as user
+// geometry intersected in double precision (as POV-Ray does), meshes as Embree triangles with the
+// hit refined in double, planes (unbounded) in double beside the BVH; a small analytic scene as a
+// ShapeList, no BVH, its packets on SIMD double batches.
 #pragma once
 
 #include <array>
@@ -12,49 +13,35 @@
 #include "models/isa.h"
 #include "render/camera.h"
 #include "render/embree_handles.h"
+#include "render/ray_packet.h"
 #include "render/scene.h"
+#include "render/shape_list.h"
+#include "render/shape_roots.h"
 
 namespace shadecheck::render {
-
-struct Hit {
-    double t = 0.0;
-    int object = -1;
-    Vec3d normal;  // the shape's raw unit normal (not yet flipped toward the ray)
-};
 
 // One shape's double-precision description (Embree user data).
 struct Primitive {
     ShapeType shape = ShapeType::Sphere;
-    Vec3d center;
-    double radius = 1.0;
-    Vec3d normal;
-    double distance = 0.0;
-    Vec3d lower, upper;  // box, corners sorted per axis
+    SphereShape sphere;
+    PlaneShape plane;
+    BoxShape box;
     const Mesh* mesh = nullptr;
     std::vector<Vec3d> unitNormals;  // smooth mesh: its vertex normals normalised in double, once
     unsigned object = 0;
     bool castsShadow = true;
 };
 
-// Up to kPacketSize rays traced together (Embree's rtcIntersect16 / rtcOccluded16): coherent rays,
-// such as a block of pixels or their shadow rays toward one light, share one BVH traversal.
-inline constexpr int kPacketSize = 16;
-// A packet of primary rays is a square block of pixels this many on a side.
-inline constexpr int kPacketSide = 4;
-static_assert(kPacketSide * kPacketSide == kPacketSize);
-
-struct RayPacket {
-    std::array<Ray, kPacketSize> rays{};
-    std::array<double, kPacketSize> tMax{};  // occlusion queries only
-    std::uint32_t active = 0;                // bit k set: lane k carries a ray
-};
-
-using PacketHits = std::array<std::optional<Hit>, kPacketSize>;
+// How a RayTracer finds hits: Automatic tests the shapes of a small analytic scene one after
+// another (ShapeList::suits) and puts any other scene in Embree's BVH; Bvh always uses Embree.
+// Both give the same hits (up to which of two shapes at exactly the same root wins).
+enum class Acceleration { Automatic, Bvh };
 
 class RayTracer {
 public:
-    // Embree's kernels held to `isa` (by default SHADECHECK_ISA, else the CPU's widest).
-    explicit RayTracer(const Scene& scene, Isa isa = selectedIsa());
+    // Embree's kernels and the shape list's held to `isa` (by default SHADECHECK_ISA, else the
+    // CPU's widest).
+    explicit RayTracer(const Scene& scene, Isa isa = selectedIsa(), Acceleration acceleration = Acceleration::Automatic);
     RayTracer(const RayTracer&) = delete;
     RayTracer& operator=(const RayTracer&) = delete;
 
@@ -71,6 +58,8 @@ public:
     std::uint32_t occluded(const RayPacket& packet, double tMin) const;
 
     Isa isa() const { return isa_; }
+    // Whether the scene's shapes are tested one after another (no BVH) rather than in Embree.
+    bool usesShapeList() const { return shapes_.has_value(); }
     // 16 where Embree traces a packet in one go, 8 or 4 where it splits it (a lower ISA).
     int nativePacketWidth() const { return device_.nativePacketWidth(); }
 
@@ -88,6 +77,7 @@ private:
     SceneHandle scene_;
     std::vector<Primitive> primitives_;
     std::vector<unsigned> planes_;  // objects tested outside Embree
+    std::optional<ShapeList> shapes_;  // set: no Embree scene, every query goes to the list
 };
 
 }  // namespace shadecheck::render
