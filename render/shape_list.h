@@ -35,9 +35,11 @@ public:
         Vec3d normal;
     };
 
-    // Scenes with no mesh and at most this many bounded shapes (spheres, boxes): the crossover
-    // measured with bench/shadecheck_bench_render's scenes is well above it, and every analytic
-    // reference scene is below it.
+    // Scenes with no mesh and at most this many bounded shapes (spheres, boxes). Measured with
+    // `shadecheck_bench_render --ours-only [--bvh]` on a plane and n spheres, 1024², one thread:
+    // with 8 spheres the list renders 1.3× faster than Embree with AVX-512 (2.5× on primary rays
+    // alone), 1.1× with AVX2 and as fast with SSE2, whose 2 double lanes make it the crossover
+    // there. Every analytic reference scene has at most 4.
     static constexpr std::size_t kMaxBoundedShapes = 8;
     static bool suits(const Scene& scene);
 

@@ -43,7 +43,7 @@ struct PacketArrays {
 Vec3<Batch> broadcast(const Vec3d& v) { return {Batch(v.x), Batch(v.y), Batch(v.z)}; }
 
 // planeDepth per lane, +∞ where it has none.
-Batch planeDepths(const PlaneShape& p, const Vec3<Batch>& o, const Vec3<Batch>& d) {
+[[gnu::always_inline]] inline Batch planeDepths(const PlaneShape& p, const Vec3<Batch>& o, const Vec3<Batch>& d) {
     const Vec3<Batch> n = broadcast(p.normal);
     const Batch nd = dot(n, d);
     const Batch depth = (Batch(p.distance) - dot(n, o)) / nd;
@@ -59,7 +59,8 @@ struct SphereRoots {
     Mask meets;
 };
 
-SphereRoots sphereRootPairs(const SphereShape& s, const Vec3<Batch>& o, const Vec3<Batch>& d) {
+// Always inlined: returned through memory, its batches cost a tenth of the query.
+[[gnu::always_inline]] inline SphereRoots sphereRootPairs(const SphereShape& s, const Vec3<Batch>& o, const Vec3<Batch>& d) {
     const Vec3<Batch> oc = broadcast(s.center) - o;
     const Batch ocSquared = dot(oc, oc);
     const Batch tClosest = dot(oc, d);
@@ -141,6 +142,7 @@ std::uint32_t occluded(const ShapeList& list, const RayPacket& packet, double tM
             any = any || (t > minimum && t < maximum);
         }
         for (const auto& s : list.spheres()) {
+            if (xsimd::all(any)) break;  // as Embree, which stops at the first blocker
             if (!s.castsShadow) continue;
             const SphereRoots r = sphereRootPairs(s.shape, o, d);
             const Mask nearerWithin = inDepthRange(r.nearer) && r.nearer > minimum && r.nearer < maximum;

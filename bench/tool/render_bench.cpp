@@ -5,12 +5,14 @@
 //
 //   shadecheck_bench_render [scene-dir|scene.json ...] [--size W H] [--threads 1,2]
 //                           [--repetitions N] [--json FILE] [--work-dir DIR] [--ours-only]
-//                           [--isa sse2|sse4.2|avx|avx2|avx512|native]
+//                           [--isa sse2|sse4.2|avx|avx2|avx512|native] [--bvh]
 //
 // Defaults: references/19_mesh_100k, 1024×1024, threads 1 and 2, 5 repetitions. Each scene also
 // gets the rate of tracing alone (bench/tool/trace_limit.h) and the share of it the render reaches. --ours-only skips
 // POV-Ray (no ratios, no image check): our times alone, e.g. under a profiler. --isa holds Embree
 // to an instruction set (default $SHADECHECK_ISA, else native); the JSON names it and the CPU.
+// --bvh puts every scene in Embree's BVH, a small analytic one too (which by default is traced as
+// a shape list, render/shape_list.h): the two side by side; the JSON says which each scene used.
 // Times (seconds, medians over the repetitions):
 //   POV-Ray: trace and parse, wall and CPU, as POV-Ray reports them (+GA statistics); whole
 //            process: wall time of the povray command (parse, bounding, trace, writing the EXR).
@@ -78,6 +80,7 @@ struct Options {
     std::filesystem::path json;
     std::filesystem::path workDir;
     bool oursOnly = false;
+    Acceleration acceleration = Acceleration::Automatic;
 };
 
 Options parseArguments(const std::vector<std::string>& args) {
@@ -101,6 +104,8 @@ Options parseArguments(const std::vector<std::string>& args) {
             o.workDir = args[++k];
         } else if (a == "--isa" && left >= 1) {
             applyIsaArgument(args[++k]);
+        } else if (a == "--bvh") {
+            o.acceleration = Acceleration::Bvh;
         } else if (a == "--ours-only") {
             o.oursOnly = true;
         } else if (a.starts_with("--")) {
@@ -173,13 +178,13 @@ struct OurRun {
     Image image;
 };
 
-OurRun runOurs(const std::filesystem::path& sceneFile, int width, int height, int threads) {
+OurRun runOurs(const std::filesystem::path& sceneFile, int width, int height, int threads, Acceleration acceleration) {
     OurRun run;
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     const auto start = Clock::now();
     const Scene scene = loadScene(sceneFile);
     const auto loaded = Clock::now();
-    const RayTracer tracer(scene);
+    const RayTracer tracer(scene, selectedIsa(), acceleration);
     const auto built = Clock::now();
     const double cpuBefore = processCpuSeconds();
     run.image = renderScene(scene, tracer, {.width = width, .height = height});
@@ -193,12 +198,15 @@ OurRun runOurs(const std::filesystem::path& sceneFile, int width, int height, in
 
 // The child process whose wall time is our whole-process time: load, build, render, write the EXR.
 int childRender(const std::vector<std::string>& args) {
-    if (args.size() != 6) throw UsageError("--child-render <scene.json> <width> <height> <threads> <out.exr>");
+    if (args.size() != 6 && !(args.size() == 7 && args[6] == "--bvh"))
+        throw UsageError("--child-render <scene.json> <width> <height> <threads> <out.exr> [--bvh]");
     const int threads = integerArgument("--child-render threads", args[4], 1, 256);
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     const Scene scene = loadScene(args[1]);
-    const Image image = renderScene(scene, {.width = integerArgument("--child-render width", args[2], 1, kMaxImageSide),
-                                            .height = integerArgument("--child-render height", args[3], 1, kMaxImageSide)});
+    const RayTracer tracer(scene, selectedIsa(), args.size() == 7 ? Acceleration::Bvh : Acceleration::Automatic);
+    const Image image =
+        renderScene(scene, tracer, {.width = integerArgument("--child-render width", args[2], 1, kMaxImageSide),
+                                    .height = integerArgument("--child-render height", args[3], 1, kMaxImageSide)});
     writeExr(image, args[5], ExrPrecision::Half);
     return 0;
 }
@@ -237,15 +245,17 @@ Json benchmarkThreads(const Options& o, const std::filesystem::path& sceneFile, 
             povParse.push_back(p.parseWall);
             povProcess.push_back(p.processWall);
         }
-        OurRun r = runOurs(sceneFile, o.width, o.height, threads);
+        OurRun r = runOurs(sceneFile, o.width, o.height, threads, o.acceleration);
         load.push_back(r.load);
         build.push_back(r.build);
         trace.push_back(r.traceWall);
         traceCpu.push_back(r.traceCpu);
-        if (!o.oursOnly)
-            process.push_back(runTimed({self, "--child-render", sceneFile.string(), std::to_string(o.width),
-                                        std::to_string(o.height), std::to_string(threads), oursExr.string()},
-                                       dir / "ours.log"));
+        if (!o.oursOnly) {
+            std::vector<std::string> child{self, "--child-render", sceneFile.string(), std::to_string(o.width),
+                                           std::to_string(o.height), std::to_string(threads), oursExr.string()};
+            if (o.acceleration == Acceleration::Bvh) child.push_back("--bvh");
+            process.push_back(runTimed(child, dir / "ours.log"));
+        }
         ours = std::move(r.image);
     }
     Json j;
@@ -302,7 +312,7 @@ void printRow(const std::string& scene, const Json& r) {
 // The rate of tracing alone (bench/tool/trace_limit.h) and, per thread count, the share of it
 // the whole render reaches per core: the same primary and shadow rays over its trace time.
 void addTraceLimit(const Options& o, const Scene& scene, Json& s) {
-    const RayTracer tracer(scene);
+    const RayTracer tracer(scene, selectedIsa(), o.acceleration);
     const bench::TraceLimit limit = bench::measureTraceLimit(scene, tracer, o.width, o.height, o.repetitions);
     const double mega = 1e-6;
     s["trace_limit"] = {{"what", "RayTracer packet queries alone on prepared packets, one thread, no shading"},
@@ -312,7 +322,7 @@ void addTraceLimit(const Options& o, const Scene& scene, Json& s) {
                         {"shadow_s", limit.shadowSeconds},
                         {"primary_rays_per_s", double(limit.primaryRays) / limit.primarySeconds},
                         {"shadow_rays_per_s", double(limit.shadowRays) / limit.shadowSeconds}};
-    std::cout << std::fixed << std::setprecision(1) << "  tracing alone, 1 thread: primary "
+    std::cout << std::fixed << std::setprecision(1) << "  tracing alone (" << s["acceleration"].get<std::string>() << "), 1 thread: primary "
               << mega * double(limit.primaryRays) / limit.primarySeconds << " M rays/s, shadow "
               << mega * double(limit.shadowRays) / limit.shadowSeconds << " M rays/s";
     for (Json& r : s["runs"]) {
@@ -356,6 +366,7 @@ int run(const Options& o) {
         s["name"] = scene.name;
         s["file"] = sceneFile.string();
         s["triangles"] = triangleCount(scene);
+        s["acceleration"] = RayTracer(scene, selectedIsa(), o.acceleration).usesShapeList() ? "shape list" : "bvh";
         s["runs"] = Json::array();
         for (int threads : o.threads) {
             Json r = benchmarkThreads(o, sceneFile, scene, threads, dir, allPass);
