@@ -67,7 +67,7 @@ set(SHADECHECK_KERNEL_FLAGS_sse4.2 -march=x86-64-v2 -mtune=generic)
 set(SHADECHECK_KERNEL_FLAGS_avx2 -march=x86-64-v3)
 set(SHADECHECK_KERNEL_FLAGS_avx512 -march=x86-64-v4 -mprefer-vector-width=512)
 
-# Adds `source`, compiled once per instruction set of the batch kernels (sse2, sse4.2, avx2,
+# Adds the SOURCES, compiled once per instruction set of the batch kernels (sse2, sse4.2, avx2,
 # avx512), to `target`: one binary holds every ISA's kernels and chooses at run time. -fno-weak
 # makes every inline function and template instantiation in those objects local to its object,
 # so the linker can never hand the rest of the program a copy compiled for a wider ISA (a weak
@@ -76,10 +76,10 @@ set(SHADECHECK_KERNEL_FLAGS_avx512 -march=x86-64-v4 -mprefer-vector-width=512)
 # is wanted here (they are constants); so warnings are off for these objects alone: the same
 # headers are compiled with every warning, fatal, in every other translation unit.
 function(shadecheck_add_isa_kernels target)
-  cmake_parse_arguments(ARG "" "SOURCE" "LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   foreach(isa IN ITEMS sse2 sse4.2 avx2 avx512)
     string(REPLACE "." "" id "${isa}")
-    add_library(${target}_${id} OBJECT ${ARG_SOURCE})
+    add_library(${target}_${id} OBJECT ${ARG_SOURCES})
     target_compile_options(${target}_${id} PRIVATE ${SHADECHECK_KERNEL_FLAGS_${isa}} -fno-weak -w)
     target_link_libraries(${target}_${id} PRIVATE ${ARG_LIBRARIES} xsimd shadecheck::options)
     target_sources(${target} PRIVATE $<TARGET_OBJECTS:${target}_${id}>)

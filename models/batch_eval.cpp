@@ -10,15 +10,8 @@ namespace shadecheck {
 namespace {
 
 // Only called for an ISA the CPU has: a table's first use runs code built for its ISA.
-const batch::KernelTable& tableFor(Isa kernelIsa) {
-    switch (kernelIsa) {
-        case Isa::Sse2: return batch::kernelTable<Isa::Sse2>();
-        case Isa::Sse42: return batch::kernelTable<Isa::Sse42>();
-        case Isa::Avx2: return batch::kernelTable<Isa::Avx2>();
-        case Isa::Avx512: return batch::kernelTable<Isa::Avx512>();
-        case Isa::Avx: break;
-    }
-    throw std::logic_error("no batch kernels for " + std::string(isaName(kernelIsa)));
+const batch::KernelTable& tableFor(Isa isa) {
+    return withKernelIsa(isa, [](auto kernel) -> const batch::KernelTable& { return batch::kernelTable<kernel.value>(); });
 }
 
 void requireCpuSupport(Isa isa) {
@@ -75,7 +68,7 @@ BatchEvaluator::BatchEvaluator(std::string_view model, const ParameterSet& value
     const ModelEntry* entry = findModel(model);
     if (!entry) throw std::invalid_argument("batch evaluation: no built-in model '" + std::string(model) + "'");
     entry->create(values);  // the registry's parameter checks, in baseline code, before any kernel runs
-    const batch::KernelTable& table = tableFor(kernelIsa(isa));
+    const batch::KernelTable& table = tableFor(isa);
     for (const batch::Kernel& k : table.kernels) {
         if (k.model != model) continue;
         model_ = std::shared_ptr<const void>(k.make(values), k.destroy);
@@ -91,7 +84,7 @@ BatchEvaluator::BatchEvaluator(std::string_view model, const ParameterSet& value
 
 void batchPolynomialPow35(Isa isa, const float* x, const float* n, float* out, std::size_t count) {
     requireCpuSupport(isa);
-    tableFor(kernelIsa(isa)).polynomialPow35(x, n, out, count);
+    tableFor(isa).polynomialPow35(x, n, out, count);
 }
 
 }  // namespace shadecheck

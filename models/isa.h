@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace shadecheck {
 
@@ -24,6 +25,20 @@ inline constexpr std::array kKernelIsas{Isa::Sse2, Isa::Sse42, Isa::Avx2, Isa::A
 
 // The kernels an ISA runs: its own, or for AVX (no FMA, no 8-wide integers) the SSE4.2 ones.
 constexpr Isa kernelIsa(Isa isa) { return isa == Isa::Avx ? Isa::Sse42 : isa; }
+
+// f(std::integral_constant<Isa, kernelIsa(isa)>{}): how a dispatcher reaches the kernels built for
+// the ISA a run asked for, e.g. [](auto kernel) { return table<kernel.value>(); }.
+template <typename F>
+decltype(auto) withKernelIsa(Isa isa, F&& f) {
+    switch (kernelIsa(isa)) {
+        case Isa::Sse2: return f(std::integral_constant<Isa, Isa::Sse2>{});
+        case Isa::Sse42: return f(std::integral_constant<Isa, Isa::Sse42>{});
+        case Isa::Avx2: return f(std::integral_constant<Isa, Isa::Avx2>{});
+        case Isa::Avx: break;  // kernelIsa never gives it
+        case Isa::Avx512: break;
+    }
+    return f(std::integral_constant<Isa, Isa::Avx512>{});
+}
 
 inline constexpr const char* kIsaVariable = "SHADECHECK_ISA";
 

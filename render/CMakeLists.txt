@@ -15,8 +15,11 @@ add_library(shadecheck_render STATIC
   image_compare.cpp
   povray_export.cpp)
 add_library(shadecheck::render ALIAS shadecheck_render)
-# The shape list's packet queries, one build per ISA, chosen at run time (shape_list_kernels.h).
-shadecheck_add_isa_kernels(shadecheck_render SOURCE shape_list_kernels.cpp LIBRARIES shadecheck::models)
+# The shape list's packet queries and the packets' direct light, one build per ISA, chosen at run
+# time (shape_list_kernels.h, packet_lighting.h).
+shadecheck_add_isa_kernels(shadecheck_render
+  SOURCES shape_list_kernels.cpp packet_lighting_kernels.cpp
+  LIBRARIES shadecheck::models)
 target_link_libraries(shadecheck_render
   PUBLIC shadecheck::models shadecheck::options
   PRIVATE shadecheck::io embree TBB::tbb nlohmann_json::nlohmann_json)

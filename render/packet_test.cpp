@@ -180,39 +180,79 @@ TEST_F(Packets, TheShapeListGivesEmbreesHits) {
     EXPECT_LT(blocked, 3800);
 }
 
-// The renderer's packet path against the one-ray general path (PovrayIntegrator::trace) on every
-// reference scene. Both evaluate the same double formulas in the same order on the same hits, so
-// the images agree to the bit wherever the same triangle is hit; at a shared mesh edge the float
-// packet and one-ray kernels may pick different triangles, whose double hits agree to a few
-// double ulps, which the float image can round one float step apart: one float ulp at the
-// brightest reference values (< 8) is 2^-20 ≈ 9.5e-7, so 1e-6 absolute, far below the references'
-// 1e-3.
+// The largest difference between the renderer's packet path and the one-ray general path
+// (PovrayIntegrator::trace), each pixel's double colour rounded to float as the image stores it.
+double worstDifferenceFromTheOneRayPath(const Scene& scene, const RayTracer& tracer, DistantApproximation distant) {
+    const Image packed = renderScene(scene, tracer, {.distantApproximation = distant.enabled});
+    const PovrayIntegrator povray(scene, tracer, distant);
+    const Camera camera = makeCamera(scene.camera, scene.width, scene.height);
+    double worst = 0.0;
+    for (int y = 0; y < scene.height; ++y) {
+        for (int x = 0; x < scene.width; ++x) {
+            const Rgbd c = povray.trace(camera.primaryRay(x, y), 0, 1.0);
+            const float* p = packed.at(x, y);
+            worst = std::max({worst, std::abs(double(float(c.r)) - p[0]), std::abs(double(float(c.g)) - p[1]),
+                              std::abs(double(float(c.b)) - p[2])});
+        }
+    }
+    return worst;
+}
+
+// Both paths evaluate the same double formulas in the same order on the same hits, except that
+// the packets' direct light takes pow and acos from xsimd (a few double ulps from libm's), and at
+// a shared mesh edge the float packet and one-ray kernels may pick different triangles, whose
+// double hits agree to a few double ulps. Either can round the float image one float step apart:
+// one float ulp at the brightest reference values (< 8) is 2^-20 ≈ 9.5e-7, so 1e-6 absolute, far
+// below the references' 1e-3. (Measured: every reference scene agrees to the bit on every ISA.)
+constexpr double kOneFloatStep = 1e-6;
+
 TEST_F(Packets, RendererMatchesTheOneRayGeneralPathOnEveryReferenceScene) {
-    constexpr double kTolerance = 1e-6;
     for (const std::string& name : testing::referenceSceneNames()) {
         const Scene scene = loadScene(std::filesystem::path(SHADECHECK_REFERENCES_DIR) / name / "scene.json");
         const RayTracer tracer(scene);
-        const Image packed = renderScene(scene, tracer);
+        EXPECT_LE(worstDifferenceFromTheOneRayPath(scene, tracer, {}), kOneFloatStep) << name;
         if (tracer.usesShapeList()) {
             // The shape list's image is Embree's, to the bit.
             const RayTracer bvh(scene, selectedIsa(), Acceleration::Bvh);
-            const Image embree = renderScene(scene, bvh);
+            const Image listed = renderScene(scene, tracer), embree = renderScene(scene, bvh);
             std::size_t differing = 0;
-            for (std::size_t i = 0; i < packed.pixels.size(); ++i) differing += packed.pixels[i] != embree.pixels[i];
+            for (std::size_t i = 0; i < listed.pixels.size(); ++i) differing += listed.pixels[i] != embree.pixels[i];
             EXPECT_EQ(differing, 0u) << name << ": channels that differ from Embree's render";
         }
-        const PovrayIntegrator povray(scene, tracer);
-        const Camera camera = makeCamera(scene.camera, scene.width, scene.height);
-        double worst = 0.0;
-        for (int y = 0; y < scene.height; ++y) {
-            for (int x = 0; x < scene.width; ++x) {
-                const Rgbd c = povray.trace(camera.primaryRay(x, y), 0, 1.0);
-                const float* p = packed.at(x, y);
-                worst = std::max({worst, std::abs(double(float(c.r)) - p[0]), std::abs(double(float(c.g)) - p[1]),
-                                  std::abs(double(float(c.b)) - p[2])});
-            }
-        }
-        EXPECT_LE(worst, kTolerance) << name;
+    }
+}
+
+// Every kind of light the packets' direct light handles, on finishes with every term: a point
+// light, a parallel one, a shadowless fill light (no highlights), a black one (skipped), seen by
+// brilliance, phong, specular and metallic finishes, one object casting no shadow; with the
+// distant approximation's constant half vectors and without.
+const char* kEveryLightScene = R"({
+  "image": {"width": 48, "height": 32},
+  "camera": {"location": [0, 2, -6], "look_at": [0, 0.5, 0]},
+  "lights": [
+    {"position": [-3, 6, -4], "color": [1, 0.9, 0.8]},
+    {"type": "parallel", "position": [5, 5, -2], "point_at": [0, 0, 0], "color": 0.4},
+    {"position": [2, 1, -5], "color": [0.3, 0.3, 0.5], "shadowless": true},
+    {"position": [0, 8, 0], "color": 0}
+  ],
+  "objects": [
+    {"type": "plane", "normal": [0, 1, 0], "distance": 0, "pigment": 0.8, "finish": {"brilliance": 2}},
+    {"type": "sphere", "center": [-1.5, 1, 0], "radius": 0.8, "pigment": [0.9, 0.7, 0.1],
+     "finish": {"phong": 0.9, "phong_size": 80, "metallic": 0.7}},
+    {"type": "sphere", "center": [0.2, 0.7, 1.5], "radius": 0.7, "pigment": [0.2, 0.9, 0.6], "no_shadow": true,
+     "finish": {"specular": 0.8, "roughness": 0.02, "brilliance": 3}},
+    {"type": "box", "corner1": [0.5, 0, -0.5], "corner2": [1.5, 1, 0.5], "pigment": [0.5, 0.4, 0.9],
+     "finish": {"specular": 1, "metallic": 1, "diffuse": 0.4}}
+  ]
+})";
+
+TEST_F(Packets, RendererMatchesTheOneRayGeneralPathForEveryLightAndFinish) {
+    const Scene scene = parseScene(kEveryLightScene, "lights.json", ".");
+    for (Acceleration acceleration : {Acceleration::Automatic, Acceleration::Bvh}) {
+        const RayTracer tracer(scene, selectedIsa(), acceleration);
+        for (bool distant : {false, true})
+            EXPECT_LE(worstDifferenceFromTheOneRayPath(scene, tracer, {distant}), kOneFloatStep)
+                << (tracer.usesShapeList() ? "shape list" : "Embree") << (distant ? ", distant approximation" : "");
     }
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "render/lights.h"
+#include "render/packet_lighting.h"
 #include "render/povray_depths.h"
 
 namespace shadecheck::render {
@@ -29,7 +30,18 @@ PovrayFinish<double> lightFinishOf(const Object& object) {
             .metallic = f.metallic};
 }
 
+// The finish terms a path compiled for `Features` evaluates.
+constexpr PovrayTermsUsed termsUsed(unsigned features) {
+    return {.brilliance = (features & kBrilliance) != 0,
+            .highlights = (features & kHighlights) != 0,
+            .metallic = (features & kMetallic) != 0};
+}
+
 }  // namespace
+
+const PacketLightingKernels& packetLightingKernelsFor(Isa isa) {
+    return withKernelIsa(isa, [](auto kernel) -> const PacketLightingKernels& { return packetLightingKernels<kernel.value>(); });
+}
 
 double povrayFresnel(double c, double ior) {
     const double g2 = ior * ior + c * c - 1.0;
@@ -41,7 +53,7 @@ double povrayFresnel(double c, double ior) {
 }
 
 PovrayIntegrator::PovrayIntegrator(const Scene& scene, const RayTracer& tracer, DistantApproximation distant)
-    : scene_(scene), tracer_(tracer) {
+    : scene_(scene), tracer_(tracer), packetLighting_(&packetLightingKernelsFor(tracer.isa())) {
     lightFinishes_.reserve(scene.objects.size());
     for (const Object& object : scene.objects) lightFinishes_.push_back(lightFinishOf(object));
     if (!distant.enabled) return;
@@ -91,9 +103,7 @@ void PovrayIntegrator::queryLight(const Light& light, const SurfacePoint& s, Lig
 template <unsigned Features>
 void PovrayIntegrator::addLightContribution(const Object& object, std::size_t lightIndex, const LightQuery& q,
                                             const Vec3d& normal, const Vec3d& d, Rgbd& total) const {
-    constexpr PovrayTermsUsed used{.brilliance = (Features & kBrilliance) != 0,
-                                   .highlights = (Features & kHighlights) != 0,
-                                   .metallic = (Features & kMetallic) != 0};
+    constexpr PovrayTermsUsed used = termsUsed(Features);
     const Vec3d& toLight = q.sample.toLight;
     const Vec3d toViewer = -d;
     const PovrayLightGeometry<double> geometry{
@@ -169,6 +179,7 @@ void PovrayIntegrator::tracePacketWith(const RayPacket& packet, PacketScratch& s
     PacketHits& hits = scratch.hits;
     tracer_.intersect(packet, kMinIsectDepth, hits);
     std::array<SurfacePoint, kPacketSize>& surfaces = scratch.surfaces;
+    std::array<Rgbd, kPacketSize>& direct = scratch.direct;
     std::uint32_t shaded = 0;
     for (int k = 0; k < kPacketSize; ++k) {
         if (!((packet.active >> k) & 1u)) continue;
@@ -176,29 +187,38 @@ void PovrayIntegrator::tracePacketWith(const RayPacket& packet, PacketScratch& s
             colors[k] = scene_.global.background;
             continue;
         }
-        surfaces[k] = surfaceAt(packet.rays[k], *hits[k]);
         shaded |= 1u << k;
     }
-    // Per light, in the scalar path's order: the queries, one shadow packet, the contributions.
-    std::array<Rgbd, kPacketSize>& direct = scratch.direct;
-    direct.fill(Rgbd(0.0));
-    std::array<LightQuery, kPacketSize>& queries = scratch.queries;
-    RayPacket& shadow = scratch.shadow;
-    for (std::size_t lightIndex = 0; lightIndex < scene_.lights.size() && shaded; ++lightIndex) {
-        shadow.active = 0;
-        for (int k = 0; k < kPacketSize; ++k) {
-            if (!((shaded >> k) & 1u)) continue;
-            queryLight<Features>(scene_.lights[lightIndex], surfaces[k], queries[k]);
-            if (!queries[k].needsShadowRay) continue;
-            shadow.rays[k] = {surfaces[k].point, queries[k].sample.toLight};
-            shadow.tMax[k] = queries[k].sample.distance - kShadowTolerance;
-            shadow.active |= 1u << k;
-        }
-        const std::uint32_t blocked = shadow.active ? tracer_.occluded(shadow, kShadowTolerance) : 0u;
-        for (int k = 0; k < kPacketSize; ++k) {
-            if (!((shaded >> k) & 1u) || !queries[k].contributes || ((blocked >> k) & 1u)) continue;
-            addLightContribution<Features>(scene_.objects[hits[k]->object], lightIndex, queries[k], surfaces[k].normal,
-                                           packet.rays[k].direction, direct[k]);
+    if (!shaded) return;
+    if constexpr (!(Features & kAttenuation)) {
+        // Every lane at once on SIMD batches (spot and fade attenuation are not there).
+        const PacketLightingInputs inputs{scene_.lights, lightFinishes_, constantHalfVectors_, &tracer_,
+                                          (Features & kShadows) != 0};
+        packetLighting_->directLight[PacketLightingKernels::termsIndex(termsUsed(Features))](inputs, packet, shaded,
+                                                                                             scratch);
+    } else {
+        for (int k = 0; k < kPacketSize; ++k)
+            if ((shaded >> k) & 1u) surfaces[k] = surfaceAt(packet.rays[k], *hits[k]);
+        // Per light, in the scalar path's order: the queries, one shadow packet, the contributions.
+        direct.fill(Rgbd(0.0));
+        std::array<LightQuery, kPacketSize>& queries = scratch.queries;
+        RayPacket& shadow = scratch.shadow;
+        for (std::size_t lightIndex = 0; lightIndex < scene_.lights.size(); ++lightIndex) {
+            shadow.active = 0;
+            for (int k = 0; k < kPacketSize; ++k) {
+                if (!((shaded >> k) & 1u)) continue;
+                queryLight<Features>(scene_.lights[lightIndex], surfaces[k], queries[k]);
+                if (!queries[k].needsShadowRay) continue;
+                shadow.rays[k] = {surfaces[k].point, queries[k].sample.toLight};
+                shadow.tMax[k] = queries[k].sample.distance - kShadowTolerance;
+                shadow.active |= 1u << k;
+            }
+            const std::uint32_t blocked = shadow.active ? tracer_.occluded(shadow, kShadowTolerance) : 0u;
+            for (int k = 0; k < kPacketSize; ++k) {
+                if (!((shaded >> k) & 1u) || !queries[k].contributes || ((blocked >> k) & 1u)) continue;
+                addLightContribution<Features>(scene_.objects[hits[k]->object], lightIndex, queries[k],
+                                               surfaces[k].normal, packet.rays[k].direction, direct[k]);
+            }
         }
     }
     for (int k = 0; k < kPacketSize; ++k) {

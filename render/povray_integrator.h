@@ -14,6 +14,8 @@
 
 namespace shadecheck::render {
 
+struct PacketLightingKernels;
+
 // The lecture's distant light and viewer approximation: with light and viewer far away, L and V
 // are the same at every point, so the Blinn-Phong half vector H is one constant per light. Here
 // L and V are taken at the camera's look_at point (or 1 unit along its view direction); only
@@ -57,8 +59,10 @@ public:
     Rgbd traceWith(const Ray& ray, int level, double weight) const;
 
     // Primary rays (level 0, weight 1) traced as one packet, with each light's shadow rays as one
-    // packet too: colors[k] equals trace(packet.rays[k], 0, 1.0) for every active lane, bit for bit
-    // (the same formulas in the same order; reflected rays are traced one by one).
+    // packet too: colors[k] equals trace(packet.rays[k], 0, 1.0) for every active lane, up to the
+    // ulps in which xsimd's pow and acos differ from libm's (the same formulas in the same order,
+    // the direct light on SIMD batches, render/packet_lighting.h; scenes with spot or fading
+    // lights lane by lane, bit for bit; reflected rays one by one).
     template <unsigned Features>
     void tracePacketWith(const RayPacket& packet, PacketScratch& scratch, std::array<Rgbd, kPacketSize>& colors) const;
 
@@ -89,6 +93,7 @@ private:
     std::vector<Vec3d> constantHalfVectors_;
     // Each object's per-light finish, the BRDF of models/povray_finish.h (built once, not per hit).
     std::vector<PovrayFinish<double>> lightFinishes_;
+    const PacketLightingKernels* packetLighting_;  // on the tracer's ISA
 };
 
 // The povray path compiled for a feature set: call as (integrator.*path)(ray, 0, 1.0).

@@ -2,25 +2,12 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "models/isa.h"
 #include "render/shape_list_kernels.h"
 
 namespace shadecheck::render {
-namespace {
-
-const ShapeListKernels& kernelsFor(Isa isa) {
-    switch (kernelIsa(isa)) {
-        case Isa::Sse2: return shapeListKernels<Isa::Sse2>();
-        case Isa::Sse42: return shapeListKernels<Isa::Sse42>();
-        case Isa::Avx2: return shapeListKernels<Isa::Avx2>();
-        case Isa::Avx512: return shapeListKernels<Isa::Avx512>();
-        case Isa::Avx: break;
-    }
-    throw std::logic_error("no shape-list kernels for " + std::string(isaName(isa)));
-}
-
-}  // namespace
 
 bool ShapeList::suits(const Scene& scene) {
     std::size_t bounded = 0;
@@ -31,7 +18,8 @@ bool ShapeList::suits(const Scene& scene) {
     return bounded <= kMaxBoundedShapes;
 }
 
-ShapeList::ShapeList(const Scene& scene, Isa isa) : kernels_(&kernelsFor(isa)) {
+ShapeList::ShapeList(const Scene& scene, Isa isa)
+    : kernels_(&withKernelIsa(isa, [](auto kernel) -> const ShapeListKernels& { return shapeListKernels<kernel.value>(); })) {
     if (!suits(scene)) throw std::logic_error("ShapeList: the scene has a mesh or too many shapes for a list");
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
         const Object& o = scene.objects[k];
