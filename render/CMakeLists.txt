@@ -15,10 +15,11 @@ add_library(shadecheck_render STATIC
   image_compare.cpp
   povray_export.cpp)
 add_library(shadecheck::render ALIAS shadecheck_render)
-# The shape list's packet queries and the packets' direct light, one build per ISA, chosen at run
-# time (shape_list_kernels.h, packet_lighting.h).
+# The packet stages on SIMD double batches, one build per ISA, chosen at run time: primary rays
+# (primary_rays.h), the shape list's queries (shape_list_kernels.h), the direct light
+# (packet_lighting.h).
 shadecheck_add_isa_kernels(shadecheck_render
-  SOURCES shape_list_kernels.cpp packet_lighting_kernels.cpp
+  SOURCES shape_list_kernels.cpp packet_lighting_kernels.cpp primary_ray_kernels.cpp
   LIBRARIES shadecheck::models)
 target_link_libraries(shadecheck_render
   PUBLIC shadecheck::models shadecheck::options

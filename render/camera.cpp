@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "render/primary_rays.h"
+
 namespace shadecheck::render {
 
 Camera makeCamera(const CameraSpec& spec, int width, int height) {
@@ -44,6 +46,10 @@ Camera makeCamera(const CameraSpec& spec, int width, int height) {
         c.up = c.up * (k1 / k2);
     }
     return c;
+}
+
+const PrimaryRayKernels& primaryRayKernelsFor(Isa isa) {
+    return withKernelIsa(isa, [](auto kernel) -> const PrimaryRayKernels& { return primaryRayKernels<kernel.value>(); });
 }
 
 }  // namespace shadecheck::render

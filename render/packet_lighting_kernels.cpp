@@ -24,17 +24,15 @@ struct alignas(64) LaneValues {
     Batch batch(int chunk) const { return Batch::load_aligned(v + chunk * kWidth); }
 };
 
-struct LaneVectors {
-    LaneValues x, y, z;
-    Vec3<Batch> batch(int chunk) const { return {x.batch(chunk), y.batch(chunk), z.batch(chunk)}; }
-    void store(int chunk, const Vec3<Batch>& a) {
-        a.x.store_aligned(x.v + chunk * kWidth);
-        a.y.store_aligned(y.v + chunk * kWidth);
-        a.z.store_aligned(z.v + chunk * kWidth);
-    }
-    Vec3d at(int k) const { return {x.v[k], y.v[k], z.v[k]}; }
-    void set(int k, const Vec3d& a) { x.v[k] = a.x, y.v[k] = a.y, z.v[k] = a.z; }
-};
+Batch load(const LaneDoubles& lanes, int chunk) { return Batch::load_aligned(lanes.data() + chunk * kWidth); }
+Vec3<Batch> load(const LaneDoubles& x, const LaneDoubles& y, const LaneDoubles& z, int chunk) {
+    return {load(x, chunk), load(y, chunk), load(z, chunk)};
+}
+void store(const Vec3<Batch>& a, LaneDoubles& x, LaneDoubles& y, LaneDoubles& z, int chunk) {
+    a.x.store_aligned(x.data() + chunk * kWidth);
+    a.y.store_aligned(y.data() + chunk * kWidth);
+    a.z.store_aligned(z.data() + chunk * kWidth);
+}
 
 struct LaneColors {
     LaneValues r, g, b;
@@ -78,45 +76,42 @@ struct LightQueries {
 template <PovrayTermsUsed Used>
 void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::uint32_t shaded,
                  PovrayIntegrator::PacketScratch& scratch) {
-    // The hits as arrays (lanes not shaded get harmless values whose results are never stored).
-    LaneValues t;
-    LaneVectors origin, direction, hitNormal;
+    // Each lane's finish (lanes not shaded get object 0's, whose results are never stored; their
+    // hits may hold any values, which compute harmlessly).
+    const PacketHits& hits = scratch.hits;
     LaneFinishes finishes;
-    for (int k = 0; k < kPacketSize; ++k) {
-        const bool on = (shaded >> k) & 1u;
-        const Ray& ray = packet.rays[k];
-        origin.set(k, ray.origin);
-        direction.set(k, ray.direction);
-        t.v[k] = on ? scratch.hits[k]->t : 0.0;
-        hitNormal.set(k, on ? scratch.hits[k]->normal : Vec3d{0, 0, 1});
-        finishes.set(k, in.finishes[on ? std::size_t(scratch.hits[k]->object) : 0u]);
-    }
-    // surfaceAt: the point, and the normal flipped toward the viewer (§2.1).
+    for (int k = 0; k < kPacketSize; ++k) finishes.set(k, in.finishes[(shaded >> k) & 1u ? std::size_t(hits.object[k]) : 0u]);
+    // surfaceAt: the point, and the normal flipped toward the viewer (§2.1), stored as the shadow
+    // rays' origins.
+    RayPacket& shadow = scratch.shadow;
     Vec3<Batch> point[kChunks], normal[kChunks], toViewer[kChunks];
     Mask lanes[kChunks];
     Rgb<Batch> direct[kChunks];
-    LaneVectors points, normals;
     for (int c = 0; c < kChunks; ++c) {
-        const Vec3<Batch> d = direction.batch(c), n = hitNormal.batch(c);
-        point[c] = origin.batch(c) + t.batch(c) * d;
+        const Vec3<Batch> d = load(packet.directionX, packet.directionY, packet.directionZ, c);
+        const Vec3<Batch> n = load(hits.normalX, hits.normalY, hits.normalZ, c);
+        point[c] = load(packet.originX, packet.originY, packet.originZ, c) + load(hits.t, c) * d;
         const Mask away = dot(n, d) > Batch(0.0);
         normal[c] = {xsimd::select(away, -n.x, n.x), xsimd::select(away, -n.y, n.y), xsimd::select(away, -n.z, n.z)};
         toViewer[c] = -d;
         lanes[c] = laneMask(shaded, c);
         direct[c] = Rgb<Batch>(Batch(0.0));
-        points.store(c, point[c]);
-        normals.store(c, normal[c]);
+        store(point[c], shadow.originX, shadow.originY, shadow.originZ, c);
+    }
+    if (in.reflection) {
+        alignas(64) LaneDoubles nx, ny, nz;
+        for (int c = 0; c < kChunks; ++c) store(normal[c], nx, ny, nz, c);
+        for (int k = 0; k < kPacketSize; ++k)
+            if ((shaded >> k) & 1u)
+                scratch.surfaces[k] = {{shadow.originX[k], shadow.originY[k], shadow.originZ[k]}, {nx[k], ny[k], nz[k]}};
     }
     LightQueries q;
-    RayPacket& shadow = scratch.shadow;
     for (std::size_t lightIndex = 0; lightIndex < in.lights.size(); ++lightIndex) {
         const Light& light = in.lights[lightIndex];
         const Rgbd& color = light.color;
         // queryLight: a black light contributes nothing anywhere.
         if (std::abs(color.r) < 1e-10 && std::abs(color.g) < 1e-10 && std::abs(color.b) < 1e-10) continue;
         const bool castsShadow = in.shadows && !light.shadowless;
-        LaneVectors rayDirections;
-        LaneValues shadowMax;
         std::uint32_t needsShadowRay = 0;
         for (int c = 0; c < kChunks; ++c) {
             if (light.type == LightType::Parallel) {
@@ -131,8 +126,8 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
             q.cosThetaI[c] = dot(normal[c], q.toLight[c]);
             q.contributes[c] = lanes[c] && !(q.cosThetaI[c] < Batch(kBackFaceEpsilon));
             if (!castsShadow) continue;
-            rayDirections.store(c, q.toLight[c]);
-            (q.distance[c] - Batch(kShadowTolerance)).store_aligned(shadowMax.v + c * kWidth);
+            store(q.toLight[c], shadow.directionX, shadow.directionY, shadow.directionZ, c);
+            (q.distance[c] - Batch(kShadowTolerance)).store_aligned(shadow.tMax.data() + c * kWidth);
             LaneValues on;
             xsimd::select(q.contributes[c], Batch(1.0), Batch(0.0)).store_aligned(on.v);
             for (int k = 0; k < kWidth; ++k)
@@ -141,11 +136,6 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
         std::uint32_t blocked = 0;
         if (needsShadowRay) {
             shadow.active = needsShadowRay;
-            for (int k = 0; k < kPacketSize; ++k) {
-                if (!((needsShadowRay >> k) & 1u)) continue;
-                shadow.rays[k] = {points.at(k), rayDirections.at(k)};
-                shadow.tMax[k] = shadowMax.v[k];
-            }
             blocked = in.tracer->occluded(shadow, kShadowTolerance);
         }
         // addLightContribution for the lanes lit and not blocked.
@@ -171,7 +161,6 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
     }
     for (int k = 0; k < kPacketSize; ++k) {
         if (!((shaded >> k) & 1u)) continue;
-        scratch.surfaces[k] = {points.at(k), normals.at(k)};
         scratch.direct[k] = {sums.r.v[k], sums.g.v[k], sums.b.v[k]};
     }
 }

@@ -14,6 +14,7 @@
 #include "models/isa_test_support.h"
 #include "render/camera.h"
 #include "render/povray_integrator.h"
+#include "render/primary_rays.h"
 #include "render/ray_tracer.h"
 #include "render/reference_scenes.h"
 #include "render/renderer.h"
@@ -76,6 +77,35 @@ TEST_F(Packets, EmbreeRunsTheSelectedInstructionSet) {
         << isaName(tracer.isa());
 }
 
+// Each lane of a block of primary rays is Camera::primaryRay's ray to the bit, for a perspective
+// and an orthographic camera on image sides that are not powers of two (the reciprocals round).
+TEST_F(Packets, PrimaryRayBlocksAreThePixelsRays) {
+    const PrimaryRayKernels& kernels = primaryRayKernelsFor(selectedIsa());
+    for (const char* type : {"perspective", "orthographic"}) {
+        CameraSpec spec;
+        spec.type = std::string(type) == "orthographic" ? CameraType::Orthographic : CameraType::Perspective;
+        spec.location = {0.3, 2, -6};
+        spec.lookAt = Vec3d{0.1, 0.5, 0};
+        const Camera camera = makeCamera(spec, 97, 61);
+        RayPacket packet;
+        for (int y0 = 0; y0 < 61; y0 += kPacketSide) {
+            for (int x0 = 0; x0 < 97; x0 += kPacketSide) {
+                kernels.block(camera, x0, y0, packet);
+                for (int k = 0; k < kPacketSize; ++k) {
+                    const Ray expected = camera.primaryRay(x0 + k % kPacketSide, y0 + k / kPacketSide);
+                    const Ray lane = packet.ray(k);
+                    ASSERT_EQ(lane.origin.x, expected.origin.x) << type << " " << x0 << "," << y0 << " lane " << k;
+                    ASSERT_EQ(lane.origin.y, expected.origin.y) << type << " " << x0 << "," << y0 << " lane " << k;
+                    ASSERT_EQ(lane.origin.z, expected.origin.z) << type << " " << x0 << "," << y0 << " lane " << k;
+                    ASSERT_EQ(lane.direction.x, expected.direction.x) << type << " " << x0 << "," << y0 << " lane " << k;
+                    ASSERT_EQ(lane.direction.y, expected.direction.y) << type << " " << x0 << "," << y0 << " lane " << k;
+                    ASSERT_EQ(lane.direction.z, expected.direction.z) << type << " " << x0 << "," << y0 << " lane " << k;
+                }
+            }
+        }
+    }
+}
+
 // The scenes whose packets are checked: Embree's (kMixedScene has a mesh) and the shape list's.
 class PacketQueries : public shadecheck::testing::UnderSelectedIsa, public ::testing::WithParamInterface<const char*> {};
 
@@ -88,25 +118,26 @@ TEST_P(PacketQueries, EveryLaneGetsTheSingleRayHit) {
         RayPacket packet;
         // Leave one lane out of every other packet: inactive lanes must get no hit.
         packet.active = (first / kPacketSize) % 2 ? 0xffffu : 0xfffeu;
-        for (int k = 0; k < kPacketSize; ++k) packet.rays[k] = rays[first + k];
+        for (int k = 0; k < kPacketSize; ++k) packet.set(k, rays[first + k]);
         PacketHits packed;
         tracer.intersect(packet, 1e-4, packed);
         for (int k = 0; k < kPacketSize; ++k) {
             if (!((packet.active >> k) & 1u)) {
-                EXPECT_FALSE(packed[k].has_value());
+                EXPECT_FALSE(packed.hit(k));
                 continue;
             }
             const auto single = tracer.intersect(rays[first + k], 1e-4);
-            ASSERT_EQ(single.has_value(), packed[k].has_value()) << "ray " << first + k;
+            ASSERT_EQ(single.has_value(), packed.hit(k)) << "ray " << first + k;
             if (!single) continue;
             ++hits;
             // The same shape gives the same double-precision root and normal: Embree's float t only
             // selects the shape (and the triangle, whose hit is then recomputed in double).
-            EXPECT_EQ(single->object, packed[k]->object) << "ray " << first + k;
-            EXPECT_EQ(single->t, packed[k]->t) << "ray " << first + k;
-            EXPECT_EQ(single->normal.x, packed[k]->normal.x) << "ray " << first + k;
-            EXPECT_EQ(single->normal.y, packed[k]->normal.y) << "ray " << first + k;
-            EXPECT_EQ(single->normal.z, packed[k]->normal.z) << "ray " << first + k;
+            const Hit lane = packed.at(k);
+            EXPECT_EQ(single->object, lane.object) << "ray " << first + k;
+            EXPECT_EQ(single->t, lane.t) << "ray " << first + k;
+            EXPECT_EQ(single->normal.x, lane.normal.x) << "ray " << first + k;
+            EXPECT_EQ(single->normal.y, lane.normal.y) << "ray " << first + k;
+            EXPECT_EQ(single->normal.z, lane.normal.z) << "ray " << first + k;
         }
     }
     EXPECT_GT(hits, 16 * 100);  // the rays do reach the shapes
@@ -123,7 +154,7 @@ TEST_P(PacketQueries, EveryLaneGetsTheSingleRayOcclusion) {
         RayPacket packet;
         packet.active = 0x7fffu;  // lane 15 inactive
         for (int k = 0; k < kPacketSize; ++k) {
-            packet.rays[k] = rays[first + k];
+            packet.set(k, rays[first + k]);
             packet.tMax[k] = k == 3 ? 1e-3 : length(rng);  // lane 3: an empty window
         }
         const std::uint32_t packed = tracer.occluded(packet, 1e-3);

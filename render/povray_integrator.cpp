@@ -183,7 +183,7 @@ void PovrayIntegrator::tracePacketWith(const RayPacket& packet, PacketScratch& s
     std::uint32_t shaded = 0;
     for (int k = 0; k < kPacketSize; ++k) {
         if (!((packet.active >> k) & 1u)) continue;
-        if (!hits[k]) {
+        if (!hits.hit(k)) {
             colors[k] = scene_.global.background;
             continue;
         }
@@ -193,12 +193,12 @@ void PovrayIntegrator::tracePacketWith(const RayPacket& packet, PacketScratch& s
     if constexpr (!(Features & kAttenuation)) {
         // Every lane at once on SIMD batches (spot and fade attenuation are not there).
         const PacketLightingInputs inputs{scene_.lights, lightFinishes_, constantHalfVectors_, &tracer_,
-                                          (Features & kShadows) != 0};
+                                          (Features & kShadows) != 0, (Features & kReflection) != 0};
         packetLighting_->directLight[PacketLightingKernels::termsIndex(termsUsed(Features))](inputs, packet, shaded,
                                                                                              scratch);
     } else {
         for (int k = 0; k < kPacketSize; ++k)
-            if ((shaded >> k) & 1u) surfaces[k] = surfaceAt(packet.rays[k], *hits[k]);
+            if ((shaded >> k) & 1u) surfaces[k] = surfaceAt(packet.ray(k), hits.at(k));
         // Per light, in the scalar path's order: the queries, one shadow packet, the contributions.
         direct.fill(Rgbd(0.0));
         std::array<LightQuery, kPacketSize>& queries = scratch.queries;
@@ -209,24 +209,26 @@ void PovrayIntegrator::tracePacketWith(const RayPacket& packet, PacketScratch& s
                 if (!((shaded >> k) & 1u)) continue;
                 queryLight<Features>(scene_.lights[lightIndex], surfaces[k], queries[k]);
                 if (!queries[k].needsShadowRay) continue;
-                shadow.rays[k] = {surfaces[k].point, queries[k].sample.toLight};
+                shadow.set(k, {surfaces[k].point, queries[k].sample.toLight});
                 shadow.tMax[k] = queries[k].sample.distance - kShadowTolerance;
                 shadow.active |= 1u << k;
             }
             const std::uint32_t blocked = shadow.active ? tracer_.occluded(shadow, kShadowTolerance) : 0u;
             for (int k = 0; k < kPacketSize; ++k) {
                 if (!((shaded >> k) & 1u) || !queries[k].contributes || ((blocked >> k) & 1u)) continue;
-                addLightContribution<Features>(scene_.objects[hits[k]->object], lightIndex, queries[k],
-                                               surfaces[k].normal, packet.rays[k].direction, direct[k]);
+                addLightContribution<Features>(scene_.objects[hits.object[k]], lightIndex, queries[k],
+                                               surfaces[k].normal, packet.ray(k).direction, direct[k]);
             }
         }
     }
     for (int k = 0; k < kPacketSize; ++k) {
         if (!((shaded >> k) & 1u)) continue;
-        const Object& object = scene_.objects[hits[k]->object];
+        const Object& object = scene_.objects[hits.object[k]];
         Rgbd color = ambientAndEmission(object);
         color += direct[k];
-        colors[k] = addReflection<Features>(packet.rays[k], object, surfaces[k], level + 1, weight, color);
+        if constexpr (Features & kReflection)
+            color = addReflection<Features>(packet.ray(k), object, surfaces[k], level + 1, weight, color);
+        colors[k] = color;
     }
 }
 

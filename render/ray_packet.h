@@ -1,5 +1,6 @@
 // A hit, and the 16-ray packets the renderer traces together: coherent rays, such as a block of
-// pixels or their shadow rays toward one light, share one traversal (or one SIMD pass).
+// pixels or their shadow rays toward one light, share one traversal (or one SIMD pass). Packets
+// and their hits are structures of arrays, the layout SIMD code loads without shuffling.
 #pragma once
 
 #include <array>
@@ -22,12 +23,37 @@ inline constexpr int kPacketSize = 16;
 inline constexpr int kPacketSide = 4;
 static_assert(kPacketSide * kPacketSide == kPacketSize);
 
+// One double per lane, aligned for batch loads of any width up to 512 bits.
+using LaneDoubles = std::array<double, kPacketSize>;
+
 struct RayPacket {
-    std::array<Ray, kPacketSize> rays{};
-    std::array<double, kPacketSize> tMax{};  // occlusion queries only
-    std::uint32_t active = 0;                // bit k set: lane k carries a ray
+    alignas(64) LaneDoubles originX{}, originY{}, originZ{};
+    alignas(64) LaneDoubles directionX{}, directionY{}, directionZ{};  // unit
+    alignas(64) LaneDoubles tMax{};  // occlusion queries only
+    std::uint32_t active = 0;        // bit k set: lane k carries a ray (the others hold any values)
+
+    Ray ray(int k) const {
+        return {{originX[k], originY[k], originZ[k]}, {directionX[k], directionY[k], directionZ[k]}};
+    }
+    void set(int k, const Ray& r) {
+        originX[k] = r.origin.x, originY[k] = r.origin.y, originZ[k] = r.origin.z;
+        directionX[k] = r.direction.x, directionY[k] = r.direction.y, directionZ[k] = r.direction.z;
+    }
 };
 
-using PacketHits = std::array<std::optional<Hit>, kPacketSize>;
+// The nearest hit of each lane of a packet.
+struct PacketHits {
+    alignas(64) LaneDoubles t{}, normalX{}, normalY{}, normalZ{};
+    std::array<int, kPacketSize> object{};  // −1: no hit (then the other values mean nothing)
+
+    bool hit(int k) const { return object[k] >= 0; }
+    Hit at(int k) const { return {t[k], object[k], {normalX[k], normalY[k], normalZ[k]}}; }
+    std::optional<Hit> get(int k) const { return hit(k) ? std::optional<Hit>(at(k)) : std::nullopt; }
+    void set(int k, const Hit& h) {
+        t[k] = h.t, object[k] = h.object;
+        normalX[k] = h.normal.x, normalY[k] = h.normal.y, normalZ[k] = h.normal.z;
+    }
+    void clear(int k) { object[k] = -1; }
+};
 
 }  // namespace shadecheck::render

@@ -19,8 +19,9 @@ constexpr unsigned kMaskShadow = 2u;
 // see them in lanes 0-7 (callbackRay).
 struct DoubleContext {
     RTCIntersectContext base;
-    const Ray* rays = nullptr;
-    const double* tMax = nullptr;  // per lane
+    const Ray* single = nullptr;        // a single ray's query,
+    const RayPacket* packet = nullptr;  // or a packet's
+    const double* tMax = nullptr;       // per lane
     double tMin = 0.0;
     // Best user-geometry hit so far, per ray (t and normal are valid where bestGeometry is set;
     // left uninitialised otherwise: zeroing them for every query was a measurable cost).
@@ -28,10 +29,14 @@ struct DoubleContext {
     double bestNormal[kPacketSize][3];
     std::array<unsigned, kPacketSize> bestGeometry;
 
-    DoubleContext(const Ray* r, const double* maxima, double minimum) : rays(r), tMax(maxima), tMin(minimum) {
+    DoubleContext(const Ray* r, const double* maxima, double minimum) : single(r), tMax(maxima), tMin(minimum) {
         rtcInitIntersectContext(&base);
         bestGeometry.fill(RTC_INVALID_GEOMETRY_ID);
     }
+    DoubleContext(const RayPacket& p, const double* maxima, double minimum) : DoubleContext(nullptr, maxima, minimum) {
+        packet = &p;
+    }
+    Ray ray(unsigned r) const { return packet ? packet->ray(int(r)) : *single; }
 };
 
 Roots shapeRoots(const Primitive& p, const Ray& ray) {
@@ -83,7 +88,7 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
         double best = ctx->tMax[r];
         if (geometry != RTC_INVALID_GEOMETRY_ID)
             best = geometry == ctx->bestGeometry[r] ? ctx->bestT[r] : double(RTCRayN_tfar(ray, n, lane));
-        const Roots roots = shapeRoots(p, ctx->rays[r]);
+        const Roots roots = shapeRoots(p, ctx->ray(r));
         for (int k = 0; k < roots.count; ++k) {
             if (roots.t[k] >= ctx->tMin && roots.t[k] < best) {
                 ctx->bestT[r] = roots.t[k];
@@ -113,7 +118,7 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
     for (unsigned lane = 0; lane < n; ++lane) {
         if (args->valid[lane] != -1) continue;
         const unsigned r = callbackRay(args->ray, n, lane);
-        const Roots roots = shapeRoots(p, ctx->rays[r]);
+        const Roots roots = shapeRoots(p, ctx->ray(r));
         for (int k = 0; k < roots.count; ++k) {
             if (roots.t[k] > ctx->tMin && roots.t[k] < ctx->tMax[r]) {
                 RTCRayN_tfar(args->ray, n, lane) = -INFINITY;
@@ -244,19 +249,17 @@ RayTracer::RayTracer(const Scene& scene, Isa isa, Acceleration acceleration) : i
 namespace {
 
 // The hit Embree found for lane `lane` of a query, with a mesh hit refined in double precision,
-// written into `out` (in place: small structs copied through memory right after being written
-// stall on store forwarding in this loop).
-void finishHit(const std::vector<Primitive>& primitives, const Ray& ray, double tMin, unsigned geometry, unsigned prim,
-               float tFar, float uFloat, float vFloat, const DoubleContext& ctx, int lane, std::optional<Hit>& out) {
-    out.reset();
-    if (geometry == RTC_INVALID_GEOMETRY_ID) return;
+// written into `hit` (in place: small structs copied through memory right after being written
+// stall on store forwarding in this loop); false for none.
+bool finishHit(const std::vector<Primitive>& primitives, const Ray& ray, double tMin, unsigned geometry, unsigned prim,
+               float tFar, float uFloat, float vFloat, const DoubleContext& ctx, int lane, Hit& hit) {
+    if (geometry == RTC_INVALID_GEOMETRY_ID) return false;
     const Primitive& p = primitives[geometry];
-    Hit& hit = out.emplace();
     hit.object = int(geometry);
     if (p.shape != ShapeType::Mesh) {
         hit.t = ctx.bestT[lane];
         hit.normal = {ctx.bestNormal[lane][0], ctx.bestNormal[lane][1], ctx.bestNormal[lane][2]};
-        return;
+        return true;
     }
     double t = tFar, u = uFloat, v = vFloat;
     double tDouble = 0.0, uDouble = 0.0, vDouble = 0.0;
@@ -267,6 +270,7 @@ void finishHit(const std::vector<Primitive>& primitives, const Ray& ray, double 
     }
     hit.t = t;
     hit.normal = meshNormal(p, prim, u, v);
+    return true;
 }
 
 // The far end of the float ray when the nearest plane hit is at tPlane (> 0): one float step
@@ -278,13 +282,14 @@ float farEnd(double tPlane) {
     return std::bit_cast<float>(std::bit_cast<std::uint32_t>(float(tPlane)) + 1u);
 }
 
-// `hit` becomes the plane's if the plane is nearer (the plane on a tie).
-void takeNearer(std::optional<Hit>& hit, double tPlane, int plane, const std::vector<Primitive>& primitives) {
-    if (plane < 0 || (hit && hit->t < tPlane)) return;
-    Hit& h = hit.emplace();
-    h.t = tPlane;
-    h.object = plane;
-    h.normal = primitives[unsigned(plane)].plane.normal;
+// `hit` (found or not) becomes the plane's if the plane is nearer (the plane on a tie); whether
+// there is a hit after.
+bool takeNearer(bool found, Hit& hit, double tPlane, int plane, const std::vector<Primitive>& primitives) {
+    if (plane < 0 || (found && hit.t < tPlane)) return found;
+    hit.t = tPlane;
+    hit.object = plane;
+    hit.normal = primitives[unsigned(plane)].plane.normal;
+    return true;
 }
 
 }  // namespace
@@ -322,10 +327,10 @@ std::optional<Hit> RayTracer::intersect(const Ray& ray, double tMin) const {
     rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_.get(), &ctx.base, &rayhit);
-    std::optional<Hit> hit;
-    finishHit(primitives_, ray, tMin, rayhit.hit.geomID, rayhit.hit.primID, rayhit.ray.tfar, rayhit.hit.u, rayhit.hit.v,
-              ctx, 0, hit);
-    takeNearer(hit, plane.t, plane.object, primitives_);
+    Hit hit;
+    const bool found = finishHit(primitives_, ray, tMin, rayhit.hit.geomID, rayhit.hit.primID, rayhit.ray.tfar,
+                                 rayhit.hit.u, rayhit.hit.v, ctx, 0, hit);
+    if (!takeNearer(found, hit, plane.t, plane.object, primitives_)) return std::nullopt;
     return hit;
 }
 
@@ -382,14 +387,14 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
     for (unsigned object : planes_) {
         const Primitive& p = primitives_[object];
         for (int k = 0; k < kPacketSize; ++k) {
-            const double t = planeDepth(p.plane, packet.rays[k]);
+            const double t = planeDepth(p.plane, packet.ray(k));
             if (t >= tMin && t < tMax[k]) {
                 tMax[k] = t;
                 plane[k] = int(object);
             }
         }
     }
-    DoubleContext ctx(packet.rays.data(), tMax.data(), tMin);
+    DoubleContext ctx(packet, tMax.data(), tMin);
     ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacketSize];
     alignas(64) RTCRayHit16 rayhit;
@@ -401,24 +406,26 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
             continue;
         }
         valid[k] = -1;
-        setLane(rayhit.ray, k, packet.rays[k], tMin, 1.0, kMaskVisible);
+        setLane(rayhit.ray, k, packet.ray(k), tMin, 1.0, kMaskVisible);
         rayhit.ray.tfar[k] = farEnd(tMax[k]);
     }
     rtcIntersect16(valid, scene_.get(), &ctx.base, &rayhit);
     for (int k = 0; k < kPacketSize; ++k) {
         if (!valid[k]) {
-            hits[k] = std::nullopt;
+            hits.clear(k);
             continue;
         }
-        finishHit(primitives_, packet.rays[k], tMin, rayhit.hit.geomID[k], rayhit.hit.primID[k], rayhit.ray.tfar[k],
-                  rayhit.hit.u[k], rayhit.hit.v[k], ctx, k, hits[k]);
-        takeNearer(hits[k], tMax[k], plane[k], primitives_);
+        Hit hit;
+        const bool found = finishHit(primitives_, packet.ray(k), tMin, rayhit.hit.geomID[k], rayhit.hit.primID[k],
+                                     rayhit.ray.tfar[k], rayhit.hit.u[k], rayhit.hit.v[k], ctx, k, hit);
+        if (takeNearer(found, hit, tMax[k], plane[k], primitives_)) hits.set(k, hit);
+        else hits.clear(k);
     }
 }
 
 std::uint32_t RayTracer::occluded(const RayPacket& packet, double tMin) const {
     if (shapes_) return shapes_->occluded(packet, tMin);
-    DoubleContext ctx(packet.rays.data(), packet.tMax.data(), tMin);
+    DoubleContext ctx(packet, packet.tMax.data(), tMin);
     ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacketSize];
     alignas(64) RTCRay16 rays;
@@ -428,7 +435,7 @@ std::uint32_t RayTracer::occluded(const RayPacket& packet, double tMin) const {
         const Primitive& p = primitives_[object];
         if (!p.castsShadow) continue;
         for (int k = 0; k < kPacketSize; ++k) {
-            const double t = planeDepth(p.plane, packet.rays[k]);
+            const double t = planeDepth(p.plane, packet.ray(k));
             if (t > tMin && t < packet.tMax[k]) byPlane |= 1u << k;
         }
     }
@@ -441,7 +448,7 @@ std::uint32_t RayTracer::occluded(const RayPacket& packet, double tMin) const {
         }
         valid[k] = -1;
         any |= 1u << k;
-        setLane(rays, k, packet.rays[k], tMin, packet.tMax[k], kMaskShadow);
+        setLane(rays, k, packet.ray(k), tMin, packet.tMax[k], kMaskShadow);
     }
     if (any == 0) return byPlane & packet.active;
     rtcOccluded16(valid, scene_.get(), &ctx.base, &rays);

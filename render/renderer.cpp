@@ -9,6 +9,7 @@
 #include "render/camera.h"
 #include "render/direct_integrator.h"
 #include "render/povray_integrator.h"
+#include "render/primary_rays.h"
 #include "render/ray_tracer.h"
 #include "render/scene_features.h"
 
@@ -45,6 +46,7 @@ Image renderScene(const Scene& scene, const RayTracer& tracer, const RenderOptio
     }
     // povray: blocks of kPacketSide × kPacketSide pixels traced as one packet of primary rays.
     const PovrayPacketPath path = povrayPacketPathFor(features);
+    const PrimaryRayKernels& primaryRays = primaryRayKernelsFor(tracer.isa());
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, height, tile, 0, width, tile), [&](const tbb::blocked_range2d<int>& r) {
             RayPacket packet;
@@ -52,12 +54,11 @@ Image renderScene(const Scene& scene, const RayTracer& tracer, const RenderOptio
             std::array<Rgbd, kPacketSize> colors;
             for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += kPacketSide) {
                 for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += kPacketSide) {
+                    primaryRays.block(camera, x0, y0, packet);
                     packet.active = 0;
                     for (int k = 0; k < kPacketSize; ++k) {
                         const int x = x0 + k % kPacketSide, y = y0 + k / kPacketSide;
-                        if (x >= r.cols().end() || y >= r.rows().end()) continue;
-                        packet.rays[k] = camera.primaryRay(x, y);
-                        packet.active |= 1u << k;
+                        if (x < r.cols().end() && y < r.rows().end()) packet.active |= 1u << k;
                     }
                     (povray.*path)(packet, scratch, colors);
                     for (int k = 0; k < kPacketSize; ++k)

@@ -20,25 +20,14 @@ constexpr int kWidth = int(Batch::size);
 static_assert(kPacketSize % kWidth == 0);
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The packet's rays as structure of arrays.
-struct PacketArrays {
-    alignas(64) double ox[kPacketSize], oy[kPacketSize], oz[kPacketSize];
-    alignas(64) double dx[kPacketSize], dy[kPacketSize], dz[kPacketSize];
-
-    explicit PacketArrays(const RayPacket& packet) {
-        for (int k = 0; k < kPacketSize; ++k) {
-            const Ray& r = packet.rays[k];
-            ox[k] = r.origin.x, oy[k] = r.origin.y, oz[k] = r.origin.z;
-            dx[k] = r.direction.x, dy[k] = r.direction.y, dz[k] = r.direction.z;
-        }
-    }
-    Vec3<Batch> origin(int first) const {
-        return {Batch::load_aligned(ox + first), Batch::load_aligned(oy + first), Batch::load_aligned(oz + first)};
-    }
-    Vec3<Batch> direction(int first) const {
-        return {Batch::load_aligned(dx + first), Batch::load_aligned(dy + first), Batch::load_aligned(dz + first)};
-    }
-};
+Vec3<Batch> origins(const RayPacket& p, int first) {
+    return {Batch::load_aligned(p.originX.data() + first), Batch::load_aligned(p.originY.data() + first),
+            Batch::load_aligned(p.originZ.data() + first)};
+}
+Vec3<Batch> directions(const RayPacket& p, int first) {
+    return {Batch::load_aligned(p.directionX.data() + first), Batch::load_aligned(p.directionY.data() + first),
+            Batch::load_aligned(p.directionZ.data() + first)};
+}
 
 Vec3<Batch> broadcast(const Vec3d& v) { return {Batch(v.x), Batch(v.y), Batch(v.z)}; }
 
@@ -73,16 +62,15 @@ struct SphereRoots {
 
 Mask inDepthRange(const Batch& t) { return t > Batch(kDepthTolerance) && t < Batch(kMaxDistance); }
 
-// Shape numbers within the kernel: planes first, then spheres, then boxes (ShapeList's tie order).
+// Shape numbers within the kernel: planes first, then spheres (ShapeList's tie order); boxes come
+// after, lane by lane.
 void intersect(const ShapeList& list, const RayPacket& packet, double tMin, PacketHits& hits) {
-    const PacketArrays rays(packet);
-    alignas(64) double nearestT[kPacketSize];
-    alignas(64) double nearestShape[kPacketSize];  // a shape number, −1 for none (exact in double)
+    alignas(64) LaneDoubles shapeOf;  // a shape number, −1 for none (exact in double)
     const auto& planes = list.planes();
     const auto& spheres = list.spheres();
     const Batch minimum(tMin);
     for (int first = 0; first < kPacketSize; first += kWidth) {
-        const Vec3<Batch> o = rays.origin(first), d = rays.direction(first);
+        const Vec3<Batch> o = origins(packet, first), d = directions(packet, first);
         Batch nearest(kInfinity), shape(-1.0);
         for (std::size_t i = 0; i < planes.size(); ++i) {
             const Batch t = planeDepths(planes[i].shape, o, d);
@@ -100,41 +88,60 @@ void intersect(const ShapeList& list, const RayPacket& packet, double tMin, Pack
             nearest = xsimd::select(nearerFirst, r.nearer, xsimd::select(nearerSecond, r.farther, nearest));
             shape = xsimd::select(nearerFirst || nearerSecond, Batch(double(planes.size() + i)), shape);
         }
-        nearest.store_aligned(nearestT + first);
-        shape.store_aligned(nearestShape + first);
+        nearest.store_aligned(hits.t.data() + first);
+        shape.store_aligned(shapeOf.data() + first);
+    }
+    // Normals: the plane's, or the sphere's sphereNormal, (P − centre)/radius, on batches of each
+    // lane's sphere (the other lanes compute with a unit sphere at the origin and keep theirs).
+    alignas(64) LaneDoubles centerX{}, centerY{}, centerZ{}, radius;
+    radius.fill(1.0);
+    for (int k = 0; k < kPacketSize; ++k) {
+        const int shape = int(shapeOf[k]);
+        hits.object[k] = -1;
+        if (shape < 0) continue;
+        if (std::size_t(shape) < planes.size()) {
+            const auto& p = planes[std::size_t(shape)];
+            hits.object[k] = int(p.object);
+            continue;
+        }
+        const auto& s = spheres[std::size_t(shape) - planes.size()];
+        hits.object[k] = int(s.object);
+        centerX[k] = s.shape.center.x, centerY[k] = s.shape.center.y, centerZ[k] = s.shape.center.z;
+        radius[k] = s.shape.radius;
+    }
+    for (int first = 0; first < kPacketSize; first += kWidth) {
+        const Vec3<Batch> c{Batch::load_aligned(centerX.data() + first), Batch::load_aligned(centerY.data() + first),
+                            Batch::load_aligned(centerZ.data() + first)};
+        const Batch t = Batch::load_aligned(hits.t.data() + first);
+        const Vec3<Batch> n = (origins(packet, first) + t * directions(packet, first) - c) / Batch::load_aligned(radius.data() + first);
+        n.x.store_aligned(hits.normalX.data() + first);
+        n.y.store_aligned(hits.normalY.data() + first);
+        n.z.store_aligned(hits.normalZ.data() + first);
     }
     for (int k = 0; k < kPacketSize; ++k) {
         if (!((packet.active >> k) & 1u)) {
-            hits[k].reset();
+            hits.clear(k);
             continue;
         }
-        const Ray& ray = packet.rays[k];
-        ShapeList::Nearest nearest{nearestT[k], -1, {}};
-        const int shape = int(nearestShape[k]);
+        const int shape = int(shapeOf[k]);
         if (shape >= 0 && std::size_t(shape) < planes.size()) {
-            nearest.object = int(planes[std::size_t(shape)].object);
-            nearest.normal = planes[std::size_t(shape)].shape.normal;
-        } else if (shape >= 0) {
-            const auto& s = spheres[std::size_t(shape) - planes.size()];
-            nearest.object = int(s.object);
-            nearest.normal = sphereNormal(s.shape, ray, nearest.t);
+            const Vec3d& n = planes[std::size_t(shape)].shape.normal;
+            hits.normalX[k] = n.x, hits.normalY[k] = n.y, hits.normalZ[k] = n.z;
         }
+        if (list.boxes().empty()) continue;
+        const Ray ray = packet.ray(k);
+        ShapeList::Nearest nearest{hits.t[k], hits.object[k], {hits.normalX[k], hits.normalY[k], hits.normalZ[k]}};
         for (const auto& b : list.boxes()) ShapeList::takeFirstNearer(boxRoots(b.shape, ray), tMin, b.object, nearest);
-        if (nearest.object < 0) {
-            hits[k].reset();
-            continue;
-        }
-        hits[k] = Hit{nearest.t, nearest.object, nearest.normal};
+        if (nearest.object >= 0) hits.set(k, {nearest.t, nearest.object, nearest.normal});
     }
 }
 
 std::uint32_t occluded(const ShapeList& list, const RayPacket& packet, double tMin) {
-    const PacketArrays rays(packet);
     alignas(64) bool blocked[kPacketSize];
     const Batch minimum(tMin);
     for (int first = 0; first < kPacketSize; first += kWidth) {
-        const Vec3<Batch> o = rays.origin(first), d = rays.direction(first);
-        const Batch maximum = Batch::load_unaligned(packet.tMax.data() + first);
+        const Vec3<Batch> o = origins(packet, first), d = directions(packet, first);
+        const Batch maximum = Batch::load_aligned(packet.tMax.data() + first);
         Mask any(false);
         for (const auto& p : list.planes()) {
             if (!p.castsShadow) continue;
@@ -157,7 +164,7 @@ std::uint32_t occluded(const ShapeList& list, const RayPacket& packet, double tM
         bool hit = blocked[k];
         for (const auto& b : list.boxes()) {
             if (hit) break;
-            hit = b.castsShadow && ShapeList::anyWithin(boxRoots(b.shape, packet.rays[k]), tMin, packet.tMax[k]);
+            hit = b.castsShadow && ShapeList::anyWithin(boxRoots(b.shape, packet.ray(k)), tMin, packet.tMax[k]);
         }
         if (hit) result |= 1u << k;
     }

@@ -24,7 +24,7 @@ std::vector<RayPacket> primaryPackets(const Scene& scene, int width, int height)
             for (int k = 0; k < kPacketSize; ++k) {
                 const int x = x0 + k % kPacketSide, y = y0 + k / kPacketSide;
                 if (x >= width || y >= height) continue;
-                p.rays[k] = camera.primaryRay(x, y);
+                p.set(k, camera.primaryRay(x, y));
                 p.active |= 1u << k;
             }
         }
@@ -39,16 +39,16 @@ std::vector<RayPacket> shadowPackets(const Scene& scene, const std::vector<RayPa
             if (light.shadowless) continue;
             RayPacket shadow;
             for (int k = 0; k < kPacketSize; ++k) {
-                const std::optional<Hit>& hit = hits[b][k];
+                const std::optional<Hit> hit = hits[b].get(k);
                 if (!hit) continue;
-                const Ray& ray = primaries[b].rays[k];
+                const Ray ray = primaries[b].ray(k);
                 const Vec3d point = ray.origin + hit->t * ray.direction;
                 const Vec3d normal = dot(hit->normal, ray.direction) > 0.0 ? -hit->normal : hit->normal;
                 const LightSample s = sampleLight(light, point);
                 const bool black = std::abs(s.color.r) < kBackFaceEpsilon && std::abs(s.color.g) < kBackFaceEpsilon &&
                                    std::abs(s.color.b) < kBackFaceEpsilon;
                 if (black || dot(normal, s.toLight) < kBackFaceEpsilon) continue;
-                shadow.rays[k] = {point, s.toLight};
+                shadow.set(k, {point, s.toLight});
                 shadow.tMax[k] = s.distance - kShadowTolerance;
                 shadow.active |= 1u << k;
             }
