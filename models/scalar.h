@@ -48,13 +48,15 @@ constexpr T select(bool condition, T ifTrue, T ifFalse) {
     return condition ? ifTrue : ifFalse;
 }
 
-// select(condition, ifTrue(), ifFalse), calling ifTrue() only where a scalar condition holds: a
-// scalar formula skips the work (a pow, an acos) that a batch does in every lane and discards.
+// select(condition, ifTrue(), ifFalse), calling ifTrue() only where a scalar condition holds, or
+// for a batch where it holds in some lane: work (a pow, an acos) whose every lane would be
+// discarded is skipped, as a scalar formula skips it.
 template <typename M, typename F, typename T>
 T selectComputed(const M& condition, F&& ifTrue, T ifFalse) {
     if constexpr (std::is_arithmetic_v<M>) {  // bool, or the int of a scalar `a & b`
         return condition ? T(ifTrue()) : ifFalse;
     } else {
+        if (none(condition)) return ifFalse;  // xsimd::none, found by argument-dependent lookup
         return select(condition, T(ifTrue()), ifFalse);
     }
 }

@@ -1,8 +1,11 @@
 // PacketLightingKernels for the instruction set this translation unit is built for
 // (shadecheck_add_isa_kernels builds it once per ISA). Each step follows the scalar one in
 // povray_integrator.cpp and lights.h operation for operation: surfaceAt, queryLight with
-// sampleUnattenuatedLight, addLightContribution.
-#include <limits>
+// sampleUnattenuatedLight, addLightContribution. Between the steps the values live in plain lane
+// arrays (the shadow packet's among them), so nothing is zeroed per packet, and a chunk of lanes
+// none of which is shaded is skipped.
+#include <array>
+#include <bit>
 
 #include "models/simd.h"
 #include "render/packet_lighting.h"
@@ -17,152 +20,162 @@ using Mask = xsimd::batch_bool<double, Arch>;
 constexpr int kWidth = int(Batch::size);
 constexpr int kChunks = kPacketSize / kWidth;
 static_assert(kPacketSize % kWidth == 0);
-
-// One value per lane of the packet, aligned for batch loads.
-struct alignas(64) LaneValues {
-    double v[kPacketSize];
-    Batch batch(int chunk) const { return Batch::load_aligned(v + chunk * kWidth); }
-};
+constexpr std::uint32_t kChunkBits = (1u << kWidth) - 1u;
 
 Batch load(const LaneDoubles& lanes, int chunk) { return Batch::load_aligned(lanes.data() + chunk * kWidth); }
 Vec3<Batch> load(const LaneDoubles& x, const LaneDoubles& y, const LaneDoubles& z, int chunk) {
     return {load(x, chunk), load(y, chunk), load(z, chunk)};
 }
+void store(const Batch& a, LaneDoubles& lanes, int chunk) { a.store_aligned(lanes.data() + chunk * kWidth); }
 void store(const Vec3<Batch>& a, LaneDoubles& x, LaneDoubles& y, LaneDoubles& z, int chunk) {
-    a.x.store_aligned(x.data() + chunk * kWidth);
-    a.y.store_aligned(y.data() + chunk * kWidth);
-    a.z.store_aligned(z.data() + chunk * kWidth);
+    store(a.x, x, chunk), store(a.y, y, chunk), store(a.z, z, chunk);
 }
 
-struct LaneColors {
-    LaneValues r, g, b;
-    Rgb<Batch> batch(int chunk) const { return {r.batch(chunk), g.batch(chunk), b.batch(chunk)}; }
-    void set(int k, const Rgbd& c) { r.v[k] = c.r, g.v[k] = c.g, b.v[k] = c.b; }
+// The lane mask of each pattern of a chunk's bits, and back: bit k of a chunk is its lane k.
+struct MaskTable {
+    std::array<Mask, std::size_t(1) << kWidth> masks;
+    alignas(64) double bitValues[kWidth];
+    MaskTable() {
+        for (std::size_t bits = 0; bits < masks.size(); ++bits) {
+            alignas(64) double on[kWidth];
+            for (int k = 0; k < kWidth; ++k) on[k] = (bits >> k) & 1u ? 1.0 : 0.0;
+            masks[bits] = Batch::load_aligned(on) != Batch(0.0);
+        }
+        for (int k = 0; k < kWidth; ++k) bitValues[k] = double(1u << k);
+    }
 };
+const MaskTable kMasks;
 
-Mask laneMask(std::uint32_t bits, int chunk) {
-    LaneValues on;
-    for (int k = 0; k < kPacketSize; ++k) on.v[k] = (bits >> k) & 1u ? 1.0 : 0.0;
-    return on.batch(chunk) != Batch(0.0);
+Mask laneMask(std::uint32_t bits, int chunk) { return kMasks.masks[(bits >> (chunk * kWidth)) & kChunkBits]; }
+// The bits of a chunk's mask, at the chunk's place in the packet (a sum of distinct powers of two,
+// exact in double).
+std::uint32_t laneBits(const Mask& m, int chunk) {
+    const double sum = xsimd::hadd(xsimd::select(m, Batch::load_aligned(kMasks.bitValues), Batch(0.0)));
+    return std::uint32_t(sum) << (chunk * kWidth);
 }
 
 Vec3<Batch> broadcast(const Vec3d& v) { return {Batch(v.x), Batch(v.y), Batch(v.z)}; }
 Rgb<Batch> broadcast(const Rgbd& c) { return {Batch(c.r), Batch(c.g), Batch(c.b)}; }
 
+PovrayFinish<Batch> broadcast(const PovrayFinish<double>& f) {
+    return {broadcast(f.pigment), Batch(f.diffuse), Batch(f.brilliance), Batch(f.phong), Batch(f.phongSize),
+            Batch(f.specular), Batch(f.specularExponent), Batch(f.metallic)};
+}
+
 // Each lane's finish, gathered from its object's.
 struct LaneFinishes {
-    LaneColors pigment;
-    LaneValues diffuse, brilliance, phong, phongSize, specular, specularExponent, metallic;
+    LaneDoubles pigmentR, pigmentG, pigmentB, diffuse, brilliance, phong, phongSize, specular, specularExponent,
+        metallic;
 
     void set(int k, const PovrayFinish<double>& f) {
-        pigment.set(k, f.pigment);
-        diffuse.v[k] = f.diffuse, brilliance.v[k] = f.brilliance, phong.v[k] = f.phong, phongSize.v[k] = f.phongSize;
-        specular.v[k] = f.specular, specularExponent.v[k] = f.specularExponent, metallic.v[k] = f.metallic;
+        pigmentR[k] = f.pigment.r, pigmentG[k] = f.pigment.g, pigmentB[k] = f.pigment.b;
+        diffuse[k] = f.diffuse, brilliance[k] = f.brilliance, phong[k] = f.phong, phongSize[k] = f.phongSize;
+        specular[k] = f.specular, specularExponent[k] = f.specularExponent, metallic[k] = f.metallic;
     }
     PovrayFinish<Batch> batch(int chunk) const {
-        return {pigment.batch(chunk),   diffuse.batch(chunk),          brilliance.batch(chunk),
-                phong.batch(chunk),     phongSize.batch(chunk),        specular.batch(chunk),
-                specularExponent.batch(chunk), metallic.batch(chunk)};
+        return {{load(pigmentR, chunk), load(pigmentG, chunk), load(pigmentB, chunk)},
+                load(diffuse, chunk),
+                load(brilliance, chunk),
+                load(phong, chunk),
+                load(phongSize, chunk),
+                load(specular, chunk),
+                load(specularExponent, chunk),
+                load(metallic, chunk)};
     }
-};
-
-// Per light: queryLight's direction, distance, cosine and the lanes it lights before shadows.
-struct LightQueries {
-    Vec3<Batch> toLight[kChunks];
-    Batch distance[kChunks], cosThetaI[kChunks];
-    Mask contributes[kChunks];
 };
 
 template <PovrayTermsUsed Used>
 void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::uint32_t shaded,
                  PovrayIntegrator::PacketScratch& scratch) {
-    // Each lane's finish (lanes not shaded get object 0's, whose results are never stored; their
-    // hits may hold any values, which compute harmlessly).
     const PacketHits& hits = scratch.hits;
-    LaneFinishes finishes;
-    for (int k = 0; k < kPacketSize; ++k) finishes.set(k, in.finishes[(shaded >> k) & 1u ? std::size_t(hits.object[k]) : 0u]);
-    // surfaceAt: the point, and the normal flipped toward the viewer (§2.1), stored as the shadow
-    // rays' origins.
     RayPacket& shadow = scratch.shadow;
-    Vec3<Batch> point[kChunks], normal[kChunks], toViewer[kChunks];
-    Mask lanes[kChunks];
-    Rgb<Batch> direct[kChunks];
+    // Each lane's finish: one broadcast when every shaded lane hit the same object (the common
+    // case), else gathered (lanes not shaded get object 0's; their results are never stored).
+    const int firstShaded = std::countr_zero(shaded);
+    const int object = hits.object[firstShaded];
+    bool oneObject = true;
+    for (int k = 0; k < kPacketSize; ++k) oneObject = oneObject && (!((shaded >> k) & 1u) || hits.object[k] == object);
+    const PovrayFinish<Batch> sharedFinish = broadcast(in.finishes[std::size_t(object)]);
+    LaneFinishes finishes;
+    if (!oneObject)
+        for (int k = 0; k < kPacketSize; ++k) finishes.set(k, in.finishes[(shaded >> k) & 1u ? std::size_t(hits.object[k]) : 0u]);
+
+    // surfaceAt: the point (kept as the shadow rays' origins) and the normal flipped toward the
+    // viewer (§2.1).
+    alignas(64) LaneDoubles normalX, normalY, normalZ, directR, directG, directB;
     for (int c = 0; c < kChunks; ++c) {
+        store(Batch(0.0), directR, c), store(Batch(0.0), directG, c), store(Batch(0.0), directB, c);
+        if (((shaded >> (c * kWidth)) & kChunkBits) == 0) continue;
         const Vec3<Batch> d = load(packet.directionX, packet.directionY, packet.directionZ, c);
         const Vec3<Batch> n = load(hits.normalX, hits.normalY, hits.normalZ, c);
-        point[c] = load(packet.originX, packet.originY, packet.originZ, c) + load(hits.t, c) * d;
+        const Vec3<Batch> point = load(packet.originX, packet.originY, packet.originZ, c) + load(hits.t, c) * d;
         const Mask away = dot(n, d) > Batch(0.0);
-        normal[c] = {xsimd::select(away, -n.x, n.x), xsimd::select(away, -n.y, n.y), xsimd::select(away, -n.z, n.z)};
-        toViewer[c] = -d;
-        lanes[c] = laneMask(shaded, c);
-        direct[c] = Rgb<Batch>(Batch(0.0));
-        store(point[c], shadow.originX, shadow.originY, shadow.originZ, c);
+        store(point, shadow.originX, shadow.originY, shadow.originZ, c);
+        store({xsimd::select(away, -n.x, n.x), xsimd::select(away, -n.y, n.y), xsimd::select(away, -n.z, n.z)}, normalX,
+              normalY, normalZ, c);
     }
-    if (in.reflection) {
-        alignas(64) LaneDoubles nx, ny, nz;
-        for (int c = 0; c < kChunks; ++c) store(normal[c], nx, ny, nz, c);
+    if (in.reflection)
         for (int k = 0; k < kPacketSize; ++k)
             if ((shaded >> k) & 1u)
-                scratch.surfaces[k] = {{shadow.originX[k], shadow.originY[k], shadow.originZ[k]}, {nx[k], ny[k], nz[k]}};
-    }
-    LightQueries q;
+                scratch.surfaces[k] = {{shadow.originX[k], shadow.originY[k], shadow.originZ[k]},
+                                       {normalX[k], normalY[k], normalZ[k]}};
+
+    alignas(64) LaneDoubles cosThetaI;
     for (std::size_t lightIndex = 0; lightIndex < in.lights.size(); ++lightIndex) {
         const Light& light = in.lights[lightIndex];
         const Rgbd& color = light.color;
         // queryLight: a black light contributes nothing anywhere.
         if (std::abs(color.r) < 1e-10 && std::abs(color.g) < 1e-10 && std::abs(color.b) < 1e-10) continue;
-        const bool castsShadow = in.shadows && !light.shadowless;
-        std::uint32_t needsShadowRay = 0;
+        const Vec3d parallelAxis =
+            light.type == LightType::Parallel ? normalize(light.pointAt - light.position) : Vec3d{};
+        std::uint32_t contributes = 0;
         for (int c = 0; c < kChunks; ++c) {
+            const Mask lanes = laneMask(shaded, c);
+            if (xsimd::none(lanes)) continue;
+            const Vec3<Batch> point = load(shadow.originX, shadow.originY, shadow.originZ, c);
+            Vec3<Batch> toLight;
+            Batch distance;
             if (light.type == LightType::Parallel) {
-                const Vec3d axis = normalize(light.pointAt - light.position);
-                q.toLight[c] = broadcast(-axis);
-                q.distance[c] = -dot(broadcast(axis), broadcast(light.position) - point[c]);
+                toLight = broadcast(-parallelAxis);
+                distance = -dot(broadcast(parallelAxis), broadcast(light.position) - point);
             } else {
-                const Vec3<Batch> v = broadcast(light.position) - point[c];
-                q.distance[c] = length(v);
-                q.toLight[c] = (Batch(1.0) / q.distance[c]) * v;
+                const Vec3<Batch> v = broadcast(light.position) - point;
+                distance = length(v);
+                toLight = (Batch(1.0) / distance) * v;
             }
-            q.cosThetaI[c] = dot(normal[c], q.toLight[c]);
-            q.contributes[c] = lanes[c] && !(q.cosThetaI[c] < Batch(kBackFaceEpsilon));
-            if (!castsShadow) continue;
-            store(q.toLight[c], shadow.directionX, shadow.directionY, shadow.directionZ, c);
-            (q.distance[c] - Batch(kShadowTolerance)).store_aligned(shadow.tMax.data() + c * kWidth);
-            LaneValues on;
-            xsimd::select(q.contributes[c], Batch(1.0), Batch(0.0)).store_aligned(on.v);
-            for (int k = 0; k < kWidth; ++k)
-                if (on.v[k] != 0.0) needsShadowRay |= 1u << (c * kWidth + k);
+            const Batch cosine = dot(load(normalX, normalY, normalZ, c), toLight);
+            store(cosine, cosThetaI, c);
+            store(toLight, shadow.directionX, shadow.directionY, shadow.directionZ, c);
+            store(distance - Batch(kShadowTolerance), shadow.tMax, c);
+            contributes |= laneBits(lanes && !(cosine < Batch(kBackFaceEpsilon)), c);
         }
-        std::uint32_t blocked = 0;
-        if (needsShadowRay) {
-            shadow.active = needsShadowRay;
-            blocked = in.tracer->occluded(shadow, kShadowTolerance);
+        const bool castsShadow = in.shadows && !light.shadowless;
+        std::uint32_t lit = contributes;
+        if (castsShadow && contributes) {
+            shadow.active = contributes;
+            lit &= ~in.tracer->occluded(shadow, kShadowTolerance);
         }
         // addLightContribution for the lanes lit and not blocked.
         const bool highlights = !light.shadowless;  // fill lights give no highlights (§3.4)
         const Rgb<Batch> lightColor = broadcast(color);
         for (int c = 0; c < kChunks; ++c) {
-            const Mask lit = q.contributes[c] && !laneMask(blocked, c);
-            if (xsimd::none(lit)) continue;
+            const Mask litLanes = laneMask(lit, c);
+            if (xsimd::none(litLanes)) continue;
+            const Vec3<Batch> toLight = load(shadow.directionX, shadow.directionY, shadow.directionZ, c);
+            const Vec3<Batch> toViewer = -load(packet.directionX, packet.directionY, packet.directionZ, c);
             const Vec3<Batch> halfway =
-                in.constantHalfVectors.empty() ? q.toLight[c] + toViewer[c] : broadcast(in.constantHalfVectors[lightIndex]);
-            const PovrayLightGeometry<Batch> geometry{normal[c], q.toLight[c], toViewer[c], halfway};
+                in.constantHalfVectors.empty() ? toLight + toViewer : broadcast(in.constantHalfVectors[lightIndex]);
+            const PovrayLightGeometry<Batch> geometry{load(normalX, normalY, normalZ, c), toLight, toViewer, halfway};
+            const PovrayFinish<Batch> finish = oneObject ? sharedFinish : finishes.batch(c);
             const Rgb<Batch> added =
-                finishes.batch(c).template lightRadiance<Used>(q.cosThetaI[c], geometry, highlights) * lightColor;
-            direct[c] += {xsimd::select(lit, added.r, Batch(0.0)), xsimd::select(lit, added.g, Batch(0.0)),
-                          xsimd::select(lit, added.b, Batch(0.0))};
+                finish.template lightRadiance<Used>(load(cosThetaI, c), geometry, highlights) * lightColor;
+            store(load(directR, c) + xsimd::select(litLanes, added.r, Batch(0.0)), directR, c);
+            store(load(directG, c) + xsimd::select(litLanes, added.g, Batch(0.0)), directG, c);
+            store(load(directB, c) + xsimd::select(litLanes, added.b, Batch(0.0)), directB, c);
         }
     }
-    LaneColors sums;
-    for (int c = 0; c < kChunks; ++c) {
-        direct[c].r.store_aligned(sums.r.v + c * kWidth);
-        direct[c].g.store_aligned(sums.g.v + c * kWidth);
-        direct[c].b.store_aligned(sums.b.v + c * kWidth);
-    }
-    for (int k = 0; k < kPacketSize; ++k) {
-        if (!((shaded >> k) & 1u)) continue;
-        scratch.direct[k] = {sums.r.v[k], sums.g.v[k], sums.b.v[k]};
-    }
+    for (int k = 0; k < kPacketSize; ++k)
+        if ((shaded >> k) & 1u) scratch.direct[k] = {directR[k], directG[k], directB[k]};
 }
 
 template <unsigned... Index>
