@@ -62,73 +62,54 @@ struct SphereRoots {
 
 Mask inDepthRange(const Batch& t) { return t > Batch(kDepthTolerance) && t < Batch(kMaxDistance); }
 
-// Shape numbers within the kernel: planes first, then spheres (ShapeList's tie order); boxes come
-// after, lane by lane.
+// Planes, then spheres, in ShapeList's tie order; boxes after, lane by lane. Each lane's nearest
+// shape is tracked as its object's number (exact in double), and its normal is computed once, for
+// the shape that won it, on batches: a sphere's sphereNormal, (P − centre)/radius, or the plane's.
 void intersect(const ShapeList& list, const RayPacket& packet, double tMin, PacketHits& hits) {
-    alignas(64) LaneDoubles shapeOf;  // a shape number, −1 for none (exact in double)
-    const auto& planes = list.planes();
-    const auto& spheres = list.spheres();
+    alignas(64) LaneDoubles objectOf;
     const Batch minimum(tMin);
     for (int first = 0; first < kPacketSize; first += kWidth) {
         const Vec3<Batch> o = origins(packet, first), d = directions(packet, first);
-        Batch nearest(kInfinity), shape(-1.0);
-        for (std::size_t i = 0; i < planes.size(); ++i) {
-            const Batch t = planeDepths(planes[i].shape, o, d);
+        Batch nearest(kInfinity), object(-1.0);
+        for (const auto& p : list.planes()) {
+            const Batch t = planeDepths(p.shape, o, d);
             const Mask nearer = t >= minimum && t < nearest;
             nearest = xsimd::select(nearer, t, nearest);
-            shape = xsimd::select(nearer, Batch(double(i)), shape);
+            object = xsimd::select(nearer, Batch(double(p.object)), object);
         }
-        for (std::size_t i = 0; i < spheres.size(); ++i) {
-            const SphereRoots r = sphereRootPairs(spheres[i].shape, o, d);
+        for (const auto& s : list.spheres()) {
+            const SphereRoots r = sphereRootPairs(s.shape, o, d);
             if (xsimd::none(r.meets)) continue;
             // Roots::add keeps a root in the depth range; the first kept one in [tMin, nearest) wins.
             const Mask nearerFirst = r.meets && inDepthRange(r.nearer) && r.nearer >= minimum && r.nearer < nearest;
             const Mask nearerSecond =
                 r.meets && !nearerFirst && inDepthRange(r.farther) && r.farther >= minimum && r.farther < nearest;
             nearest = xsimd::select(nearerFirst, r.nearer, xsimd::select(nearerSecond, r.farther, nearest));
-            shape = xsimd::select(nearerFirst || nearerSecond, Batch(double(planes.size() + i)), shape);
+            object = xsimd::select(nearerFirst || nearerSecond, Batch(double(s.object)), object);
+        }
+        Vec3<Batch> normal{Batch(0.0), Batch(0.0), Batch(0.0)};
+        for (const auto& p : list.planes()) {
+            const Mask won = object == Batch(double(p.object));
+            if (xsimd::none(won)) continue;
+            normal = {xsimd::select(won, Batch(p.shape.normal.x), normal.x), xsimd::select(won, Batch(p.shape.normal.y), normal.y),
+                      xsimd::select(won, Batch(p.shape.normal.z), normal.z)};
+        }
+        for (const auto& s : list.spheres()) {
+            const Mask won = object == Batch(double(s.object));
+            if (xsimd::none(won)) continue;
+            const Vec3<Batch> n = (o + nearest * d - broadcast(s.shape.center)) / Batch(s.shape.radius);
+            normal = {xsimd::select(won, n.x, normal.x), xsimd::select(won, n.y, normal.y), xsimd::select(won, n.z, normal.z)};
         }
         nearest.store_aligned(hits.t.data() + first);
-        shape.store_aligned(shapeOf.data() + first);
+        object.store_aligned(objectOf.data() + first);
+        normal.x.store_aligned(hits.normalX.data() + first);
+        normal.y.store_aligned(hits.normalY.data() + first);
+        normal.z.store_aligned(hits.normalZ.data() + first);
     }
-    // Normals: the plane's, or the sphere's sphereNormal, (P − centre)/radius, on batches of each
-    // lane's sphere (the other lanes compute with a unit sphere at the origin and keep theirs).
-    alignas(64) LaneDoubles centerX{}, centerY{}, centerZ{}, radius;
-    radius.fill(1.0);
+    for (int k = 0; k < kPacketSize; ++k) hits.object[k] = (packet.active >> k) & 1u ? int(objectOf[k]) : -1;
+    if (list.boxes().empty()) return;
     for (int k = 0; k < kPacketSize; ++k) {
-        const int shape = int(shapeOf[k]);
-        hits.object[k] = -1;
-        if (shape < 0) continue;
-        if (std::size_t(shape) < planes.size()) {
-            const auto& p = planes[std::size_t(shape)];
-            hits.object[k] = int(p.object);
-            continue;
-        }
-        const auto& s = spheres[std::size_t(shape) - planes.size()];
-        hits.object[k] = int(s.object);
-        centerX[k] = s.shape.center.x, centerY[k] = s.shape.center.y, centerZ[k] = s.shape.center.z;
-        radius[k] = s.shape.radius;
-    }
-    for (int first = 0; first < kPacketSize; first += kWidth) {
-        const Vec3<Batch> c{Batch::load_aligned(centerX.data() + first), Batch::load_aligned(centerY.data() + first),
-                            Batch::load_aligned(centerZ.data() + first)};
-        const Batch t = Batch::load_aligned(hits.t.data() + first);
-        const Vec3<Batch> n = (origins(packet, first) + t * directions(packet, first) - c) / Batch::load_aligned(radius.data() + first);
-        n.x.store_aligned(hits.normalX.data() + first);
-        n.y.store_aligned(hits.normalY.data() + first);
-        n.z.store_aligned(hits.normalZ.data() + first);
-    }
-    for (int k = 0; k < kPacketSize; ++k) {
-        if (!((packet.active >> k) & 1u)) {
-            hits.clear(k);
-            continue;
-        }
-        const int shape = int(shapeOf[k]);
-        if (shape >= 0 && std::size_t(shape) < planes.size()) {
-            const Vec3d& n = planes[std::size_t(shape)].shape.normal;
-            hits.normalX[k] = n.x, hits.normalY[k] = n.y, hits.normalZ[k] = n.z;
-        }
-        if (list.boxes().empty()) continue;
+        if (!((packet.active >> k) & 1u)) continue;
         const Ray ray = packet.ray(k);
         ShapeList::Nearest nearest{hits.t[k], hits.object[k], {hits.normalX[k], hits.normalY[k], hits.normalZ[k]}};
         for (const auto& b : list.boxes()) ShapeList::takeFirstNearer(boxRoots(b.shape, ray), tMin, b.object, nearest);
@@ -159,6 +140,10 @@ std::uint32_t occluded(const ShapeList& list, const RayPacket& packet, double tM
         any.store_aligned(blocked + first);
     }
     std::uint32_t result = 0;
+    for (int k = 0; k < kPacketSize; ++k) result |= std::uint32_t(blocked[k]) << k;
+    // A window with tMax ≤ tMin holds no root, so these lanes are never blocked.
+    result &= packet.active;
+    if (list.boxes().empty()) return result;
     for (int k = 0; k < kPacketSize; ++k) {
         if (!((packet.active >> k) & 1u) || !(packet.tMax[k] > tMin)) continue;
         bool hit = blocked[k];
