@@ -181,7 +181,8 @@ RTCRay floatRay(const Ray& ray, double tMin, double tMax, unsigned mask) {
 
 }  // namespace
 
-RayTracer::RayTracer(const Scene& scene, Isa isa, Acceleration acceleration) : isa_(isa), device_(isa) {
+RayTracer::RayTracer(const Scene& scene, Isa isa, Acceleration acceleration)
+    : isa_(isa), device_(isa), planes_(ShapeList::planesOf(scene, isa)) {
     if (acceleration == Acceleration::Automatic && ShapeList::suits(scene)) {
         shapes_.emplace(scene, isa);
         return;
@@ -210,10 +211,7 @@ RayTracer::RayTracer(const Scene& scene, Isa isa, Acceleration acceleration) : i
         // Planes are unbounded, so a BVH cannot cull them and their infinite boxes would spoil the
         // bounds of everything else: they are tested apart, in double (POV-Ray too keeps infinite
         // objects out of its bounding hierarchy).
-        if (p.shape == ShapeType::Plane) {
-            planes_.push_back(p.object);
-            continue;
-        }
+        if (p.shape == ShapeType::Plane) continue;
         GeometryHandle geometry;
         if (p.shape == ShapeType::Mesh) {
             geometry = GeometryHandle(rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE));
@@ -284,60 +282,37 @@ float farEnd(double tPlane) {
 
 // `hit` (found or not) becomes the plane's if the plane is nearer (the plane on a tie); whether
 // there is a hit after.
-bool takeNearer(bool found, Hit& hit, double tPlane, int plane, const std::vector<Primitive>& primitives) {
-    if (plane < 0 || (found && hit.t < tPlane)) return found;
-    hit.t = tPlane;
-    hit.object = plane;
-    hit.normal = primitives[unsigned(plane)].plane.normal;
+bool takeNearer(bool found, Hit& hit, const std::optional<Hit>& plane) {
+    if (!plane || (found && hit.t < plane->t)) return found;
+    hit = *plane;
     return true;
 }
 
 }  // namespace
 
-RayTracer::PlaneHit RayTracer::nearestPlane(const Ray& ray, double tMin) const {
-    PlaneHit best;
-    for (unsigned object : planes_) {
-        const double t = planeDepth(primitives_[object].plane, ray);
-        if (t >= tMin && t < best.t) {
-            best.t = t;
-            best.object = int(object);
-        }
-    }
-    return best;
-}
-
-bool RayTracer::planeOccludes(const Ray& ray, double tMin, double tMax) const {
-    for (unsigned object : planes_) {
-        const Primitive& p = primitives_[object];
-        if (!p.castsShadow) continue;
-        const double t = planeDepth(p.plane, ray);
-        if (t > tMin && t < tMax) return true;
-    }
-    return false;
-}
-
 std::optional<Hit> RayTracer::intersect(const Ray& ray, double tMin) const {
     if (shapes_) return shapes_->intersect(ray, tMin);
-    const PlaneHit plane = nearestPlane(ray, tMin);
+    const std::optional<Hit> plane = planes_.intersect(ray, tMin);
     // User geometry accepts only roots nearer than the plane.
-    DoubleContext ctx(&ray, &plane.t, tMin);
+    const double tPlane = plane ? plane->t : std::numeric_limits<double>::infinity();
+    DoubleContext ctx(&ray, &tPlane, tMin);
     RTCRayHit rayhit{};
     rayhit.ray = floatRay(ray, tMin, std::numeric_limits<double>::infinity(), kMaskVisible);
-    rayhit.ray.tfar = farEnd(plane.t);
+    rayhit.ray.tfar = farEnd(tPlane);
     rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_.get(), &ctx.base, &rayhit);
     Hit hit;
     const bool found = finishHit(primitives_, ray, tMin, rayhit.hit.geomID, rayhit.hit.primID, rayhit.ray.tfar,
                                  rayhit.hit.u, rayhit.hit.v, ctx, 0, hit);
-    if (!takeNearer(found, hit, plane.t, plane.object, primitives_)) return std::nullopt;
+    if (!takeNearer(found, hit, plane)) return std::nullopt;
     return hit;
 }
 
 bool RayTracer::occluded(const Ray& ray, double tMin, double tMax) const {
     if (shapes_) return shapes_->occluded(ray, tMin, tMax);
     if (!(tMax > tMin)) return false;
-    if (planeOccludes(ray, tMin, tMax)) return true;
+    if (planes_.occluded(ray, tMin, tMax)) return true;
     DoubleContext ctx(&ray, &tMax, tMin);
     RTCRay r = floatRay(ray, tMin, tMax, kMaskShadow);
     rtcOccluded1(scene_.get(), &ctx.base, &r);
@@ -346,68 +321,57 @@ bool RayTracer::occluded(const Ray& ray, double tMin, double tMax) const {
 
 namespace {
 
-// Lane k of a float packet from the double ray (as floatRay does for one ray), with id k.
+// Embree's float packet from the double one, lane for lane as floatRay converts one ray, with id
+// k in lane k and the window [tMin, tFar[k]]. Lanes not in `active` are off whichever way Embree
+// reads them: valid 0 and, for the ray-stream path (which ignores the valid array and takes a
+// lane as active when tnear ≤ tfar), tnear > tfar, with a harmless ray; whatever data the caller
+// left in such a lane never reaches Embree. Plain loops over the arrays, which the compiler
+// vectorises.
 template <typename FloatPacket>
-void setLane(FloatPacket& r, int k, const Ray& ray, double tMin, double tMax, unsigned mask) {
-    const RTCRay one = floatRay(ray, tMin, tMax, mask);
-    r.org_x[k] = one.org_x;
-    r.org_y[k] = one.org_y;
-    r.org_z[k] = one.org_z;
-    r.dir_x[k] = one.dir_x;
-    r.dir_y[k] = one.dir_y;
-    r.dir_z[k] = one.dir_z;
-    r.tnear[k] = one.tnear;
-    r.tfar[k] = one.tfar;
-    r.mask[k] = one.mask;
-    r.time[k] = 0.0f;
-    r.flags[k] = 0;
-    r.id[k] = unsigned(k);
+void setLanes(FloatPacket& r, int* valid, const RayPacket& packet, std::uint32_t active, double tMin,
+              const float* tFar, unsigned mask) {
+    for (int k = 0; k < kPacketSize; ++k) {
+        const bool on = (active >> k) & 1u;
+        valid[k] = on ? -1 : 0;
+        r.org_x[k] = on ? float(packet.originX[k]) : 0.0f;
+        r.org_y[k] = on ? float(packet.originY[k]) : 0.0f;
+        r.org_z[k] = on ? float(packet.originZ[k]) : 0.0f;
+        r.dir_x[k] = on ? float(packet.directionX[k]) : 0.0f;
+        r.dir_y[k] = on ? float(packet.directionY[k]) : 0.0f;
+        r.dir_z[k] = on ? float(packet.directionZ[k]) : 1.0f;
+        r.tnear[k] = on ? float(tMin) : 1.0f;
+        r.tfar[k] = on ? tFar[k] : -INFINITY;
+        r.mask[k] = mask;
+        r.time[k] = 0.0f;
+        r.flags[k] = 0;
+        r.id[k] = unsigned(k);
+    }
 }
 
-// An inactive lane, off whichever way Embree reads it: its valid entry 0 and, for the ray-stream
-// path (which ignores the valid array and takes a lane as active when tnear ≤ tfar), tnear > tfar.
-// Whatever data the caller left in that lane of its packet never reaches Embree.
-template <typename FloatPacket>
-void setInactiveLane(FloatPacket& r, int k, int* valid, unsigned mask) {
-    setLane(r, k, Ray{{0, 0, 0}, {0, 0, 1}}, 0.0, 1.0, mask);
-    r.tnear[k] = 1.0f;
-    r.tfar[k] = -INFINITY;
-    valid[k] = 0;
-}
+// floatRay's far end for a double one.
+float farFloat(double tMax) { return tMax >= 3.0e38 ? INFINITY : float(tMax); }
 
 }  // namespace
 
 void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits) const {
     if (shapes_) return shapes_->intersect(packet, tMin, hits);
-    // The nearest plane hit per lane, as nearestPlane computes it.
-    std::array<double, kPacketSize> tMax;
-    std::array<int, kPacketSize> plane;
-    tMax.fill(std::numeric_limits<double>::infinity());
-    plane.fill(-1);
-    for (unsigned object : planes_) {
-        const Primitive& p = primitives_[object];
-        for (int k = 0; k < kPacketSize; ++k) {
-            const double t = planeDepth(p.plane, packet.ray(k));
-            if (t >= tMin && t < tMax[k]) {
-                tMax[k] = t;
-                plane[k] = int(object);
-            }
-        }
+    // The nearest plane hit per lane; user geometry accepts only roots nearer than it.
+    PacketHits planeHits;
+    planes_.intersect(packet, tMin, planeHits);
+    alignas(64) LaneDoubles tMax;
+    alignas(64) float tFar[kPacketSize];
+    for (int k = 0; k < kPacketSize; ++k) {
+        tMax[k] = planeHits.hit(k) ? planeHits.t[k] : std::numeric_limits<double>::infinity();
+        tFar[k] = farEnd(tMax[k]);
     }
     DoubleContext ctx(packet, tMax.data(), tMin);
     ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacketSize];
     alignas(64) RTCRayHit16 rayhit;
+    setLanes(rayhit.ray, valid, packet, packet.active, tMin, tFar, kMaskVisible);
     for (int k = 0; k < kPacketSize; ++k) {
         rayhit.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
         rayhit.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-        if (!((packet.active >> k) & 1u)) {
-            setInactiveLane(rayhit.ray, k, valid, kMaskVisible);
-            continue;
-        }
-        valid[k] = -1;
-        setLane(rayhit.ray, k, packet.ray(k), tMin, 1.0, kMaskVisible);
-        rayhit.ray.tfar[k] = farEnd(tMax[k]);
     }
     rtcIntersect16(valid, scene_.get(), &ctx.base, &rayhit);
     for (int k = 0; k < kPacketSize; ++k) {
@@ -418,41 +382,29 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
         Hit hit;
         const bool found = finishHit(primitives_, packet.ray(k), tMin, rayhit.hit.geomID[k], rayhit.hit.primID[k],
                                      rayhit.ray.tfar[k], rayhit.hit.u[k], rayhit.hit.v[k], ctx, k, hit);
-        if (takeNearer(found, hit, tMax[k], plane[k], primitives_)) hits.set(k, hit);
+        if (takeNearer(found, hit, planeHits.get(k))) hits.set(k, hit);
         else hits.clear(k);
     }
 }
 
 std::uint32_t RayTracer::occluded(const RayPacket& packet, double tMin) const {
     if (shapes_) return shapes_->occluded(packet, tMin);
+    // Lanes a shadow-casting plane blocks need no BVH query, nor lanes with an empty window.
+    const std::uint32_t byPlane = planes_.occluded(packet, tMin);
+    std::uint32_t query = packet.active & ~byPlane;
+    alignas(64) float tFar[kPacketSize];
+    for (int k = 0; k < kPacketSize; ++k) {
+        if (!(packet.tMax[k] > tMin)) query &= ~(1u << k);
+        tFar[k] = farFloat(packet.tMax[k]);
+    }
+    if (query == 0) return byPlane;
     DoubleContext ctx(packet, packet.tMax.data(), tMin);
     ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacketSize];
     alignas(64) RTCRay16 rays;
-    // Lanes a shadow-casting plane blocks, as planeOccludes decides.
-    std::uint32_t byPlane = 0;
-    for (unsigned object : planes_) {
-        const Primitive& p = primitives_[object];
-        if (!p.castsShadow) continue;
-        for (int k = 0; k < kPacketSize; ++k) {
-            const double t = planeDepth(p.plane, packet.ray(k));
-            if (t > tMin && t < packet.tMax[k]) byPlane |= 1u << k;
-        }
-    }
-    std::uint32_t any = 0;
-    for (int k = 0; k < kPacketSize; ++k) {
-        const bool active = ((packet.active >> k) & 1u) && packet.tMax[k] > tMin && !((byPlane >> k) & 1u);
-        if (!active) {
-            setInactiveLane(rays, k, valid, kMaskShadow);
-            continue;
-        }
-        valid[k] = -1;
-        any |= 1u << k;
-        setLane(rays, k, packet.ray(k), tMin, packet.tMax[k], kMaskShadow);
-    }
-    if (any == 0) return byPlane & packet.active;
+    setLanes(rays, valid, packet, query, tMin, tFar, kMaskShadow);
     rtcOccluded16(valid, scene_.get(), &ctx.base, &rays);
-    std::uint32_t blocked = byPlane & packet.active;
+    std::uint32_t blocked = byPlane;
     for (int k = 0; k < kPacketSize; ++k)
         if (valid[k] && rays.tfar[k] == -INFINITY) blocked |= 1u << k;
     return blocked;

@@ -64,19 +64,11 @@ public:
     int nativePacketWidth() const { return device_.nativePacketWidth(); }
 
 private:
-    struct PlaneHit {
-        double t = std::numeric_limits<double>::infinity();
-        int object = -1;  // none
-    };
-    // The nearest plane root ≥ tMin; whether a shadow-casting plane has a root in (tMin, tMax).
-    PlaneHit nearestPlane(const Ray& ray, double tMin) const;
-    bool planeOccludes(const Ray& ray, double tMin, double tMax) const;
-
     Isa isa_;
     EmbreeDevice device_;
     SceneHandle scene_;
     std::vector<Primitive> primitives_;
-    std::vector<unsigned> planes_;  // objects tested outside Embree
+    ShapeList planes_;                 // tested beside Embree's BVH
     std::optional<ShapeList> shapes_;  // set: no Embree scene, every query goes to the list
 };
 

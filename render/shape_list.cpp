@@ -18,11 +18,16 @@ bool ShapeList::suits(const Scene& scene) {
     return bounded <= kMaxBoundedShapes;
 }
 
-ShapeList::ShapeList(const Scene& scene, Isa isa)
+ShapeList::ShapeList(const Scene& scene, Isa isa) : ShapeList(scene, isa, false) {}
+
+ShapeList ShapeList::planesOf(const Scene& scene, Isa isa) { return ShapeList(scene, isa, true); }
+
+ShapeList::ShapeList(const Scene& scene, Isa isa, bool planesOnly)
     : kernels_(&withKernelIsa(isa, [](auto kernel) -> const ShapeListKernels& { return shapeListKernels<kernel.value>(); })) {
-    if (!suits(scene)) throw std::logic_error("ShapeList: the scene has a mesh or too many shapes for a list");
+    if (!planesOnly && !suits(scene)) throw std::logic_error("ShapeList: the scene has a mesh or too many shapes for a list");
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
         const Object& o = scene.objects[k];
+        if (planesOnly && o.shape != ShapeType::Plane) continue;
         const unsigned object = unsigned(k);
         const bool castsShadow = !o.noShadow;
         switch (o.shape) {

@@ -45,6 +45,8 @@ public:
 
     // The scene's shapes, packets on `isa`'s kernels. The scene must suit.
     ShapeList(const Scene& scene, Isa isa);
+    // The scene's planes alone, any scene: the shapes a BVH cannot bound, tested beside it.
+    static ShapeList planesOf(const Scene& scene, Isa isa);
 
     // As RayTracer's queries of the same name.
     std::optional<Hit> intersect(const Ray& ray, double tMin) const;
@@ -75,6 +77,8 @@ public:
     }
 
 private:
+    ShapeList(const Scene& scene, Isa isa, bool planesOnly);
+
     std::vector<Entry<PlaneShape>> planes_;
     std::vector<Entry<SphereShape>> spheres_;
     std::vector<Entry<BoxShape>> boxes_;

@@ -1,5 +1,6 @@
 #include "bench/tool/trace_limit.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -15,15 +16,15 @@ using namespace render;
 
 namespace {
 
-std::vector<RayPacket> primaryPackets(const Scene& scene, int width, int height) {
-    const Camera camera = makeCamera(scene.camera, width, height);
+// The primary packets of the pixel rows [y0, y1).
+std::vector<RayPacket> primaryPackets(const Camera& camera, int width, int y0, int y1) {
     std::vector<RayPacket> packets;
-    for (int y0 = 0; y0 < height; y0 += kPacketSide)
-        for (int x0 = 0; x0 < width; x0 += kPacketSide) {
+    for (int by = y0; by < y1; by += kPacketSide)
+        for (int bx = 0; bx < width; bx += kPacketSide) {
             RayPacket& p = packets.emplace_back();
             for (int k = 0; k < kPacketSize; ++k) {
-                const int x = x0 + k % kPacketSide, y = y0 + k / kPacketSide;
-                if (x >= width || y >= height) continue;
+                const int x = bx + k % kPacketSide, y = by + k / kPacketSide;
+                if (x >= width || y >= y1) continue;
                 p.set(k, camera.primaryRay(x, y));
                 p.active |= 1u << k;
             }
@@ -63,32 +64,43 @@ std::size_t activeRays(const std::vector<RayPacket>& packets) {
     return n;
 }
 
-template <typename F>
-double medianSeconds(int repetitions, F&& f) {
-    std::vector<double> times;
-    for (int r = 0; r < repetitions; ++r) {
-        const auto start = std::chrono::steady_clock::now();
-        f();
-        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-    return median(times);
-}
+double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// Packets are made a band of this many pixel rows at a time: a band's packets and hits (about
+// 0.4 MB at 1024 pixels across) stay in cache, as the renderer's one packet does, where a whole
+// image's (about 100 MB at 1024²) would be streamed from memory and time the memory instead.
+constexpr int kBandRows = 4 * kPacketSide;
 
 }  // namespace
 
 TraceLimit measureTraceLimit(const Scene& scene, const RayTracer& tracer, int width, int height, int repetitions) {
-    const std::vector<RayPacket> primaries = primaryPackets(scene, width, height);
-    std::vector<PacketHits> hits(primaries.size());
+    const Camera camera = makeCamera(scene.camera, width, height);
     TraceLimit limit;
-    limit.primaryRays = activeRays(primaries);
-    limit.primarySeconds = medianSeconds(repetitions, [&] {
-        for (std::size_t b = 0; b < primaries.size(); ++b) tracer.intersect(primaries[b], kMinIsectDepth, hits[b]);
-    });
-    const std::vector<RayPacket> shadows = shadowPackets(scene, primaries, hits);
-    limit.shadowRays = activeRays(shadows);
-    limit.shadowSeconds = medianSeconds(repetitions, [&] {
-        for (const RayPacket& p : shadows) tracer.occluded(p, kShadowTolerance);
-    });
+    std::vector<double> primaryTimes, shadowTimes;
+    for (int r = 0; r < repetitions; ++r) {
+        std::size_t primaryRays = 0, shadowRays = 0;
+        std::chrono::steady_clock::duration primary{}, shadow{};
+        for (int y0 = 0; y0 < height; y0 += kBandRows) {
+            const std::vector<RayPacket> primaries = primaryPackets(camera, width, y0, std::min(height, y0 + kBandRows));
+            std::vector<PacketHits> hits(primaries.size());
+            const auto start = std::chrono::steady_clock::now();
+            for (std::size_t b = 0; b < primaries.size(); ++b) tracer.intersect(primaries[b], kMinIsectDepth, hits[b]);
+            const auto traced = std::chrono::steady_clock::now();
+            const std::vector<RayPacket> shadows = shadowPackets(scene, primaries, hits);
+            const auto prepared = std::chrono::steady_clock::now();
+            for (const RayPacket& p : shadows) tracer.occluded(p, kShadowTolerance);
+            shadow += std::chrono::steady_clock::now() - prepared;
+            primary += traced - start;
+            primaryRays += activeRays(primaries);
+            shadowRays += activeRays(shadows);
+        }
+        primaryTimes.push_back(seconds(primary));
+        shadowTimes.push_back(seconds(shadow));
+        limit.primaryRays = primaryRays;
+        limit.shadowRays = shadowRays;
+    }
+    limit.primarySeconds = median(primaryTimes);
+    limit.shadowSeconds = median(shadowTimes);
     return limit;
 }
 

@@ -1,7 +1,9 @@
 // The ray rate of tracing alone on a scene, the limit a renderer's own work is measured against:
 // the povray integrator's primary packets and, from their first hits, one shadow packet per light,
-// prepared beforehand and traced with RayTracer's packet queries (Embree's rtcIntersect16 and
-// rtcOccluded16 with the double-precision shapes and hit refinement; no shading), on one thread.
+// prepared beforehand (a band of rows at a time, so that they are in cache as the renderer's are;
+// only the queries are timed) and traced with RayTracer's packet queries (Embree's rtcIntersect16
+// and rtcOccluded16 with the double-precision shapes and hit refinement, or the shape list; no
+// shading), on one thread.
 #pragma once
 
 #include <cstddef>
