@@ -43,8 +43,14 @@ struct RayPacket {
 
 // The nearest hit of each lane of a packet.
 struct PacketHits {
-    alignas(64) LaneDoubles t{}, normalX{}, normalY{}, normalZ{};
-    std::array<int, kPacketSize> object{};  // −1: no hit (then the other values mean nothing)
+    alignas(64) LaneDoubles t, normalX, normalY, normalZ;
+    std::array<int, kPacketSize> object;  // −1: no hit (then the other values mean nothing)
+
+    PacketHits() : t{}, normalX{}, normalY{}, normalZ{}, object{} {}
+    // Values left unset, for a query that writes every lane at once (the shape list's kernels):
+    // zeroing 600 bytes per query was a tenth of Embree's packet path.
+    struct Unset {};
+    explicit PacketHits(Unset) {}
 
     bool hit(int k) const { return object[k] >= 0; }
     Hit at(int k) const { return {t[k], object[k], {normalX[k], normalY[k], normalZ[k]}}; }

@@ -229,6 +229,7 @@ RayTracer::RayTracer(const Scene& scene, Isa isa, Acceleration acceleration)
                 for (int c = 0; c < 3; ++c) indices[3 * t + c] = p.mesh->triangles[t][c];
         } else {
             geometry = GeometryHandle(rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER));
+            holdsUserGeometry_ = true;
             rtcSetGeometryUserPrimitiveCount(geometry.get(), 1);
             rtcSetGeometryUserData(geometry.get(), &p);
             rtcSetGeometryBoundsFunction(geometry.get(), boundsCallback, nullptr);
@@ -331,20 +332,28 @@ template <typename FloatPacket>
 void setLanes(FloatPacket& r, int* valid, const RayPacket& packet, std::uint32_t active, double tMin,
               const float* tFar, unsigned mask) {
     for (int k = 0; k < kPacketSize; ++k) {
-        const bool on = (active >> k) & 1u;
-        valid[k] = on ? -1 : 0;
-        r.org_x[k] = on ? float(packet.originX[k]) : 0.0f;
-        r.org_y[k] = on ? float(packet.originY[k]) : 0.0f;
-        r.org_z[k] = on ? float(packet.originZ[k]) : 0.0f;
-        r.dir_x[k] = on ? float(packet.directionX[k]) : 0.0f;
-        r.dir_y[k] = on ? float(packet.directionY[k]) : 0.0f;
-        r.dir_z[k] = on ? float(packet.directionZ[k]) : 1.0f;
-        r.tnear[k] = on ? float(tMin) : 1.0f;
-        r.tfar[k] = on ? tFar[k] : -INFINITY;
+        r.org_x[k] = float(packet.originX[k]);
+        r.org_y[k] = float(packet.originY[k]);
+        r.org_z[k] = float(packet.originZ[k]);
+        r.dir_x[k] = float(packet.directionX[k]);
+        r.dir_y[k] = float(packet.directionY[k]);
+        r.dir_z[k] = float(packet.directionZ[k]);
+        r.tnear[k] = float(tMin);
+        r.tfar[k] = tFar[k];
         r.mask[k] = mask;
         r.time[k] = 0.0f;
         r.flags[k] = 0;
         r.id[k] = unsigned(k);
+        valid[k] = -1;
+    }
+    for (std::uint32_t off = ~active & ((1u << kPacketSize) - 1u); off; off &= off - 1) {
+        const int k = std::countr_zero(off);
+        valid[k] = 0;
+        r.org_x[k] = r.org_y[k] = r.org_z[k] = 0.0f;
+        r.dir_x[k] = r.dir_y[k] = 0.0f;
+        r.dir_z[k] = 1.0f;
+        r.tnear[k] = 1.0f;
+        r.tfar[k] = -INFINITY;
     }
 }
 
@@ -355,13 +364,13 @@ float farFloat(double tMax) { return tMax >= 3.0e38 ? INFINITY : float(tMax); }
 
 void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits) const {
     if (shapes_) return shapes_->intersect(packet, tMin, hits);
-    // The nearest plane hit per lane; user geometry accepts only roots nearer than it.
-    PacketHits planeHits;
-    planes_.intersect(packet, tMin, planeHits);
+    // The nearest plane hit per lane, which a BVH hit replaces where it is nearer (the plane on a
+    // tie, as takeNearer); user geometry accepts only roots nearer than it.
+    planes_.intersect(packet, tMin, hits);
     alignas(64) LaneDoubles tMax;
     alignas(64) float tFar[kPacketSize];
     for (int k = 0; k < kPacketSize; ++k) {
-        tMax[k] = planeHits.hit(k) ? planeHits.t[k] : std::numeric_limits<double>::infinity();
+        tMax[k] = hits.hit(k) ? hits.t[k] : std::numeric_limits<double>::infinity();
         tFar[k] = farEnd(tMax[k]);
     }
     DoubleContext ctx(packet, tMax.data(), tMin);
@@ -375,15 +384,12 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
     }
     rtcIntersect16(valid, scene_.get(), &ctx.base, &rayhit);
     for (int k = 0; k < kPacketSize; ++k) {
-        if (!valid[k]) {
-            hits.clear(k);
-            continue;
-        }
+        const unsigned geometry = rayhit.hit.geomID[k];
+        if (geometry == RTC_INVALID_GEOMETRY_ID) continue;  // inactive lanes too
         Hit hit;
-        const bool found = finishHit(primitives_, packet.ray(k), tMin, rayhit.hit.geomID[k], rayhit.hit.primID[k],
-                                     rayhit.ray.tfar[k], rayhit.hit.u[k], rayhit.hit.v[k], ctx, k, hit);
-        if (takeNearer(found, hit, planeHits.get(k))) hits.set(k, hit);
-        else hits.clear(k);
+        finishHit(primitives_, packet.ray(k), tMin, geometry, rayhit.hit.primID[k], rayhit.ray.tfar[k],
+                  rayhit.hit.u[k], rayhit.hit.v[k], ctx, k, hit);
+        if (!hits.hit(k) || hit.t < hits.t[k]) hits.set(k, hit);
     }
 }
 

@@ -60,6 +60,11 @@ public:
     Isa isa() const { return isa_; }
     // Whether the scene's shapes are tested one after another (no BVH) rather than in Embree.
     bool usesShapeList() const { return shapes_.has_value(); }
+    // Embree's scene where it holds triangles alone, else null (a shape list, or user geometry,
+    // whose callbacks need this tracer's own query context): what a benchmark may query directly
+    // to time Embree alone. The planes are not in it; they are planes().
+    RTCScene triangleScene() const { return shapes_ || holdsUserGeometry_ ? nullptr : scene_.get(); }
+    const ShapeList& planes() const { return planes_; }
     // 16 where Embree traces a packet in one go, 8 or 4 where it splits it (a lower ISA).
     int nativePacketWidth() const { return device_.nativePacketWidth(); }
 
@@ -70,6 +75,7 @@ private:
     std::vector<Primitive> primitives_;
     ShapeList planes_;                 // tested beside Embree's BVH
     std::optional<ShapeList> shapes_;  // set: no Embree scene, every query goes to the list
+    bool holdsUserGeometry_ = false;   // spheres or boxes in Embree's scene
 };
 
 }  // namespace shadecheck::render

@@ -325,6 +325,22 @@ void addTraceLimit(const Options& o, const Scene& scene, Json& s) {
     std::cout << std::fixed << std::setprecision(1) << "  tracing alone (" << s["acceleration"].get<std::string>() << "), 1 thread: primary "
               << mega * double(limit.primaryRays) / limit.primarySeconds << " M rays/s, shadow "
               << mega * double(limit.shadowRays) / limit.shadowSeconds << " M rays/s";
+    const double embreeRate = limit.embreePrimarySeconds
+                                  ? double(limit.rays()) / (*limit.embreePrimarySeconds + *limit.embreeShadowSeconds)
+                                  : 0.0;
+    if (limit.embreePrimarySeconds) {
+        s["trace_limit"]["embree_alone"] = {
+            {"what", "rtcIntersect16 / rtcOccluded16 on the same rays as prepared float packets, one thread"},
+            {"primary_s", *limit.embreePrimarySeconds},
+            {"shadow_s", *limit.embreeShadowSeconds},
+            {"primary_rays_per_s", double(limit.primaryRays) / *limit.embreePrimarySeconds},
+            {"shadow_rays_per_s", double(limit.shadowRays) / *limit.embreeShadowSeconds},
+            {"queries_share", double(limit.rays()) / limit.seconds() / embreeRate}};
+        std::cout << "; Embree alone: primary " << mega * double(limit.primaryRays) / *limit.embreePrimarySeconds
+                  << ", shadow " << mega * double(limit.shadowRays) / *limit.embreeShadowSeconds
+                  << " M rays/s (our queries " << 100.0 * double(limit.rays()) / limit.seconds() / embreeRate
+                  << " % of it)";
+    }
     for (Json& r : s["runs"]) {
         const int threads = r["threads"].get<int>();
         const double perCore = double(limit.rays()) / (r["ours"]["trace_s"]["median"].get<double>() * threads);
@@ -332,6 +348,10 @@ void addTraceLimit(const Options& o, const Scene& scene, Json& s) {
         r["trace_limit_share"] = {{"rays_per_s_per_core", perCore}, {"share", share}};
         std::cout << "; render wt " << threads << ": " << mega * perCore << " M rays/s per core, " << 100.0 * share
                   << " % of that";
+        if (embreeRate > 0.0) {
+            r["trace_limit_share"]["share_of_embree_alone"] = perCore / embreeRate;
+            std::cout << " and " << 100.0 * perCore / embreeRate << " % of Embree alone";
+        }
     }
     std::cout << "\n" << std::defaultfloat;
 }

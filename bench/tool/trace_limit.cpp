@@ -64,6 +64,61 @@ std::size_t activeRays(const std::vector<RayPacket>& packets) {
     return n;
 }
 
+// Embree's float packet of a RayPacket's active lanes, as RayTracer makes it: the window
+// [tMin, tFar[k]], the others off (valid 0, tnear > tfar).
+template <typename FloatPacket>
+void embreeLanes(const RayPacket& p, double tMin, const float* tFar, unsigned mask, FloatPacket& r, int* valid) {
+    for (int k = 0; k < kPacketSize; ++k) {
+        const bool on = (p.active >> k) & 1u;
+        valid[k] = on ? -1 : 0;
+        r.org_x[k] = float(p.originX[k]), r.org_y[k] = float(p.originY[k]), r.org_z[k] = float(p.originZ[k]);
+        r.dir_x[k] = float(p.directionX[k]), r.dir_y[k] = float(p.directionY[k]), r.dir_z[k] = float(p.directionZ[k]);
+        r.tnear[k] = on ? float(tMin) : 1.0f;
+        r.tfar[k] = on ? tFar[k] : -INFINITY;
+        r.mask[k] = mask;
+        r.time[k] = 0.0f;
+        r.flags[k] = 0;
+        r.id[k] = unsigned(k);
+    }
+}
+
+struct alignas(64) EmbreePrimary {
+    int valid[kPacketSize];
+    RTCRayHit16 rayhit;
+};
+struct alignas(64) EmbreeShadow {
+    int valid[kPacketSize];
+    RTCRay16 ray;
+};
+
+// The primary packets as Embree's: each ray cut one float step beyond its nearest plane hit.
+std::vector<EmbreePrimary> embreePrimaries(const RayTracer& tracer, const std::vector<RayPacket>& primaries) {
+    std::vector<EmbreePrimary> packets(primaries.size());
+    for (std::size_t b = 0; b < primaries.size(); ++b) {
+        PacketHits planes;
+        tracer.planes().intersect(primaries[b], kMinIsectDepth, planes);
+        float tFar[kPacketSize];
+        for (int k = 0; k < kPacketSize; ++k)
+            tFar[k] = planes.hit(k) ? std::nextafter(float(planes.t[k]), INFINITY) : INFINITY;
+        embreeLanes(primaries[b], kMinIsectDepth, tFar, 1u, packets[b].rayhit.ray, packets[b].valid);
+        for (int k = 0; k < kPacketSize; ++k) {
+            packets[b].rayhit.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+            packets[b].rayhit.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+    }
+    return packets;
+}
+
+std::vector<EmbreeShadow> embreeShadows(const std::vector<RayPacket>& shadows) {
+    std::vector<EmbreeShadow> packets(shadows.size());
+    for (std::size_t b = 0; b < shadows.size(); ++b) {
+        float tFar[kPacketSize];
+        for (int k = 0; k < kPacketSize; ++k) tFar[k] = float(shadows[b].tMax[k]);
+        embreeLanes(shadows[b], kShadowTolerance, tFar, 2u, packets[b].ray, packets[b].valid);
+    }
+    return packets;
+}
+
 double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 // Packets are made a band of this many pixel rows at a time: a band's packets and hits (about
@@ -76,10 +131,11 @@ constexpr int kBandRows = 4 * kPacketSide;
 TraceLimit measureTraceLimit(const Scene& scene, const RayTracer& tracer, int width, int height, int repetitions) {
     const Camera camera = makeCamera(scene.camera, width, height);
     TraceLimit limit;
-    std::vector<double> primaryTimes, shadowTimes;
+    std::vector<double> primaryTimes, shadowTimes, embreePrimaryTimes, embreeShadowTimes;
+    const RTCScene triangles = tracer.triangleScene();
     for (int r = 0; r < repetitions; ++r) {
         std::size_t primaryRays = 0, shadowRays = 0;
-        std::chrono::steady_clock::duration primary{}, shadow{};
+        std::chrono::steady_clock::duration primary{}, shadow{}, embreePrimary{}, embreeShadow{};
         for (int y0 = 0; y0 < height; y0 += kBandRows) {
             const std::vector<RayPacket> primaries = primaryPackets(camera, width, y0, std::min(height, y0 + kBandRows));
             std::vector<PacketHits> hits(primaries.size());
@@ -93,14 +149,33 @@ TraceLimit measureTraceLimit(const Scene& scene, const RayTracer& tracer, int wi
             primary += traced - start;
             primaryRays += activeRays(primaries);
             shadowRays += activeRays(shadows);
+            if (!triangles) continue;
+            // The mask bits are RayTracer's: 1 visible, 2 casts shadows.
+            RTCIntersectContext context;
+            rtcInitIntersectContext(&context);
+            context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+            std::vector<EmbreePrimary> rawPrimaries = embreePrimaries(tracer, primaries);
+            std::vector<EmbreeShadow> rawShadows = embreeShadows(shadows);
+            const auto rawStart = std::chrono::steady_clock::now();
+            for (EmbreePrimary& p : rawPrimaries) rtcIntersect16(p.valid, triangles, &context, &p.rayhit);
+            const auto rawTraced = std::chrono::steady_clock::now();
+            for (EmbreeShadow& p : rawShadows) rtcOccluded16(p.valid, triangles, &context, &p.ray);
+            embreeShadow += std::chrono::steady_clock::now() - rawTraced;
+            embreePrimary += rawTraced - rawStart;
         }
         primaryTimes.push_back(seconds(primary));
         shadowTimes.push_back(seconds(shadow));
+        embreePrimaryTimes.push_back(seconds(embreePrimary));
+        embreeShadowTimes.push_back(seconds(embreeShadow));
         limit.primaryRays = primaryRays;
         limit.shadowRays = shadowRays;
     }
     limit.primarySeconds = median(primaryTimes);
     limit.shadowSeconds = median(shadowTimes);
+    if (triangles) {
+        limit.embreePrimarySeconds = median(embreePrimaryTimes);
+        limit.embreeShadowSeconds = median(embreeShadowTimes);
+    }
     return limit;
 }
 

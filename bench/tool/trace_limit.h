@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 
 #include "render/ray_tracer.h"
 #include "render/scene.h"
@@ -16,6 +17,10 @@ namespace shadecheck::bench {
 struct TraceLimit {
     std::size_t primaryRays = 0, shadowRays = 0;
     double primarySeconds = 0.0, shadowSeconds = 0.0;  // medians over the repetitions
+    // Embree alone on the same rays (rtcIntersect16 and rtcOccluded16 on prepared float packets,
+    // the primary rays cut at their plane hits as RayTracer cuts them, no double precision, no
+    // refinement): only where Embree's scene holds triangles alone (RayTracer::triangleScene).
+    std::optional<double> embreePrimarySeconds, embreeShadowSeconds;
 
     std::size_t rays() const { return primaryRays + shadowRays; }
     double seconds() const { return primarySeconds + shadowSeconds; }
