@@ -59,7 +59,7 @@ public:
     Rgbd traceWith(const Ray& ray, int level, double weight) const;
 
     // Primary rays (level 0, weight 1) traced as one packet, with each light's shadow rays as one
-    // packet too: colors[k] equals trace(packet.rays[k], 0, 1.0) for every active lane, up to the
+    // packet too: colors[k] equals trace(packet.ray(k), 0, 1.0) for every active lane, up to the
     // ulps in which xsimd's pow and acos differ from libm's (the same formulas in the same order,
     // the direct light on SIMD batches, render/packet_lighting.h; scenes with spot or fading
     // lights lane by lane, bit for bit; reflected rays one by one).

@@ -51,9 +51,9 @@ public:
     // True if a shadow-casting object lies at tMin < t < tMax along the ray.
     bool occluded(const Ray& ray, double tMin, double tMax) const;
 
-    // The same for every active lane of a packet, as one Embree packet query: hits[k] equals
-    // intersect(rays[k], tMin) (inactive lanes get no hit); bit k of the result equals
-    // occluded(rays[k], tMin, tMax[k]).
+    // The same for every active lane of a packet, as one Embree packet query or one pass of the
+    // shape list's kernels: hits.get(k) equals intersect(packet.ray(k), tMin) (inactive lanes get
+    // no hit); bit k of the result equals occluded(packet.ray(k), tMin, packet.tMax[k]).
     void intersect(const RayPacket& packet, double tMin, PacketHits& hits) const;
     std::uint32_t occluded(const RayPacket& packet, double tMin) const;
 

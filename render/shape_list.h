@@ -48,7 +48,7 @@ public:
     // The scene's planes alone, any scene: the shapes a BVH cannot bound, tested beside it.
     static ShapeList planesOf(const Scene& scene, Isa isa);
 
-    // As RayTracer's queries of the same name.
+    // As RayTracer's queries of the same name; the packet intersect writes every lane of `hits`.
     std::optional<Hit> intersect(const Ray& ray, double tMin) const;
     bool occluded(const Ray& ray, double tMin, double tMax) const;
     void intersect(const RayPacket& packet, double tMin, PacketHits& hits) const;
