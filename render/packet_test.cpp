@@ -24,7 +24,7 @@ namespace shadecheck::render {
 namespace {
 
 // Every kind of shape: a sphere and a box (user geometry), a plane (tested beside the BVH), a smooth
-// mesh (Embree triangles refined in double), one object casting no shadow.
+// and a flat mesh (Embree triangles refined in double), one object casting no shadow.
 const char* kMixedScene = R"({
   "image": {"width": 8, "height": 8},
   "camera": {"location": [0, 2, -6], "look_at": [0, 0.5, 0]},
@@ -34,7 +34,9 @@ const char* kMixedScene = R"({
     {"type": "sphere", "center": [-1.5, 1, 0], "radius": 0.8, "pigment": 0.5},
     {"type": "box", "corner1": [0.5, 0, -0.5], "corner2": [1.5, 1, 0.5], "pigment": 0.5, "no_shadow": true},
     {"type": "mesh", "generator": {"type": "cube_sphere", "center": [0, 1.2, 1.5], "radius": 0.7, "subdivisions": 12},
-     "smooth": true, "pigment": 0.5}
+     "smooth": true, "pigment": 0.5},
+    {"type": "mesh", "vertices": [[-2.5, 0, 1.5], [-1.3, 0, 1.5], [-1.3, 0, 2.7], [-2.5, 0, 2.7], [-1.9, 1.2, 2.1]],
+     "triangles": [[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]], "pigment": 0.7}
   ]
 })";
 

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "render/triangle_hits.h"
+#include "render/triangle_refinement.h"
+
 namespace shadecheck::render {
 namespace {
 
@@ -128,39 +131,14 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
     }
 }
 
-// Möller-Trumbore in double on the stored float vertices: t and barycentrics (u, v) of vertices
-// 1 and 2. Returns false for a miss (then Embree's float answer is used).
-bool triangleHit(const Mesh& mesh, unsigned prim, const Ray& ray, double& t, double& u, double& v) {
+// The vertices of triangle `prim`, the stored floats as doubles.
+struct TriangleVertices {
+    Vec3d a, b, c;
+};
+TriangleVertices verticesOf(const Mesh& mesh, unsigned prim) {
     const auto& tri = mesh.triangles[prim];
-    const Vec3d a = vecCast<double>(mesh.vertices[tri[0]]);
-    const Vec3d e1 = vecCast<double>(mesh.vertices[tri[1]]) - a;
-    const Vec3d e2 = vecCast<double>(mesh.vertices[tri[2]]) - a;
-    const Vec3d pv = cross(ray.direction, e2);
-    const double det = dot(e1, pv);
-    if (std::abs(det) < 1e-300) return false;
-    const double invDet = 1.0 / det;  // one division, not three
-    const Vec3d tv = ray.origin - a;
-    u = dot(tv, pv) * invDet;
-    const Vec3d qv = cross(tv, e1);
-    v = dot(ray.direction, qv) * invDet;
-    t = dot(e2, qv) * invDet;
-    return u >= 0.0 && v >= 0.0 && u + v <= 1.0 && t > 0.0;
-}
-
-// a / |a| as one division and three products (normalize divides thrice).
-Vec3d unitVector(const Vec3d& a) { return (1.0 / length(a)) * a; }
-
-Vec3d meshNormal(const Primitive& p, unsigned prim, double u, double v) {
-    const Mesh& mesh = *p.mesh;
-    const auto& tri = mesh.triangles[prim];
-    if (!mesh.smooth) {
-        const Vec3d a = vecCast<double>(mesh.vertices[tri[0]]);
-        return unitVector(cross(vecCast<double>(mesh.vertices[tri[1]]) - a, vecCast<double>(mesh.vertices[tri[2]]) - a));
-    }
-    const Vec3d& n0 = p.unitNormals[tri[0]];
-    const Vec3d& n1 = p.unitNormals[tri[1]];
-    const Vec3d& n2 = p.unitNormals[tri[2]];
-    return unitVector((1.0 - u - v) * n0 + u * n1 + v * n2);
+    return {vecCast<double>(mesh.vertices[tri[0]]), vecCast<double>(mesh.vertices[tri[1]]),
+            vecCast<double>(mesh.vertices[tri[2]])};
 }
 
 RTCRay floatRay(const Ray& ray, double tMin, double tMax, unsigned mask) {
@@ -181,8 +159,12 @@ RTCRay floatRay(const Ray& ray, double tMin, double tMax, unsigned mask) {
 
 }  // namespace
 
+const TriangleHitKernels& triangleHitKernelsFor(Isa isa) {
+    return withKernelIsa(isa, [](auto kernel) -> const TriangleHitKernels& { return triangleHitKernels<kernel.value>(); });
+}
+
 RayTracer::RayTracer(const Scene& scene, Isa isa, Acceleration acceleration)
-    : isa_(isa), device_(isa), planes_(ShapeList::planesOf(scene, isa)) {
+    : isa_(isa), device_(isa), planes_(ShapeList::planesOf(scene, isa)), triangleHits_(&triangleHitKernelsFor(isa)) {
     if (acceleration == Acceleration::Automatic && ShapeList::suits(scene)) {
         shapes_.emplace(scene, isa);
         return;
@@ -260,16 +242,50 @@ bool finishHit(const std::vector<Primitive>& primitives, const Ray& ray, double 
         hit.normal = {ctx.bestNormal[lane][0], ctx.bestNormal[lane][1], ctx.bestNormal[lane][2]};
         return true;
     }
-    double t = tFar, u = uFloat, v = vFloat;
-    double tDouble = 0.0, uDouble = 0.0, vDouble = 0.0;
-    if (triangleHit(*p.mesh, prim, ray, tDouble, uDouble, vDouble) && tDouble >= tMin) {
-        t = tDouble;
-        u = uDouble;
-        v = vDouble;
+    // Refined in double (triangle_refinement.h); Embree's float answer where that misses.
+    const TriangleVertices tri = verticesOf(*p.mesh, prim);
+    const TriangleRoot<double> root = triangleRoot(tri.a, tri.b, tri.c, ray.origin, ray.direction);
+    const bool refined = root.hit && root.t >= tMin;
+    const double u = refined ? root.u : double(uFloat), v = refined ? root.v : double(vFloat);
+    hit.t = refined ? root.t : double(tFar);
+    if (!p.mesh->smooth) {
+        hit.normal = flatNormal(tri.a, tri.b, tri.c);
+    } else {
+        const auto& corners = p.mesh->triangles[prim];
+        hit.normal = smoothNormal(p.unitNormals[corners[0]], p.unitNormals[corners[1]], p.unitNormals[corners[2]], u, v);
     }
-    hit.t = t;
-    hit.normal = meshNormal(p, prim, u, v);
     return true;
+}
+
+// Lane k of `lanes`: triangle `prim` of mesh primitive `p` and Embree's float hit on it.
+void gatherTriangle(const Primitive& p, unsigned prim, float tFar, float u, float v, int k, TriangleLanes& lanes) {
+    const TriangleVertices tri = verticesOf(*p.mesh, prim);
+    lanes.ax[k] = tri.a.x, lanes.ay[k] = tri.a.y, lanes.az[k] = tri.a.z;
+    lanes.bx[k] = tri.b.x, lanes.by[k] = tri.b.y, lanes.bz[k] = tri.b.z;
+    lanes.cx[k] = tri.c.x, lanes.cy[k] = tri.c.y, lanes.cz[k] = tri.c.z;
+    lanes.tFloat[k] = tFar, lanes.uFloat[k] = u, lanes.vFloat[k] = v;
+    if (!p.mesh->smooth) {
+        lanes.n0x[k] = lanes.n0y[k] = lanes.n0z[k] = lanes.n1x[k] = lanes.n1y[k] = lanes.n1z[k] = 0.0;
+        lanes.n2x[k] = lanes.n2y[k] = lanes.n2z[k] = 0.0;
+        lanes.smooth &= ~(1u << k);
+        return;
+    }
+    const auto& corners = p.mesh->triangles[prim];
+    const Vec3d& n0 = p.unitNormals[corners[0]];
+    const Vec3d& n1 = p.unitNormals[corners[1]];
+    const Vec3d& n2 = p.unitNormals[corners[2]];
+    lanes.n0x[k] = n0.x, lanes.n0y[k] = n0.y, lanes.n0z[k] = n0.z;
+    lanes.n1x[k] = n1.x, lanes.n1y[k] = n1.y, lanes.n1z[k] = n1.z;
+    lanes.n2x[k] = n2.x, lanes.n2y[k] = n2.y, lanes.n2z[k] = n2.z;
+    lanes.smooth |= 1u << k;
+}
+
+// Lane `from`'s values copied into every lane of `to`.
+void copyToOtherLanes(int from, std::uint32_t to, TriangleLanes& lanes) {
+    for (LaneDoubles* a : {&lanes.ax, &lanes.ay, &lanes.az, &lanes.bx, &lanes.by, &lanes.bz, &lanes.cx, &lanes.cy,
+                           &lanes.cz, &lanes.n0x, &lanes.n0y, &lanes.n0z, &lanes.n1x, &lanes.n1y, &lanes.n1z,
+                           &lanes.n2x, &lanes.n2y, &lanes.n2z, &lanes.tFloat, &lanes.uFloat, &lanes.vFloat})
+        for (std::uint32_t rest = to; rest; rest &= rest - 1) (*a)[std::countr_zero(rest)] = (*a)[from];
 }
 
 // The far end of the float ray when the nearest plane hit is at tPlane (> 0): one float step
@@ -383,13 +399,32 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
         rayhit.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
     rtcIntersect16(valid, scene_.get(), &ctx.base, &rayhit);
+    // User geometry's hits are final; mesh hits are gathered and refined together.
+    TriangleLanes triangles;
+    std::uint32_t meshLanes = 0;
     for (int k = 0; k < kPacketSize; ++k) {
         const unsigned geometry = rayhit.hit.geomID[k];
         if (geometry == RTC_INVALID_GEOMETRY_ID) continue;  // inactive lanes too
+        const Primitive& p = primitives_[geometry];
+        if (p.shape == ShapeType::Mesh) {
+            gatherTriangle(p, rayhit.hit.primID[k], rayhit.ray.tfar[k], rayhit.hit.u[k], rayhit.hit.v[k], k, triangles);
+            meshLanes |= 1u << k;
+            continue;
+        }
         Hit hit;
         finishHit(primitives_, packet.ray(k), tMin, geometry, rayhit.hit.primID[k], rayhit.ray.tfar[k],
                   rayhit.hit.u[k], rayhit.hit.v[k], ctx, k, hit);
         if (!hits.hit(k) || hit.t < hits.t[k]) hits.set(k, hit);
+    }
+    if (!meshLanes) return;
+    // The lanes not refined compute on a copy of a refined one's triangle.
+    copyToOtherLanes(std::countr_zero(meshLanes), ~meshLanes & ((1u << kPacketSize) - 1u), triangles);
+    RefinedHits refined;
+    triangleHits_->refine(packet, tMin, triangles, refined);
+    for (std::uint32_t lanes = meshLanes; lanes; lanes &= lanes - 1) {
+        const int k = std::countr_zero(lanes);
+        if (hits.hit(k) && !(refined.t[k] < hits.t[k])) continue;  // the plane is nearer, or ties
+        hits.set(k, {refined.t[k], int(rayhit.hit.geomID[k]), {refined.normalX[k], refined.normalY[k], refined.normalZ[k]}});
     }
 }
 

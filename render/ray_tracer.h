@@ -20,6 +20,8 @@
 
 namespace shadecheck::render {
 
+struct TriangleHitKernels;
+
 // One shape's double-precision description (Embree user data).
 struct Primitive {
     ShapeType shape = ShapeType::Sphere;
@@ -76,6 +78,7 @@ private:
     ShapeList planes_;                 // tested beside Embree's BVH
     std::optional<ShapeList> shapes_;  // set: no Embree scene, every query goes to the list
     bool holdsUserGeometry_ = false;   // spheres or boxes in Embree's scene
+    const TriangleHitKernels* triangleHits_;  // a packet's mesh hits refined on `isa_`
 };
 
 }  // namespace shadecheck::render
