@@ -75,13 +75,25 @@ set(SHADECHECK_KERNEL_FLAGS_avx512 -march=x86-64-v4 -mprefer-vector-width=512)
 # with no option to turn it off, that each inline variable gets a copy per object, which is what
 # is wanted here (they are constants); so warnings are off for these objects alone: the same
 # headers are compiled with every warning, fatal, in every other translation unit.
+#
+# With SHADECHECK_BUILD_TESTS, CTest checks (<AREA>.IsaKernels.ObjectsHaveNoStaticInitialisers)
+# that none of these objects has a dynamic initialiser, which would run its ISA's instructions at
+# start-up on any CPU.
 function(shadecheck_add_isa_kernels target)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "AREA" "SOURCES;LIBRARIES" ${ARGN})
+  set(objects "")
   foreach(isa IN ITEMS sse2 sse4.2 avx2 avx512)
     string(REPLACE "." "" id "${isa}")
     add_library(${target}_${id} OBJECT ${ARG_SOURCES})
     target_compile_options(${target}_${id} PRIVATE ${SHADECHECK_KERNEL_FLAGS_${isa}} -fno-weak -w)
     target_link_libraries(${target}_${id} PRIVATE ${ARG_LIBRARIES} xsimd shadecheck::options)
     target_sources(${target} PRIVATE $<TARGET_OBJECTS:${target}_${id}>)
+    list(APPEND objects "$<JOIN:$<TARGET_OBJECTS:${target}_${id}>,|>")
   endforeach()
+  if(SHADECHECK_BUILD_TESTS)
+    list(JOIN objects "|" joined)
+    add_test(NAME ${ARG_AREA}.IsaKernels.ObjectsHaveNoStaticInitialisers
+             COMMAND ${CMAKE_COMMAND} "-DOBJECTS=${joined}" -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoStaticInitialisers.cmake)
+    set_tests_properties(${ARG_AREA}.IsaKernels.ObjectsHaveNoStaticInitialisers PROPERTIES LABELS quick)
+  endif()
 endfunction()

@@ -11,7 +11,7 @@ target_link_libraries(shadecheck_models PUBLIC shadecheck::options)
 add_library(shadecheck_batch STATIC batch_eval.cpp)
 add_library(shadecheck::batch ALIAS shadecheck_batch)
 target_link_libraries(shadecheck_batch PUBLIC shadecheck::models shadecheck::options)
-shadecheck_add_isa_kernels(shadecheck_batch SOURCES batch_kernels.cpp LIBRARIES shadecheck::models)
+shadecheck_add_isa_kernels(shadecheck_batch AREA models SOURCES batch_kernels.cpp LIBRARIES shadecheck::models)
 
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(models_test AREA models

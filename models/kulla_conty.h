@@ -185,7 +185,7 @@ struct GgxKullaContyModel {
     T multipleScattering(const Vec3<T>& wi, const Vec3<T>& wo) const {
         using std::max;
         T lost = max(T(1) - averageAlbedo, T(1e-12));
-        T value = (T(1) - albedoAt(wo.z)) * (T(1) - albedoAt(wi.z)) * kInvPi<T> / lost;
+        T value = (T(1) - albedoAt(wo.z)) * (T(1) - albedoAt(wi.z)) * invPi<T>() / lost;
         return select((wi.z > T(0)) & (wo.z > T(0)), value, T(0));
     }
 

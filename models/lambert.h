@@ -37,7 +37,7 @@ struct Lambert {
     static Lambert fromParameters(const ParameterSet& p) { return {rgbCast<T>(p.color("kd"))}; }
 
     Rgb<T> eval(const Vec3<T>& wi, const Vec3<T>& wo) const {
-        T scale = select((wi.z > T(0)) & (wo.z > T(0)), kInvPi<T>, T(0));
+        T scale = select((wi.z > T(0)) & (wo.z > T(0)), invPi<T>(), T(0));
         return kd * scale;
     }
 

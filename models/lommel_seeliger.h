@@ -50,7 +50,7 @@ struct LommelSeeliger {
         auto above = (wi.z > T(0)) & (wo.z > T(0));
         // The sum is positive whenever `above`; the select keeps 1/0 out of the other lanes.
         T sum = select(above, wi.z + wo.z, T(1));
-        T scale = select(above, T(0.25) * kInvPi<T> / sum, T(0));
+        T scale = select(above, T(0.25) * invPi<T>() / sum, T(0));
         return w * scale;
     }
 

@@ -52,7 +52,7 @@ T erfInverseGuess(T z) {
     using std::sqrt;
     constexpr T a = T(0.147);
     T l = log(std::max(T(1) - z * z, std::numeric_limits<T>::min()));
-    T b = T(2) / (kPi<T> * a) + T(0.5) * l;
+    T b = T(2) / (pi<T>() * a) + T(0.5) * l;
     return std::copysign(sqrt(sqrt(b * b - l / a) - b), z);
 }
 
@@ -80,7 +80,7 @@ struct BeckmannDistribution {
         T a2 = alpha * alpha;
         T cos2 = h.z * h.z;
         T tan2 = (h.x * h.x + h.y * h.y) / cos2;
-        return select(h.z > T(0), exp(-tan2 / a2) / (kPi<T> * a2 * cos2 * cos2), T(0));
+        return select(h.z > T(0), exp(-tan2 / a2) / (pi<T>() * a2 * cos2 * cos2), T(0));
     }
 
     // The exact Smith Λ of Beckmann (Walter eq. 27 before its rational approximation; Heitz
@@ -104,7 +104,7 @@ struct BeckmannDistribution {
         T tan2 = -alpha * alpha * log1p(-u.x);
         T cosTheta = T(1) / sqrt(T(1) + tan2);
         T sinTheta = sqrt(tan2) * cosTheta;
-        return sphericalDirection(sinTheta, cosTheta, T(2) * kPi<T> * u.y);
+        return sphericalDirection(sinTheta, cosTheta, T(2) * pi<T>() * u.y);
     }
     T normalPdf(const Vec3<T>& h) const { return D(h) * std::max(h.z, T(0)); }
 

@@ -47,7 +47,7 @@ struct BlinnCosinePowerDistribution {
     T D(const Vec3<T>& h) const {
         using std::max;
         using std::pow;
-        T value = (exponent + T(2)) * T(0.5) * kInvPi<T> * pow(max(h.z, T(0)), exponent);
+        T value = (exponent + T(2)) * T(0.5) * invPi<T>() * pow(max(h.z, T(0)), exponent);
         return select(h.z > T(0), value, T(0));
     }
 

@@ -48,7 +48,7 @@ struct GgxDistribution {
         T a2 = alpha * alpha;
         T s = h.x * h.x + h.y * h.y + a2 * h.z * h.z;
         T k = alpha / s;
-        return select(h.z > T(0), saturateToFormat(k * k * kInvPi<T>), T(0));
+        return select(h.z > T(0), saturateToFormat(k * k * invPi<T>()), T(0));
     }
 
     // Walter eq. 34 as Λ (Heitz 2014, JCGT 3(2), §5.3): Λ = (−1 + sqrt(1 + α² tan²θ))/2. For a
@@ -79,7 +79,7 @@ struct GgxDistribution {
         T denominator = T(1) - u.x * (T(1) - a2);
         T cosTheta = sqrt((T(1) - u.x) / denominator);
         T sinTheta = sqrt(a2 * u.x / denominator);
-        return sphericalDirection(sinTheta, cosTheta, T(2) * kPi<T> * u.y);
+        return sphericalDirection(sinTheta, cosTheta, T(2) * pi<T>() * u.y);
     }
     T normalPdf(const Vec3<T>& h) const { return D(h) * std::max(h.z, T(0)); }
 
@@ -97,7 +97,7 @@ struct GgxDistribution {
                                           : Vec3<T>{T(1), T(0), T(0)};
         Vec3<T> t2 = cross(v, t1);
         T r = sqrt(u.x);
-        T phi = T(2) * kPi<T> * u.y;
+        T phi = T(2) * pi<T>() * u.y;
         T p1 = r * cos(phi);
         T p2 = r * sin(phi);
         T s = T(0.5) * (T(1) + v.z);

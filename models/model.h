@@ -111,7 +111,7 @@ std::optional<BrdfSample<T>> makeSample(const Vec3<T>& wi, const Rgb<T>& f, T pd
 // surface, and the sample built from the model's own eval.
 template <typename T>
 T cosineSamplingPdf(const Vec3<T>& wi, const Vec3<T>& wo) {
-    return wo.z > T(0) ? std::max(wi.z, T(0)) * kInvPi<T> : T(0);
+    return wo.z > T(0) ? std::max(wi.z, T(0)) * invPi<T>() : T(0);
 }
 
 template <typename T, typename Model>

@@ -73,7 +73,7 @@ struct OrenNayarModel {
         }
     }
 
-    static T fujiiC1() { return T(0.5) - T(2) / (T(3) * kPi<T>); }
+    static T fujiiC1() { return T(0.5) - T(2) / (T(3) * pi<T>()); }
 
     static OrenNayarModel make(const Rgb<T>& rho, T sigma) {
         return {rho, coefficientA(sigma), coefficientB(sigma)};
@@ -151,7 +151,7 @@ struct OrenNayarModel {
         return select((wi.z > T(0)) & (wo.z > T(0)), value, T(0));
     }
 
-    Rgb<T> eval(const Vec3<T>& wi, const Vec3<T>& wo) const { return rho * (shape(wi, wo) * kInvPi<T>); }
+    Rgb<T> eval(const Vec3<T>& wi, const Vec3<T>& wo) const { return rho * (shape(wi, wo) * invPi<T>()); }
 
     T pdf(const Vec3<T>& wi, const Vec3<T>& wo) const { return cosineSamplingPdf(wi, wo); }
 

@@ -100,7 +100,7 @@ struct PhongModel {
         T cosAlpha = max(dot(reflectAboutNormal(wi), wo), T(0));
         T value = Pow::pow(cosAlpha, ke);
         if constexpr (Form == LobeForm::Lecture) value = value / wi.z;
-        if constexpr (Form == LobeForm::Normalized) value = value * (ke + T(2)) * T(0.5) * kInvPi<T>;
+        if constexpr (Form == LobeForm::Normalized) value = value * (ke + T(2)) * T(0.5) * invPi<T>();
         return select((wi.z > T(0)) & (wo.z > T(0)), value, T(0));
     }
 

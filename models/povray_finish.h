@@ -69,7 +69,7 @@ inline double povraySpecularExponent(double roughness) { return roughness > 0 ? 
 template <typename T>
 T povrayMetallicFresnel(T cosAngle) {
     using std::acos;
-    T x = acos(clampTo(cosAngle, T(-1), T(1))) / (T(0.5) * kPi<T>);
+    T x = acos(clampTo(cosAngle, T(-1), T(1))) / (T(0.5) * pi<T>());
     return clamp01(convertScalar<T>(0.014567225) / sqr(x - convertScalar<T>(1.12)) - convertScalar<T>(0.011612903));
 }
 

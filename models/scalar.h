@@ -30,6 +30,18 @@ inline constexpr T kPi = std::numbers::pi_v<T>;
 template <typename T>
 inline constexpr T kInvPi = std::numbers::inv_pi_v<T>;
 
+// π and 1/π as a T that may be a SIMD batch, made where used: a batch constant held in a variable
+// would be built by a dynamic initialiser, which runs its ISA's instructions at start-up on any
+// CPU (cmake/CheckNoStaticInitialisers.cmake). The formulas templated on T use these.
+template <typename T>
+constexpr T pi() {
+    return T(kPi<LaneType<T>>);
+}
+template <typename T>
+constexpr T invPi() {
+    return T(kInvPi<LaneType<T>>);
+}
+
 // Converts a double (a parameter value) to the scalar type T, which may be a SIMD batch: batches
 // are built from their lane type, so the narrowing is explicit and happens once.
 template <typename T, typename From>

@@ -29,11 +29,6 @@ constexpr Isa isaOfArch() {
     else return Isa::Sse2;
 }
 
-template <class T, class A>
-inline const xsimd::batch<T, A> kPi<xsimd::batch<T, A>>(std::numbers::pi_v<T>);
-template <class T, class A>
-inline const xsimd::batch<T, A> kInvPi<xsimd::batch<T, A>>(std::numbers::inv_pi_v<T>);
-
 // a·b + c rounded once to float, for two lanes held as doubles, with SSE2 alone (no FMA unit):
 // the product of two floats is exact in double; the sum is rounded to odd in double (Knuth's
 // TwoSum gives its exact error e; an inexact sum is truncated toward zero and its last bit set);

@@ -90,7 +90,7 @@ struct Ward {
         Vec3<T> h = wi + wo;
         h.z = select(above, h.z, T(1));  // keeps 0/0 out of the lanes that are zeroed anyway
         T cosProduct = select(above, wi.z * wo.z, T(1));
-        T value = exp(-exponent(h)) / (T(4) * kPi<T> * alphaX * alphaY * sqrt(cosProduct));
+        T value = exp(-exponent(h)) / (T(4) * pi<T>() * alphaX * alphaY * sqrt(cosProduct));
         return select(above, value, T(0));
     }
 
@@ -102,7 +102,7 @@ struct Ward {
         Vec3<T> h = halfVector(wi, wo);
         T woDotH = dot(wo, h);
         if (!(woDotH > T(0)) || !(h.z > T(0))) return T(0);
-        T halfPdf = exp(-exponent(h)) / (kPi<T> * alphaX * alphaY * h.z * h.z * h.z);
+        T halfPdf = exp(-exponent(h)) / (pi<T>() * alphaX * alphaY * h.z * h.z * h.z);
         return halfPdf / (T(4) * woDotH);
     }
 
@@ -113,7 +113,7 @@ struct Ward {
         using std::sqrt;
         if (!(wo.z > T(0))) return std::nullopt;
         T radius = sqrt(-log1p(-u.x));
-        T phi = T(2) * kPi<T> * u.y;
+        T phi = T(2) * pi<T>() * u.y;
         Vec3<T> h = normalize(Vec3<T>{alphaX * radius * cos(phi), alphaY * radius * sin(phi), T(1)});
         if (!(dot(wo, h) > T(0))) return std::nullopt;
         Vec3<T> wi = reflect(wo, h);

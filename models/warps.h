@@ -17,21 +17,21 @@ template <typename T>
 Vec3<T> sampleUniformHemisphere(Vec2<T> u) {
     T z = u.x;
     T r = safeSqrt(T(1) - z * z);
-    return sphericalDirection(r, z, T(2) * kPi<T> * u.y);
+    return sphericalDirection(r, z, T(2) * pi<T>() * u.y);
 }
 
 template <typename T>
-constexpr T uniformHemispherePdf() { return T(0.5) * kInvPi<T>; }
+constexpr T uniformHemispherePdf() { return T(0.5) * invPi<T>(); }
 
 template <typename T>
 Vec3<T> sampleUniformSphere(Vec2<T> u) {
     T z = T(1) - T(2) * u.x;
     T r = safeSqrt(T(1) - z * z);
-    return sphericalDirection(r, z, T(2) * kPi<T> * u.y);
+    return sphericalDirection(r, z, T(2) * pi<T>() * u.y);
 }
 
 template <typename T>
-constexpr T uniformSpherePdf() { return T(0.25) * kInvPi<T>; }
+constexpr T uniformSpherePdf() { return T(0.25) * invPi<T>(); }
 
 // Shirley & Chiu 1997, "A Low Distortion Map Between Disk and Square" (concentric map).
 template <typename T>
@@ -45,10 +45,10 @@ Vec2<T> sampleConcentricDisk(Vec2<T> u) {
     T r, theta;
     if (abs(ox) > abs(oy)) {
         r = ox;
-        theta = kPi<T> / T(4) * (oy / ox);
+        theta = pi<T>() / T(4) * (oy / ox);
     } else {
         r = oy;
-        theta = kPi<T> / T(2) - kPi<T> / T(4) * (ox / oy);
+        theta = pi<T>() / T(2) - pi<T>() / T(4) * (ox / oy);
     }
     return {r * cos(theta), r * sin(theta)};
 }
@@ -62,7 +62,7 @@ Vec3<T> sampleCosineHemisphere(Vec2<T> u) {
 }
 
 template <typename T>
-constexpr T cosineHemispherePdf(T cosTheta) { return std::max(cosTheta, T(0)) * kInvPi<T>; }
+constexpr T cosineHemispherePdf(T cosTheta) { return std::max(cosTheta, T(0)) * invPi<T>(); }
 
 // Cosine-power lobe about +z: pdf = (n+1)/(2π) cos^n θ over the hemisphere.
 // cosθ = (1−u)^(1/(n+1)) = e^t with t = ln(1−u)/(n+1) keeps full precision near the axis for huge
@@ -78,14 +78,14 @@ Vec3<T> sampleCosinePowerLobe(Vec2<T> u, T exponent) {
     T sinTheta;
     if constexpr (kNarrowFormat<T>) sinTheta = safeSqrt(-expm1(T(2) * t));
     else sinTheta = safeSqrt(T(1) - cosTheta * cosTheta);
-    return sphericalDirection(sinTheta, cosTheta, T(2) * kPi<T> * u.y);
+    return sphericalDirection(sinTheta, cosTheta, T(2) * pi<T>() * u.y);
 }
 
 template <typename T>
 T cosinePowerLobePdf(T cosTheta, T exponent) {
     using std::pow;
     if (cosTheta <= T(0)) return T(0);
-    return (exponent + T(1)) * T(0.5) * kInvPi<T> * pow(cosTheta, exponent);
+    return (exponent + T(1)) * T(0.5) * invPi<T>() * pow(cosTheta, exponent);
 }
 
 // cos^n θ from sin²θ, as exp((n/2)·ln(1 − sin²θ)): for a narrow format (binary16), in which cos θ
@@ -105,7 +105,7 @@ template <typename T>
 T cosinePowerLobePdf(const Vec3<T>& w, T exponent) {
     if constexpr (kNarrowFormat<T>) {
         if (w.z <= T(0)) return T(0);
-        return (exponent + T(1)) * T(0.5) * kInvPi<T> * cosinePowerFromSine2(w.x * w.x + w.y * w.y, exponent);
+        return (exponent + T(1)) * T(0.5) * invPi<T>() * cosinePowerFromSine2(w.x * w.x + w.y * w.y, exponent);
     } else {
         return cosinePowerLobePdf(w.z, exponent);
     }

@@ -7,55 +7,39 @@
 #include <array>
 #include <bit>
 
-#include "models/simd.h"
+#include "render/packet_batches.h"
 #include "render/packet_lighting.h"
 #include "render/povray_depths.h"
 
 namespace shadecheck::render {
 namespace {
 
-using Arch = xsimd::default_arch;
-using Batch = xsimd::batch<double, Arch>;
-using Mask = xsimd::batch_bool<double, Arch>;
-constexpr int kWidth = int(Batch::size);
-constexpr int kChunks = kPacketSize / kWidth;
-static_assert(kPacketSize % kWidth == 0);
 constexpr std::uint32_t kChunkBits = (1u << kWidth) - 1u;
 
-Batch load(const LaneDoubles& lanes, int chunk) { return Batch::load_aligned(lanes.data() + chunk * kWidth); }
-Vec3<Batch> load(const LaneDoubles& x, const LaneDoubles& y, const LaneDoubles& z, int chunk) {
-    return {load(x, chunk), load(y, chunk), load(z, chunk)};
-}
-void store(const Batch& a, LaneDoubles& lanes, int chunk) { a.store_aligned(lanes.data() + chunk * kWidth); }
-void store(const Vec3<Batch>& a, LaneDoubles& x, LaneDoubles& y, LaneDoubles& z, int chunk) {
-    store(a.x, x, chunk), store(a.y, y, chunk), store(a.z, z, chunk);
-}
+// Each pattern of a chunk's bits as lane values (1 on, 0 off), and each lane's bit value: compile-
+// time constants, since nothing in a kernel's object may run before its ISA is known to be there
+// (a dynamic initialiser would run at start-up on any CPU).
+constexpr auto kLanePatterns = [] {
+    std::array<std::array<double, kWidth>, std::size_t(1) << kWidth> patterns{};
+    for (std::size_t bits = 0; bits < patterns.size(); ++bits)
+        for (int k = 0; k < kWidth; ++k) patterns[bits][std::size_t(k)] = (bits >> k) & 1u ? 1.0 : 0.0;
+    return patterns;
+}();
+constexpr auto kBitValues = [] {
+    std::array<double, kWidth> values{};
+    for (int k = 0; k < kWidth; ++k) values[std::size_t(k)] = double(1u << k);
+    return values;
+}();
 
-// The lane mask of each pattern of a chunk's bits, and back: bit k of a chunk is its lane k.
-struct MaskTable {
-    std::array<Mask, std::size_t(1) << kWidth> masks;
-    alignas(64) double bitValues[kWidth];
-    MaskTable() {
-        for (std::size_t bits = 0; bits < masks.size(); ++bits) {
-            alignas(64) double on[kWidth];
-            for (int k = 0; k < kWidth; ++k) on[k] = (bits >> k) & 1u ? 1.0 : 0.0;
-            masks[bits] = Batch::load_aligned(on) != Batch(0.0);
-        }
-        for (int k = 0; k < kWidth; ++k) bitValues[k] = double(1u << k);
-    }
-};
-const MaskTable kMasks;
-
-Mask laneMask(std::uint32_t bits, int chunk) { return kMasks.masks[(bits >> (chunk * kWidth)) & kChunkBits]; }
+Mask laneMask(std::uint32_t bits, int chunk) {
+    return Batch::load_unaligned(kLanePatterns[(bits >> (chunk * kWidth)) & kChunkBits].data()) != Batch(0.0);
+}
 // The bits of a chunk's mask, at the chunk's place in the packet (a sum of distinct powers of two,
 // exact in double).
 std::uint32_t laneBits(const Mask& m, int chunk) {
-    const double sum = xsimd::hadd(xsimd::select(m, Batch::load_aligned(kMasks.bitValues), Batch(0.0)));
+    const double sum = xsimd::hadd(xsimd::select(m, Batch::load_unaligned(kBitValues.data()), Batch(0.0)));
     return std::uint32_t(sum) << (chunk * kWidth);
 }
-
-Vec3<Batch> broadcast(const Vec3d& v) { return {Batch(v.x), Batch(v.y), Batch(v.z)}; }
-Rgb<Batch> broadcast(const Rgbd& c) { return {Batch(c.r), Batch(c.g), Batch(c.b)}; }
 
 PovrayFinish<Batch> broadcast(const PovrayFinish<double>& f) {
     return {broadcast(f.pigment), Batch(f.diffuse), Batch(f.brilliance), Batch(f.phong), Batch(f.phongSize),
@@ -106,9 +90,9 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
     for (int c = 0; c < kChunks; ++c) {
         store(Batch(0.0), directR, c), store(Batch(0.0), directG, c), store(Batch(0.0), directB, c);
         if (((shaded >> (c * kWidth)) & kChunkBits) == 0) continue;
-        const Vec3<Batch> d = load(packet.directionX, packet.directionY, packet.directionZ, c);
+        const Vec3<Batch> d = directions(packet, c);
         const Vec3<Batch> n = load(hits.normalX, hits.normalY, hits.normalZ, c);
-        const Vec3<Batch> point = load(packet.originX, packet.originY, packet.originZ, c) + load(hits.t, c) * d;
+        const Vec3<Batch> point = origins(packet, c) + load(hits.t, c) * d;
         const Mask away = dot(n, d) > Batch(0.0);
         store(point, shadow.originX, shadow.originY, shadow.originZ, c);
         store({xsimd::select(away, -n.x, n.x), xsimd::select(away, -n.y, n.y), xsimd::select(away, -n.z, n.z)}, normalX,
@@ -162,7 +146,7 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
             const Mask litLanes = laneMask(lit, c);
             if (xsimd::none(litLanes)) continue;
             const Vec3<Batch> toLight = load(shadow.directionX, shadow.directionY, shadow.directionZ, c);
-            const Vec3<Batch> toViewer = -load(packet.directionX, packet.directionY, packet.directionZ, c);
+            const Vec3<Batch> toViewer = -directions(packet, c);
             const Vec3<Batch> halfway =
                 in.constantHalfVectors.empty() ? toLight + toViewer : broadcast(in.constantHalfVectors[lightIndex]);
             const PovrayLightGeometry<Batch> geometry{load(normalX, normalY, normalZ, c), toLight, toViewer, halfway};
@@ -188,7 +172,7 @@ constexpr PacketLightingKernels makeKernels(std::integer_sequence<unsigned, Inde
 }  // namespace
 
 template <>
-const PacketLightingKernels& packetLightingKernels<isaOfArch<Arch>()>() {
+const PacketLightingKernels& packetLightingKernels<kKernelIsa>() {
     static constexpr PacketLightingKernels kernels = makeKernels(std::make_integer_sequence<unsigned, 8>{});
     return kernels;
 }

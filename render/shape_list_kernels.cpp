@@ -7,29 +7,13 @@
 
 #include <limits>
 
-#include "models/simd.h"
+#include "render/packet_batches.h"
 #include "render/shape_list.h"
 
 namespace shadecheck::render {
 namespace {
 
-using Arch = xsimd::default_arch;
-using Batch = xsimd::batch<double, Arch>;
-using Mask = xsimd::batch_bool<double, Arch>;
-constexpr int kWidth = int(Batch::size);
-static_assert(kPacketSize % kWidth == 0);
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-Vec3<Batch> origins(const RayPacket& p, int first) {
-    return {Batch::load_aligned(p.originX.data() + first), Batch::load_aligned(p.originY.data() + first),
-            Batch::load_aligned(p.originZ.data() + first)};
-}
-Vec3<Batch> directions(const RayPacket& p, int first) {
-    return {Batch::load_aligned(p.directionX.data() + first), Batch::load_aligned(p.directionY.data() + first),
-            Batch::load_aligned(p.directionZ.data() + first)};
-}
-
-Vec3<Batch> broadcast(const Vec3d& v) { return {Batch(v.x), Batch(v.y), Batch(v.z)}; }
 
 // planeDepth per lane, +∞ where it has none.
 [[gnu::always_inline]] inline Batch planeDepths(const PlaneShape& p, const Vec3<Batch>& o, const Vec3<Batch>& d) {
@@ -68,8 +52,8 @@ Mask inDepthRange(const Batch& t) { return t > Batch(kDepthTolerance) && t < Bat
 void intersect(const ShapeList& list, const RayPacket& packet, double tMin, PacketHits& hits) {
     alignas(64) LaneDoubles objectOf;
     const Batch minimum(tMin);
-    for (int first = 0; first < kPacketSize; first += kWidth) {
-        const Vec3<Batch> o = origins(packet, first), d = directions(packet, first);
+    for (int c = 0; c < kChunks; ++c) {
+        const Vec3<Batch> o = origins(packet, c), d = directions(packet, c);
         Batch nearest(kInfinity), object(-1.0);
         for (const auto& p : list.planes()) {
             const Batch t = planeDepths(p.shape, o, d);
@@ -100,11 +84,9 @@ void intersect(const ShapeList& list, const RayPacket& packet, double tMin, Pack
             const Vec3<Batch> n = (o + nearest * d - broadcast(s.shape.center)) / Batch(s.shape.radius);
             normal = {xsimd::select(won, n.x, normal.x), xsimd::select(won, n.y, normal.y), xsimd::select(won, n.z, normal.z)};
         }
-        nearest.store_aligned(hits.t.data() + first);
-        object.store_aligned(objectOf.data() + first);
-        normal.x.store_aligned(hits.normalX.data() + first);
-        normal.y.store_aligned(hits.normalY.data() + first);
-        normal.z.store_aligned(hits.normalZ.data() + first);
+        store(nearest, hits.t, c);
+        store(object, objectOf, c);
+        store(normal, hits.normalX, hits.normalY, hits.normalZ, c);
     }
     for (int k = 0; k < kPacketSize; ++k) hits.object[k] = (packet.active >> k) & 1u ? int(objectOf[k]) : -1;
     if (list.boxes().empty()) return;
@@ -120,9 +102,9 @@ void intersect(const ShapeList& list, const RayPacket& packet, double tMin, Pack
 std::uint32_t occluded(const ShapeList& list, const RayPacket& packet, double tMin) {
     alignas(64) bool blocked[kPacketSize];
     const Batch minimum(tMin);
-    for (int first = 0; first < kPacketSize; first += kWidth) {
-        const Vec3<Batch> o = origins(packet, first), d = directions(packet, first);
-        const Batch maximum = Batch::load_aligned(packet.tMax.data() + first);
+    for (int c = 0; c < kChunks; ++c) {
+        const Vec3<Batch> o = origins(packet, c), d = directions(packet, c);
+        const Batch maximum = load(packet.tMax, c);
         Mask any(false);
         for (const auto& p : list.planes()) {
             if (!p.castsShadow) continue;
@@ -137,7 +119,7 @@ std::uint32_t occluded(const ShapeList& list, const RayPacket& packet, double tM
             const Mask fartherWithin = inDepthRange(r.farther) && r.farther > minimum && r.farther < maximum;
             any = any || (r.meets && (nearerWithin || fartherWithin));
         }
-        any.store_aligned(blocked + first);
+        any.store_aligned(blocked + c * kWidth);
     }
     std::uint32_t result = 0;
     for (int k = 0; k < kPacketSize; ++k) result |= std::uint32_t(blocked[k]) << k;
@@ -159,7 +141,7 @@ std::uint32_t occluded(const ShapeList& list, const RayPacket& packet, double tM
 }  // namespace
 
 template <>
-const ShapeListKernels& shapeListKernels<isaOfArch<Arch>()>() {
+const ShapeListKernels& shapeListKernels<kKernelIsa>() {
     static constexpr ShapeListKernels kernels{intersect, occluded};
     return kernels;
 }
