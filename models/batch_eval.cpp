@@ -11,7 +11,8 @@ namespace {
 
 // Only called for an ISA the CPU has: a table's first use runs code built for its ISA.
 const batch::KernelTable& tableFor(Isa isa) {
-    return withKernelIsa(isa, [](auto kernel) -> const batch::KernelTable& { return batch::kernelTable<kernel.value>(); });
+    return withKernelIsa(isa,
+                         [](auto kernel) -> const batch::KernelTable& { return batch::kernelTable<kernel.value>(); });
 }
 
 void requireCpuSupport(Isa isa) {

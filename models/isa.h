@@ -31,11 +31,16 @@ constexpr Isa kernelIsa(Isa isa) { return isa == Isa::Avx ? Isa::Sse42 : isa; }
 template <typename F>
 decltype(auto) withKernelIsa(Isa isa, F&& f) {
     switch (kernelIsa(isa)) {
-        case Isa::Sse2: return f(std::integral_constant<Isa, Isa::Sse2>{});
-        case Isa::Sse42: return f(std::integral_constant<Isa, Isa::Sse42>{});
-        case Isa::Avx2: return f(std::integral_constant<Isa, Isa::Avx2>{});
-        case Isa::Avx: break;  // kernelIsa never gives it
-        case Isa::Avx512: break;
+        case Isa::Sse2:
+            return f(std::integral_constant<Isa, Isa::Sse2>{});
+        case Isa::Sse42:
+            return f(std::integral_constant<Isa, Isa::Sse42>{});
+        case Isa::Avx2:
+            return f(std::integral_constant<Isa, Isa::Avx2>{});
+        case Isa::Avx:
+            break;  // kernelIsa never gives it
+        case Isa::Avx512:
+            break;
     }
     return f(std::integral_constant<Isa, Isa::Avx512>{});
 }

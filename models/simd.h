@@ -23,10 +23,14 @@ namespace shadecheck {
 // The ISA an xsimd architecture stands for: how a per-ISA kernel translation unit names itself.
 template <class Arch>
 constexpr Isa isaOfArch() {
-    if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>) return Isa::Avx512;
-    else if constexpr (std::is_base_of_v<xsimd::avx2, Arch>) return Isa::Avx2;
-    else if constexpr (std::is_base_of_v<xsimd::sse4_2, Arch>) return Isa::Sse42;
-    else return Isa::Sse2;
+    if constexpr (std::is_base_of_v<xsimd::avx512f, Arch>)
+        return Isa::Avx512;
+    else if constexpr (std::is_base_of_v<xsimd::avx2, Arch>)
+        return Isa::Avx2;
+    else if constexpr (std::is_base_of_v<xsimd::sse4_2, Arch>)
+        return Isa::Sse42;
+    else
+        return Isa::Sse2;
 }
 
 // a·b + c rounded once to float, for two lanes held as doubles, with SSE2 alone (no FMA unit):

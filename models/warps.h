@@ -21,7 +21,9 @@ Vec3<T> sampleUniformHemisphere(Vec2<T> u) {
 }
 
 template <typename T>
-constexpr T uniformHemispherePdf() { return T(0.5) * invPi<T>(); }
+constexpr T uniformHemispherePdf() {
+    return T(0.5) * invPi<T>();
+}
 
 template <typename T>
 Vec3<T> sampleUniformSphere(Vec2<T> u) {
@@ -31,7 +33,9 @@ Vec3<T> sampleUniformSphere(Vec2<T> u) {
 }
 
 template <typename T>
-constexpr T uniformSpherePdf() { return T(0.25) * invPi<T>(); }
+constexpr T uniformSpherePdf() {
+    return T(0.25) * invPi<T>();
+}
 
 // Shirley & Chiu 1997, "A Low Distortion Map Between Disk and Square" (concentric map).
 template <typename T>
@@ -62,7 +66,9 @@ Vec3<T> sampleCosineHemisphere(Vec2<T> u) {
 }
 
 template <typename T>
-constexpr T cosineHemispherePdf(T cosTheta) { return std::max(cosTheta, T(0)) * invPi<T>(); }
+constexpr T cosineHemispherePdf(T cosTheta) {
+    return std::max(cosTheta, T(0)) * invPi<T>();
+}
 
 // Cosine-power lobe about +z: pdf = (n+1)/(2π) cos^n θ over the hemisphere.
 // cosθ = (1−u)^(1/(n+1)) = e^t with t = ln(1−u)/(n+1) keeps full precision near the axis for huge

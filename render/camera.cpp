@@ -49,7 +49,8 @@ Camera makeCamera(const CameraSpec& spec, int width, int height) {
 }
 
 const PrimaryRayKernels& primaryRayKernelsFor(Isa isa) {
-    return withKernelIsa(isa, [](auto kernel) -> const PrimaryRayKernels& { return primaryRayKernels<kernel.value>(); });
+    return withKernelIsa(isa,
+                         [](auto kernel) -> const PrimaryRayKernels& { return primaryRayKernels<kernel.value>(); });
 }
 
 }  // namespace shadecheck::render

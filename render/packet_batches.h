@@ -12,7 +12,7 @@ namespace {
 using Arch = xsimd::default_arch;
 using Batch = xsimd::batch<double, Arch>;
 using Mask = xsimd::batch_bool<double, Arch>;
-constexpr int kWidth = int(Batch::size);     // lanes per batch: 8, 4 or 2
+constexpr int kWidth = int(Batch::size);       // lanes per batch: 8, 4 or 2
 constexpr int kChunks = kPacketSize / kWidth;  // batches per packet
 static_assert(kPacketSize % kWidth == 0);
 constexpr Isa kKernelIsa = isaOfArch<Arch>();

@@ -20,7 +20,7 @@ namespace shadecheck::render {
 struct PacketLightingInputs {
     std::span<const Light> lights;
     std::span<const PovrayFinish<double>> finishes;  // per object
-    std::span<const Vec3d> constantHalfVectors;     // empty, or one per light (distant approximation)
+    std::span<const Vec3d> constantHalfVectors;      // empty, or one per light (distant approximation)
     const RayTracer* tracer = nullptr;
     bool shadows = true;     // the scene has shadow-casting lights (kShadows)
     bool reflection = true;  // some finish reflects (kReflection): the surfaces are wanted
@@ -28,8 +28,8 @@ struct PacketLightingInputs {
 
 struct PacketLightingKernels {
     // Reads scratch.hits for the lanes set in `shaded` (which all hit); writes scratch.direct (the
-    // sum over unshadowed lights) for them, and scratch.surfaces where inputs.reflection is set. Lights with spot or fade
-    // attenuation are not handled (the integrator shades those scenes lane by lane).
+    // sum over unshadowed lights) for them, and scratch.surfaces where inputs.reflection is set. Lights with spot or
+    // fade attenuation are not handled (the integrator shades those scenes lane by lane).
     using DirectLight = void (*)(const PacketLightingInputs& inputs, const RayPacket& packet, std::uint32_t shaded,
                                  PovrayIntegrator::PacketScratch& scratch);
     std::array<DirectLight, 8> directLight;  // indexed by termsIndex

@@ -42,8 +42,8 @@ std::uint32_t laneBits(const Mask& m, int chunk) {
 }
 
 PovrayFinish<Batch> broadcast(const PovrayFinish<double>& f) {
-    return {broadcast(f.pigment), Batch(f.diffuse), Batch(f.brilliance), Batch(f.phong), Batch(f.phongSize),
-            Batch(f.specular), Batch(f.specularExponent), Batch(f.metallic)};
+    return {broadcast(f.pigment), Batch(f.diffuse),  Batch(f.brilliance),       Batch(f.phong),
+            Batch(f.phongSize),   Batch(f.specular), Batch(f.specularExponent), Batch(f.metallic)};
 }
 
 // Each lane's finish, gathered from its object's.
@@ -82,7 +82,8 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
     const PovrayFinish<Batch> sharedFinish = broadcast(in.finishes[std::size_t(object)]);
     LaneFinishes finishes;
     if (!oneObject)
-        for (int k = 0; k < kPacketSize; ++k) finishes.set(k, in.finishes[(shaded >> k) & 1u ? std::size_t(hits.object[k]) : 0u]);
+        for (int k = 0; k < kPacketSize; ++k)
+            finishes.set(k, in.finishes[(shaded >> k) & 1u ? std::size_t(hits.object[k]) : 0u]);
 
     // surfaceAt: the point (kept as the shadow rays' origins) and the normal flipped toward the
     // viewer (§2.1).
@@ -164,9 +165,8 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
 
 template <unsigned... Index>
 constexpr PacketLightingKernels makeKernels(std::integer_sequence<unsigned, Index...>) {
-    return {{&directLight<PovrayTermsUsed{.brilliance = (Index & 1u) != 0,
-                                          .highlights = (Index & 2u) != 0,
-                                          .metallic = (Index & 4u) != 0}>...}};
+    return {{&directLight<PovrayTermsUsed{
+        .brilliance = (Index & 1u) != 0, .highlights = (Index & 2u) != 0, .metallic = (Index & 4u) != 0}>...}};
 }
 
 }  // namespace

@@ -99,9 +99,12 @@ TEST_F(Packets, PrimaryRayBlocksAreThePixelsRays) {
                     ASSERT_EQ(lane.origin.x, expected.origin.x) << type << " " << x0 << "," << y0 << " lane " << k;
                     ASSERT_EQ(lane.origin.y, expected.origin.y) << type << " " << x0 << "," << y0 << " lane " << k;
                     ASSERT_EQ(lane.origin.z, expected.origin.z) << type << " " << x0 << "," << y0 << " lane " << k;
-                    ASSERT_EQ(lane.direction.x, expected.direction.x) << type << " " << x0 << "," << y0 << " lane " << k;
-                    ASSERT_EQ(lane.direction.y, expected.direction.y) << type << " " << x0 << "," << y0 << " lane " << k;
-                    ASSERT_EQ(lane.direction.z, expected.direction.z) << type << " " << x0 << "," << y0 << " lane " << k;
+                    ASSERT_EQ(lane.direction.x, expected.direction.x)
+                        << type << " " << x0 << "," << y0 << " lane " << k;
+                    ASSERT_EQ(lane.direction.y, expected.direction.y)
+                        << type << " " << x0 << "," << y0 << " lane " << k;
+                    ASSERT_EQ(lane.direction.z, expected.direction.z)
+                        << type << " " << x0 << "," << y0 << " lane " << k;
                 }
             }
         }
@@ -109,7 +112,8 @@ TEST_F(Packets, PrimaryRayBlocksAreThePixelsRays) {
 }
 
 // The scenes whose packets are checked: Embree's (kMixedScene has a mesh) and the shape list's.
-class PacketQueries : public shadecheck::testing::UnderSelectedIsa, public ::testing::WithParamInterface<const char*> {};
+class PacketQueries : public shadecheck::testing::UnderSelectedIsa,
+                      public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(PacketQueries, EveryLaneGetsTheSingleRayHit) {
     const Scene scene = parseScene(GetParam(), "scene.json", ".");
@@ -173,11 +177,14 @@ TEST_P(PacketQueries, EveryLaneGetsTheSingleRayOcclusion) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EmbreeAndShapeList, PacketQueries, ::testing::Values(kMixedScene, kAnalyticScene),
-                         [](const ::testing::TestParamInfo<const char*>& param) { return param.index == 0 ? std::string("Embree") : std::string("ShapeList"); });
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                             return param.index == 0 ? std::string("Embree") : std::string("ShapeList");
+                         });
 
 TEST_F(Packets, AnAnalyticSceneIsAShapeListAndAMeshSceneIsInEmbree) {
     EXPECT_TRUE(RayTracer(parseScene(kAnalyticScene, "analytic.json", ".")).usesShapeList());
-    EXPECT_FALSE(RayTracer(parseScene(kAnalyticScene, "analytic.json", "."), selectedIsa(), Acceleration::Bvh).usesShapeList());
+    EXPECT_FALSE(
+        RayTracer(parseScene(kAnalyticScene, "analytic.json", "."), selectedIsa(), Acceleration::Bvh).usesShapeList());
     EXPECT_FALSE(RayTracer(parseScene(kMixedScene, "mixed.json", ".")).usesShapeList());
 }
 

@@ -40,7 +40,8 @@ constexpr PovrayTermsUsed termsUsed(unsigned features) {
 }  // namespace
 
 const PacketLightingKernels& packetLightingKernelsFor(Isa isa) {
-    return withKernelIsa(isa, [](auto kernel) -> const PacketLightingKernels& { return packetLightingKernels<kernel.value>(); });
+    return withKernelIsa(
+        isa, [](auto kernel) -> const PacketLightingKernels& { return packetLightingKernels<kernel.value>(); });
 }
 
 double povrayFresnel(double c, double ior) {
@@ -192,8 +193,12 @@ void PovrayIntegrator::tracePacketWith(const RayPacket& packet, PacketScratch& s
     if (!shaded) return;
     if constexpr (!(Features & kAttenuation)) {
         // Every lane at once on SIMD batches (spot and fade attenuation are not there).
-        const PacketLightingInputs inputs{scene_.lights, lightFinishes_, constantHalfVectors_, &tracer_,
-                                          (Features & kShadows) != 0, (Features & kReflection) != 0};
+        const PacketLightingInputs inputs{scene_.lights,
+                                          lightFinishes_,
+                                          constantHalfVectors_,
+                                          &tracer_,
+                                          (Features & kShadows) != 0,
+                                          (Features & kReflection) != 0};
         packetLighting_->directLight[PacketLightingKernels::termsIndex(termsUsed(Features))](inputs, packet, shaded,
                                                                                              scratch);
     } else {

@@ -13,7 +13,8 @@ struct LaneOffsets {
 };
 constexpr LaneOffsets kOffsets = [] {
     LaneOffsets o{};
-    for (int k = 0; k < kPacketSize; ++k) o.dx[std::size_t(k)] = double(k % kPacketSide), o.dy[std::size_t(k)] = double(k / kPacketSide);
+    for (int k = 0; k < kPacketSize; ++k)
+        o.dx[std::size_t(k)] = double(k % kPacketSide), o.dy[std::size_t(k)] = double(k / kPacketSide);
     return o;
 }();
 
@@ -28,8 +29,10 @@ void block(const Camera& camera, int x0, int y0, RayPacket& packet) {
         const Batch u = x * Batch(camera.invWidth) - Batch(0.5);
         const Batch v = (Batch(double(camera.height - 1)) - y) * Batch(camera.invHeight) - Batch(0.5);
         if (camera.type == CameraType::Orthographic) {
-            store(broadcast(camera.location) + u * right + v * up, packet.originX, packet.originY, packet.originZ, chunk);
-            store(broadcast(normalize(camera.direction)), packet.directionX, packet.directionY, packet.directionZ, chunk);
+            store(broadcast(camera.location) + u * right + v * up, packet.originX, packet.originY, packet.originZ,
+                  chunk);
+            store(broadcast(normalize(camera.direction)), packet.directionX, packet.directionY, packet.directionZ,
+                  chunk);
             continue;
         }
         const Vec3<Batch> d = broadcast(camera.direction) + u * right + v * up;

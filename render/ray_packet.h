@@ -29,8 +29,8 @@ using LaneDoubles = std::array<double, kPacketSize>;
 struct RayPacket {
     alignas(64) LaneDoubles originX{}, originY{}, originZ{};
     alignas(64) LaneDoubles directionX{}, directionY{}, directionZ{};  // unit
-    alignas(64) LaneDoubles tMax{};  // occlusion queries only
-    std::uint32_t active = 0;        // bit k set: lane k carries a ray (the others hold any values)
+    alignas(64) LaneDoubles tMax{};                                    // occlusion queries only
+    std::uint32_t active = 0;  // bit k set: lane k carries a ray (the others hold any values)
 
     Ray ray(int k) const {
         return {{originX[k], originY[k], originZ[k]}, {directionX[k], directionY[k], directionZ[k]}};

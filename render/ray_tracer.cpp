@@ -44,9 +44,12 @@ struct DoubleContext {
 
 Roots shapeRoots(const Primitive& p, const Ray& ray) {
     switch (p.shape) {
-        case ShapeType::Sphere: return sphereRoots(p.sphere, ray);
-        case ShapeType::Plane: break;  // tested beside the BVH, never user geometry
-        case ShapeType::Box: return boxRoots(p.box, ray);
+        case ShapeType::Sphere:
+            return sphereRoots(p.sphere, ray);
+        case ShapeType::Plane:
+            break;  // tested beside the BVH, never user geometry
+        case ShapeType::Box:
+            return boxRoots(p.box, ray);
         case ShapeType::Mesh: break;
     }
     return {};
@@ -160,7 +163,8 @@ RTCRay floatRay(const Ray& ray, double tMin, double tMax, unsigned mask) {
 }  // namespace
 
 const TriangleHitKernels& triangleHitKernelsFor(Isa isa) {
-    return withKernelIsa(isa, [](auto kernel) -> const TriangleHitKernels& { return triangleHitKernels<kernel.value>(); });
+    return withKernelIsa(isa,
+                         [](auto kernel) -> const TriangleHitKernels& { return triangleHitKernels<kernel.value>(); });
 }
 
 RayTracer::RayTracer(const Scene& scene, Isa isa, Acceleration acceleration)
@@ -252,7 +256,8 @@ bool finishHit(const std::vector<Primitive>& primitives, const Ray& ray, double 
         hit.normal = flatNormal(tri.a, tri.b, tri.c);
     } else {
         const auto& corners = p.mesh->triangles[prim];
-        hit.normal = smoothNormal(p.unitNormals[corners[0]], p.unitNormals[corners[1]], p.unitNormals[corners[2]], u, v);
+        hit.normal =
+            smoothNormal(p.unitNormals[corners[0]], p.unitNormals[corners[1]], p.unitNormals[corners[2]], u, v);
     }
     return true;
 }
@@ -282,9 +287,9 @@ void gatherTriangle(const Primitive& p, unsigned prim, float tFar, float u, floa
 
 // Lane `from`'s values copied into every lane of `to`.
 void copyToOtherLanes(int from, std::uint32_t to, TriangleLanes& lanes) {
-    for (LaneDoubles* a : {&lanes.ax, &lanes.ay, &lanes.az, &lanes.bx, &lanes.by, &lanes.bz, &lanes.cx, &lanes.cy,
-                           &lanes.cz, &lanes.n0x, &lanes.n0y, &lanes.n0z, &lanes.n1x, &lanes.n1y, &lanes.n1z,
-                           &lanes.n2x, &lanes.n2y, &lanes.n2z, &lanes.tFloat, &lanes.uFloat, &lanes.vFloat})
+    for (LaneDoubles* a : {&lanes.ax,  &lanes.ay,  &lanes.az,  &lanes.bx,  &lanes.by,     &lanes.bz,     &lanes.cx,
+                           &lanes.cy,  &lanes.cz,  &lanes.n0x, &lanes.n0y, &lanes.n0z,    &lanes.n1x,    &lanes.n1y,
+                           &lanes.n1z, &lanes.n2x, &lanes.n2y, &lanes.n2z, &lanes.tFloat, &lanes.uFloat, &lanes.vFloat})
         for (std::uint32_t rest = to; rest; rest &= rest - 1) (*a)[std::countr_zero(rest)] = (*a)[from];
 }
 
@@ -345,8 +350,8 @@ namespace {
 // left in such a lane never reaches Embree. Plain loops over the arrays, which the compiler
 // vectorises.
 template <typename FloatPacket>
-void setLanes(FloatPacket& r, int* valid, const RayPacket& packet, std::uint32_t active, double tMin,
-              const float* tFar, unsigned mask) {
+void setLanes(FloatPacket& r, int* valid, const RayPacket& packet, std::uint32_t active, double tMin, const float* tFar,
+              unsigned mask) {
     for (int k = 0; k < kPacketSize; ++k) {
         r.org_x[k] = float(packet.originX[k]);
         r.org_y[k] = float(packet.originY[k]);
@@ -412,8 +417,8 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
             continue;
         }
         Hit hit;
-        finishHit(primitives_, packet.ray(k), tMin, geometry, rayhit.hit.primID[k], rayhit.ray.tfar[k],
-                  rayhit.hit.u[k], rayhit.hit.v[k], ctx, k, hit);
+        finishHit(primitives_, packet.ray(k), tMin, geometry, rayhit.hit.primID[k], rayhit.ray.tfar[k], rayhit.hit.u[k],
+                  rayhit.hit.v[k], ctx, k, hit);
         if (!hits.hit(k) || hit.t < hits.t[k]) hits.set(k, hit);
     }
     if (!meshLanes) return;
@@ -424,7 +429,8 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
     for (std::uint32_t lanes = meshLanes; lanes; lanes &= lanes - 1) {
         const int k = std::countr_zero(lanes);
         if (hits.hit(k) && !(refined.t[k] < hits.t[k])) continue;  // the plane is nearer, or ties
-        hits.set(k, {refined.t[k], int(rayhit.hit.geomID[k]), {refined.normalX[k], refined.normalY[k], refined.normalZ[k]}});
+        hits.set(
+            k, {refined.t[k], int(rayhit.hit.geomID[k]), {refined.normalX[k], refined.normalY[k], refined.normalZ[k]}});
     }
 }
 

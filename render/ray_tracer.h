@@ -43,7 +43,8 @@ class RayTracer {
 public:
     // Embree's kernels and the shape list's held to `isa` (by default SHADECHECK_ISA, else the
     // CPU's widest).
-    explicit RayTracer(const Scene& scene, Isa isa = selectedIsa(), Acceleration acceleration = Acceleration::Automatic);
+    explicit RayTracer(const Scene& scene, Isa isa = selectedIsa(),
+                       Acceleration acceleration = Acceleration::Automatic);
     RayTracer(const RayTracer&) = delete;
     RayTracer& operator=(const RayTracer&) = delete;
 
@@ -75,9 +76,9 @@ private:
     EmbreeDevice device_;
     SceneHandle scene_;
     std::vector<Primitive> primitives_;
-    ShapeList planes_;                 // tested beside Embree's BVH
-    std::optional<ShapeList> shapes_;  // set: no Embree scene, every query goes to the list
-    bool holdsUserGeometry_ = false;   // spheres or boxes in Embree's scene
+    ShapeList planes_;                        // tested beside Embree's BVH
+    std::optional<ShapeList> shapes_;         // set: no Embree scene, every query goes to the list
+    bool holdsUserGeometry_ = false;          // spheres or boxes in Embree's scene
     const TriangleHitKernels* triangleHits_;  // a packet's mesh hits refined on `isa_`
 };
 

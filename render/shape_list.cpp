@@ -23,18 +23,27 @@ ShapeList::ShapeList(const Scene& scene, Isa isa) : ShapeList(scene, isa, false)
 ShapeList ShapeList::planesOf(const Scene& scene, Isa isa) { return ShapeList(scene, isa, true); }
 
 ShapeList::ShapeList(const Scene& scene, Isa isa, bool planesOnly)
-    : kernels_(&withKernelIsa(isa, [](auto kernel) -> const ShapeListKernels& { return shapeListKernels<kernel.value>(); })) {
-    if (!planesOnly && !suits(scene)) throw std::logic_error("ShapeList: the scene has a mesh or too many shapes for a list");
+    : kernels_(&withKernelIsa(
+          isa, [](auto kernel) -> const ShapeListKernels& { return shapeListKernels<kernel.value>(); })) {
+    if (!planesOnly && !suits(scene))
+        throw std::logic_error("ShapeList: the scene has a mesh or too many shapes for a list");
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
         const Object& o = scene.objects[k];
         if (planesOnly && o.shape != ShapeType::Plane) continue;
         const unsigned object = unsigned(k);
         const bool castsShadow = !o.noShadow;
         switch (o.shape) {
-            case ShapeType::Plane: planes_.push_back({planeOf(o), object, castsShadow}); break;
-            case ShapeType::Sphere: spheres_.push_back({sphereOf(o), object, castsShadow}); break;
-            case ShapeType::Box: boxes_.push_back({boxOf(o), object, castsShadow}); break;
-            case ShapeType::Mesh: break;
+            case ShapeType::Plane:
+                planes_.push_back({planeOf(o), object, castsShadow});
+                break;
+            case ShapeType::Sphere:
+                spheres_.push_back({sphereOf(o), object, castsShadow});
+                break;
+            case ShapeType::Box:
+                boxes_.push_back({boxOf(o), object, castsShadow});
+                break;
+            case ShapeType::Mesh:
+                break;
         }
     }
 }

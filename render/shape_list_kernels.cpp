@@ -20,8 +20,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
     const Vec3<Batch> n = broadcast(p.normal);
     const Batch nd = dot(n, d);
     const Batch depth = (Batch(p.distance) - dot(n, o)) / nd;
-    const Mask valid = !(xsimd::abs(nd) < Batch(kShapeEpsilon)) && depth >= Batch(kDepthTolerance) &&
-                       depth <= Batch(kMaxDistance);
+    const Mask valid =
+        !(xsimd::abs(nd) < Batch(kShapeEpsilon)) && depth >= Batch(kDepthTolerance) && depth <= Batch(kMaxDistance);
     return xsimd::select(valid, depth, Batch(kInfinity));
 }
 
@@ -33,7 +33,8 @@ struct SphereRoots {
 };
 
 // Always inlined: returned through memory, its batches cost a tenth of the query.
-[[gnu::always_inline]] inline SphereRoots sphereRootPairs(const SphereShape& s, const Vec3<Batch>& o, const Vec3<Batch>& d) {
+[[gnu::always_inline]] inline SphereRoots sphereRootPairs(const SphereShape& s, const Vec3<Batch>& o,
+                                                          const Vec3<Batch>& d) {
     const Vec3<Batch> oc = broadcast(s.center) - o;
     const Batch ocSquared = dot(oc, oc);
     const Batch tClosest = dot(oc, d);
@@ -75,14 +76,16 @@ void intersect(const ShapeList& list, const RayPacket& packet, double tMin, Pack
         for (const auto& p : list.planes()) {
             const Mask won = object == Batch(double(p.object));
             if (xsimd::none(won)) continue;
-            normal = {xsimd::select(won, Batch(p.shape.normal.x), normal.x), xsimd::select(won, Batch(p.shape.normal.y), normal.y),
+            normal = {xsimd::select(won, Batch(p.shape.normal.x), normal.x),
+                      xsimd::select(won, Batch(p.shape.normal.y), normal.y),
                       xsimd::select(won, Batch(p.shape.normal.z), normal.z)};
         }
         for (const auto& s : list.spheres()) {
             const Mask won = object == Batch(double(s.object));
             if (xsimd::none(won)) continue;
             const Vec3<Batch> n = (o + nearest * d - broadcast(s.shape.center)) / Batch(s.shape.radius);
-            normal = {xsimd::select(won, n.x, normal.x), xsimd::select(won, n.y, normal.y), xsimd::select(won, n.z, normal.z)};
+            normal = {xsimd::select(won, n.x, normal.x), xsimd::select(won, n.y, normal.y),
+                      xsimd::select(won, n.z, normal.z)};
         }
         store(nearest, hits.t, c);
         store(object, objectOf, c);

@@ -36,8 +36,9 @@ struct BoxShape {
 inline SphereShape sphereOf(const Object& o) { return {o.center, o.radius}; }
 inline PlaneShape planeOf(const Object& o) { return {o.normal, o.distance}; }
 inline BoxShape boxOf(const Object& o) {
-    return {{std::min(o.corner1.x, o.corner2.x), std::min(o.corner1.y, o.corner2.y), std::min(o.corner1.z, o.corner2.z)},
-            {std::max(o.corner1.x, o.corner2.x), std::max(o.corner1.y, o.corner2.y), std::max(o.corner1.z, o.corner2.z)}};
+    return {
+        {std::min(o.corner1.x, o.corner2.x), std::min(o.corner1.y, o.corner2.y), std::min(o.corner1.z, o.corner2.z)},
+        {std::max(o.corner1.x, o.corner2.x), std::max(o.corner1.y, o.corner2.y), std::max(o.corner1.z, o.corner2.z)}};
 }
 
 // Roots of a shape along a ray, nearest first, with their normals; at most two.

@@ -19,8 +19,9 @@ void refine(const RayPacket& packet, double tMin, const TriangleLanes& in, Refin
         const Batch u = xsimd::select(use, root.u, load(in.uFloat, chunk));
         const Batch v = xsimd::select(use, root.v, load(in.vFloat, chunk));
         const Vec3<Batch> flat = flatNormal(a, b, c);
-        const Vec3<Batch> interpolated = smoothNormal(load(in.n0x, in.n0y, in.n0z, chunk), load(in.n1x, in.n1y, in.n1z, chunk),
-                                                      load(in.n2x, in.n2y, in.n2z, chunk), u, v);
+        const Vec3<Batch> interpolated =
+            smoothNormal(load(in.n0x, in.n0y, in.n0z, chunk), load(in.n1x, in.n1y, in.n1z, chunk),
+                         load(in.n2x, in.n2y, in.n2z, chunk), u, v);
         const Mask isSmooth = load(smooth, chunk) != Batch(0.0);
         store(t, out.t, chunk);
         store({xsimd::select(isSmooth, interpolated.x, flat.x), xsimd::select(isSmooth, interpolated.y, flat.y),

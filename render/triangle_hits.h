@@ -13,10 +13,10 @@ namespace shadecheck::render {
 // Each lane's triangle and Embree's float answer for it, gathered by the caller (lanes not
 // refined hold any finite values).
 struct TriangleLanes {
-    alignas(64) LaneDoubles ax, ay, az, bx, by, bz, cx, cy, cz;  // the stored float vertices
+    alignas(64) LaneDoubles ax, ay, az, bx, by, bz, cx, cy, cz;           // the stored float vertices
     alignas(64) LaneDoubles n0x, n0y, n0z, n1x, n1y, n1z, n2x, n2y, n2z;  // unit vertex normals
     alignas(64) LaneDoubles tFloat, uFloat, vFloat;  // Embree's hit, kept where the double root fails
-    std::uint32_t smooth = 0;  // lanes whose normal is interpolated (else the flat normal)
+    std::uint32_t smooth = 0;                        // lanes whose normal is interpolated (else the flat normal)
 };
 
 struct RefinedHits {

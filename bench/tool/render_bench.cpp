@@ -204,9 +204,9 @@ int childRender(const std::vector<std::string>& args) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     const Scene scene = loadScene(args[1]);
     const RayTracer tracer(scene, selectedIsa(), args.size() == 7 ? Acceleration::Bvh : Acceleration::Automatic);
-    const Image image =
-        renderScene(scene, tracer, {.width = integerArgument("--child-render width", args[2], 1, kMaxImageSide),
-                                    .height = integerArgument("--child-render height", args[3], 1, kMaxImageSide)});
+    const Image image = renderScene(scene, tracer,
+                                    {.width = integerArgument("--child-render width", args[2], 1, kMaxImageSide),
+                                     .height = integerArgument("--child-render height", args[3], 1, kMaxImageSide)});
     writeExr(image, args[5], ExrPrecision::Half);
     return 0;
 }
@@ -251,8 +251,13 @@ Json benchmarkThreads(const Options& o, const std::filesystem::path& sceneFile, 
         trace.push_back(r.traceWall);
         traceCpu.push_back(r.traceCpu);
         if (!o.oursOnly) {
-            std::vector<std::string> child{self, "--child-render", sceneFile.string(), std::to_string(o.width),
-                                           std::to_string(o.height), std::to_string(threads), oursExr.string()};
+            std::vector<std::string> child{self,
+                                           "--child-render",
+                                           sceneFile.string(),
+                                           std::to_string(o.width),
+                                           std::to_string(o.height),
+                                           std::to_string(threads),
+                                           oursExr.string()};
             if (o.acceleration == Acceleration::Bvh) child.push_back("--bvh");
             process.push_back(runTimed(child, dir / "ours.log"));
         }
@@ -322,9 +327,9 @@ void addTraceLimit(const Options& o, const Scene& scene, Json& s) {
                         {"shadow_s", limit.shadowSeconds},
                         {"primary_rays_per_s", double(limit.primaryRays) / limit.primarySeconds},
                         {"shadow_rays_per_s", double(limit.shadowRays) / limit.shadowSeconds}};
-    std::cout << std::fixed << std::setprecision(1) << "  tracing alone (" << s["acceleration"].get<std::string>() << "), 1 thread: primary "
-              << mega * double(limit.primaryRays) / limit.primarySeconds << " M rays/s, shadow "
-              << mega * double(limit.shadowRays) / limit.shadowSeconds << " M rays/s";
+    std::cout << std::fixed << std::setprecision(1) << "  tracing alone (" << s["acceleration"].get<std::string>()
+              << "), 1 thread: primary " << mega * double(limit.primaryRays) / limit.primarySeconds
+              << " M rays/s, shadow " << mega * double(limit.shadowRays) / limit.shadowSeconds << " M rays/s";
     const double embreeRate = limit.embreePrimarySeconds
                                   ? double(limit.rays()) / (*limit.embreePrimarySeconds + *limit.embreeShadowSeconds)
                                   : 0.0;

@@ -137,7 +137,8 @@ TraceLimit measureTraceLimit(const Scene& scene, const RayTracer& tracer, int wi
         std::size_t primaryRays = 0, shadowRays = 0;
         std::chrono::steady_clock::duration primary{}, shadow{}, embreePrimary{}, embreeShadow{};
         for (int y0 = 0; y0 < height; y0 += kBandRows) {
-            const std::vector<RayPacket> primaries = primaryPackets(camera, width, y0, std::min(height, y0 + kBandRows));
+            const std::vector<RayPacket> primaries =
+                primaryPackets(camera, width, y0, std::min(height, y0 + kBandRows));
             std::vector<PacketHits> hits(primaries.size());
             const auto start = std::chrono::steady_clock::now();
             for (std::size_t b = 0; b < primaries.size(); ++b) tracer.intersect(primaries[b], kMinIsectDepth, hits[b]);
