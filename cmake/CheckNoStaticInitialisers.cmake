@@ -1,6 +1,8 @@
 # Fails if an object file in OBJECTS (separated by |) has a dynamic initialiser (an .init_array or
 # .ctors section): code in a per-ISA kernel object that runs at start-up, before anything has
-# checked that the CPU has that ISA, would crash every run on a CPU without it.
+# checked that the CPU has that ISA, would crash every run on a CPU without it. A sanitizer's own
+# module constructor (in a prioritised section, .init_array.NNNNN, as AddressSanitizer's) is
+# allowed: it only registers the object's globals, and sanitizer builds run on our machines.
 string(REPLACE "|" ";" objects "${OBJECTS}")
 set(failing "")
 set(count 0)
@@ -10,7 +12,7 @@ foreach(object IN LISTS objects)
     message(FATAL_ERROR "readelf could not read ${object}")
   endif()
   math(EXPR count "${count} + 1")
-  if(sections MATCHES "\\.init_array|\\.ctors")
+  if(sections MATCHES "\\.init_array +INIT_ARRAY|\\.ctors +PROGBITS")
     list(APPEND failing "${object}")
   endif()
 endforeach()
