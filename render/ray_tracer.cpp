@@ -5,14 +5,13 @@
 #include <cmath>
 #include <limits>
 
+#include "render/embree_packet.h"
 #include "render/triangle_hits.h"
 #include "render/triangle_refinement.h"
 
 namespace shadecheck::render {
 namespace {
 
-constexpr unsigned kMaskVisible = 1u;
-constexpr unsigned kMaskShadow = 2u;
 
 // The double-precision rays travel beside Embree's float rays (Embree's documented way of passing
 // per-ray data to user geometry: extend the intersect context), indexed by the ray's id: packet
@@ -153,7 +152,7 @@ RTCRay floatRay(const Ray& ray, double tMin, double tMax, unsigned mask) {
     r.dir_y = float(ray.direction.y);
     r.dir_z = float(ray.direction.z);
     r.tnear = float(tMin);
-    r.tfar = tMax >= 3.0e38 ? INFINITY : float(tMax);
+    r.tfar = farFloat(tMax);
     r.mask = mask;
     r.time = 0.0f;
     r.flags = 0;
@@ -182,7 +181,6 @@ RayTracer::RayTracer(const Scene& scene, Isa isa, Acceleration acceleration)
         Primitive p;
         p.shape = o.shape;
         p.sphere = sphereOf(o);
-        p.plane = planeOf(o);
         p.box = boxOf(o);
         p.mesh = o.mesh.get();
         if (p.mesh && p.mesh->smooth) {
@@ -293,15 +291,6 @@ void copyToOtherLanes(int from, std::uint32_t to, TriangleLanes& lanes) {
         for (std::uint32_t rest = to; rest; rest &= rest - 1) (*a)[std::countr_zero(rest)] = (*a)[from];
 }
 
-// The far end of the float ray when the nearest plane hit is at tPlane (> 0): one float step
-// beyond, so no bounded hit that may be nearer in double is cut off; the nearer of the two wins
-// afterwards. The next float up of a positive finite float is its bit pattern plus one (inline,
-// unlike std::nextafter, which is a libm call per ray).
-float farEnd(double tPlane) {
-    if (!(tPlane < 3.0e38)) return INFINITY;
-    return std::bit_cast<float>(std::bit_cast<std::uint32_t>(float(tPlane)) + 1u);
-}
-
 // `hit` (found or not) becomes the plane's if the plane is nearer (the plane on a tie); whether
 // there is a hit after.
 bool takeNearer(bool found, Hit& hit, const std::optional<Hit>& plane) {
@@ -341,47 +330,6 @@ bool RayTracer::occluded(const Ray& ray, double tMin, double tMax) const {
     return r.tfar == -INFINITY;
 }
 
-namespace {
-
-// Embree's float packet from the double one, lane for lane as floatRay converts one ray, with id
-// k in lane k and the window [tMin, tFar[k]]. Lanes not in `active` are off whichever way Embree
-// reads them: valid 0 and, for the ray-stream path (which ignores the valid array and takes a
-// lane as active when tnear ≤ tfar), tnear > tfar, with a harmless ray; whatever data the caller
-// left in such a lane never reaches Embree. Plain loops over the arrays, which the compiler
-// vectorises.
-template <typename FloatPacket>
-void setLanes(FloatPacket& r, int* valid, const RayPacket& packet, std::uint32_t active, double tMin, const float* tFar,
-              unsigned mask) {
-    for (int k = 0; k < kPacketSize; ++k) {
-        r.org_x[k] = float(packet.originX[k]);
-        r.org_y[k] = float(packet.originY[k]);
-        r.org_z[k] = float(packet.originZ[k]);
-        r.dir_x[k] = float(packet.directionX[k]);
-        r.dir_y[k] = float(packet.directionY[k]);
-        r.dir_z[k] = float(packet.directionZ[k]);
-        r.tnear[k] = float(tMin);
-        r.tfar[k] = tFar[k];
-        r.mask[k] = mask;
-        r.time[k] = 0.0f;
-        r.flags[k] = 0;
-        r.id[k] = unsigned(k);
-        valid[k] = -1;
-    }
-    for (std::uint32_t off = ~active & ((1u << kPacketSize) - 1u); off; off &= off - 1) {
-        const int k = std::countr_zero(off);
-        valid[k] = 0;
-        r.org_x[k] = r.org_y[k] = r.org_z[k] = 0.0f;
-        r.dir_x[k] = r.dir_y[k] = 0.0f;
-        r.dir_z[k] = 1.0f;
-        r.tnear[k] = 1.0f;
-        r.tfar[k] = -INFINITY;
-    }
-}
-
-// floatRay's far end for a double one.
-float farFloat(double tMax) { return tMax >= 3.0e38 ? INFINITY : float(tMax); }
-
-}  // namespace
 
 void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits) const {
     if (shapes_) return shapes_->intersect(packet, tMin, hits);
@@ -398,7 +346,7 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
     ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacketSize];
     alignas(64) RTCRayHit16 rayhit;
-    setLanes(rayhit.ray, valid, packet, packet.active, tMin, tFar, kMaskVisible);
+    setEmbreeLanes(rayhit.ray, valid, packet, packet.active, tMin, tFar, kMaskVisible);
     for (int k = 0; k < kPacketSize; ++k) {
         rayhit.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
         rayhit.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
@@ -449,7 +397,7 @@ std::uint32_t RayTracer::occluded(const RayPacket& packet, double tMin) const {
     ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacketSize];
     alignas(64) RTCRay16 rays;
-    setLanes(rays, valid, packet, query, tMin, tFar, kMaskShadow);
+    setEmbreeLanes(rays, valid, packet, query, tMin, tFar, kMaskShadow);
     rtcOccluded16(valid, scene_.get(), &ctx.base, &rays);
     std::uint32_t blocked = byPlane;
     for (int k = 0; k < kPacketSize; ++k)

@@ -26,7 +26,6 @@ struct TriangleHitKernels;
 struct Primitive {
     ShapeType shape = ShapeType::Sphere;
     SphereShape sphere;
-    PlaneShape plane;
     BoxShape box;
     const Mesh* mesh = nullptr;
     std::vector<Vec3d> unitNormals;  // smooth mesh: its vertex normals normalised in double, once

@@ -7,6 +7,7 @@
 
 #include "bench/median.h"
 #include "render/camera.h"
+#include "render/embree_packet.h"
 #include "render/lights.h"
 #include "render/povray_depths.h"
 
@@ -64,24 +65,6 @@ std::size_t activeRays(const std::vector<RayPacket>& packets) {
     return n;
 }
 
-// Embree's float packet of a RayPacket's active lanes, as RayTracer makes it: the window
-// [tMin, tFar[k]], the others off (valid 0, tnear > tfar).
-template <typename FloatPacket>
-void embreeLanes(const RayPacket& p, double tMin, const float* tFar, unsigned mask, FloatPacket& r, int* valid) {
-    for (int k = 0; k < kPacketSize; ++k) {
-        const bool on = (p.active >> k) & 1u;
-        valid[k] = on ? -1 : 0;
-        r.org_x[k] = float(p.originX[k]), r.org_y[k] = float(p.originY[k]), r.org_z[k] = float(p.originZ[k]);
-        r.dir_x[k] = float(p.directionX[k]), r.dir_y[k] = float(p.directionY[k]), r.dir_z[k] = float(p.directionZ[k]);
-        r.tnear[k] = on ? float(tMin) : 1.0f;
-        r.tfar[k] = on ? tFar[k] : -INFINITY;
-        r.mask[k] = mask;
-        r.time[k] = 0.0f;
-        r.flags[k] = 0;
-        r.id[k] = unsigned(k);
-    }
-}
-
 struct alignas(64) EmbreePrimary {
     int valid[kPacketSize];
     RTCRayHit16 rayhit;
@@ -98,9 +81,9 @@ std::vector<EmbreePrimary> embreePrimaries(const RayTracer& tracer, const std::v
         PacketHits planes;
         tracer.planes().intersect(primaries[b], kMinIsectDepth, planes);
         float tFar[kPacketSize];
-        for (int k = 0; k < kPacketSize; ++k)
-            tFar[k] = planes.hit(k) ? std::nextafter(float(planes.t[k]), INFINITY) : INFINITY;
-        embreeLanes(primaries[b], kMinIsectDepth, tFar, 1u, packets[b].rayhit.ray, packets[b].valid);
+        for (int k = 0; k < kPacketSize; ++k) tFar[k] = planes.hit(k) ? farEnd(planes.t[k]) : INFINITY;
+        setEmbreeLanes(packets[b].rayhit.ray, packets[b].valid, primaries[b], primaries[b].active, kMinIsectDepth, tFar,
+                       kMaskVisible);
         for (int k = 0; k < kPacketSize; ++k) {
             packets[b].rayhit.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
             packets[b].rayhit.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
@@ -113,8 +96,9 @@ std::vector<EmbreeShadow> embreeShadows(const std::vector<RayPacket>& shadows) {
     std::vector<EmbreeShadow> packets(shadows.size());
     for (std::size_t b = 0; b < shadows.size(); ++b) {
         float tFar[kPacketSize];
-        for (int k = 0; k < kPacketSize; ++k) tFar[k] = float(shadows[b].tMax[k]);
-        embreeLanes(shadows[b], kShadowTolerance, tFar, 2u, packets[b].ray, packets[b].valid);
+        for (int k = 0; k < kPacketSize; ++k) tFar[k] = farFloat(shadows[b].tMax[k]);
+        setEmbreeLanes(packets[b].ray, packets[b].valid, shadows[b], shadows[b].active, kShadowTolerance, tFar,
+                       kMaskShadow);
     }
     return packets;
 }
@@ -151,7 +135,6 @@ TraceLimit measureTraceLimit(const Scene& scene, const RayTracer& tracer, int wi
             primaryRays += activeRays(primaries);
             shadowRays += activeRays(shadows);
             if (!triangles) continue;
-            // The mask bits are RayTracer's: 1 visible, 2 casts shadows.
             RTCIntersectContext context;
             rtcInitIntersectContext(&context);
             context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
