@@ -51,4 +51,11 @@ if(SHADECHECK_BUILD_TESTS)
             -DWORK_DIR=${PROJECT_BINARY_DIR}/example-test "-DSANITIZE=${SHADECHECK_SANITIZE}"
             -P ${PROJECT_SOURCE_DIR}/examples/run_example_test.cmake)
   set_tests_properties(examples.conformance_project PROPERTIES LABELS quick TIMEOUT 900)
+
+  # The release preset, which scripts/run-main builds, generates: it builds benchmarks without
+  # tests, so a benchmark that needs a test-only target fails there and nowhere else.
+  add_test(NAME robust.Presets.ReleaseConfigures
+    COMMAND ${CMAKE_COMMAND} --fresh --preset release -B ${PROJECT_BINARY_DIR}/preset-test/release
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(robust.Presets.ReleaseConfigures PROPERTIES LABELS quick TIMEOUT 300)
 endif()

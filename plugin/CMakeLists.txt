@@ -10,14 +10,21 @@ add_library(shadecheck_plugin STATIC plugin_library.cpp isolated_process.cpp)
 add_library(shadecheck::plugin ALIAS shadecheck_plugin)
 target_link_libraries(shadecheck_plugin PUBLIC shadecheck::models shadecheck::io shadecheck::plugin_abi PRIVATE ${CMAKE_DL_LIBS})
 
+# One test plugin: `source` built with KIND defined, as `name`.so.
+function(shadecheck_test_plugin name source kind)
+  add_library(${name} MODULE ${source})
+  target_compile_definitions(${name} PRIVATE ${kind})
+  target_link_libraries(${name} PRIVATE shadecheck::plugin_abi m)
+  set_target_properties(${name} PROPERTIES PREFIX "" OUTPUT_NAME "${name}")
+endfunction()
+
+# The right GGX in float: a case of the differential tests and of the shader benchmark, so it is
+# built whenever either is (the release preset builds benchmarks without tests).
+if(SHADECHECK_BUILD_TESTS OR SHADECHECK_BUILD_BENCHMARKS)
+  shadecheck_test_plugin(ggx_plugin_float32 tests/ggx_plugin.c GGX_PLUGIN_KIND_float32)
+endif()
+
 if(SHADECHECK_BUILD_TESTS)
-  # One test plugin: `source` built with KIND defined, as `name`.so.
-  function(shadecheck_test_plugin name source kind)
-    add_library(${name} MODULE ${source})
-    target_compile_definitions(${name} PRIVATE ${kind})
-    target_link_libraries(${name} PRIVATE shadecheck::plugin_abi m)
-    set_target_properties(${name} PROPERTIES PREFIX "" OUTPUT_NAME "${name}")
-  endfunction()
   # Test plugins: one correct, and one for each way a user's code can fail.
   foreach(kind IN ITEMS good segfault abort hang stack_overflow nan garbage no_symbol wrong_abi exit0 printf forks
       duplicate_model duplicate_preset count_zero count_negative count_huge hang_in_create
@@ -45,7 +52,7 @@ if(SHADECHECK_BUILD_TESTS)
   endforeach()
   # GGX plugins for the differential check: the right one, two wrong but valid ones, the right one
   # in float (also with a planted asymmetry) and in half (also unsquared) for the declared precision.
-  foreach(kind IN ITEMS right unsquared schlick4 float32 float32_asymmetric float16 float16_unsquared)
+  foreach(kind IN ITEMS right unsquared schlick4 float32_asymmetric float16 float16_unsquared)
     shadecheck_test_plugin(ggx_plugin_${kind} tests/ggx_plugin.c GGX_PLUGIN_KIND_${kind})
   endforeach()
   add_executable(plugin_probe tests/plugin_probe.cpp)
