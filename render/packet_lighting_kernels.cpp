@@ -14,33 +14,6 @@
 namespace shadecheck::render {
 namespace {
 
-constexpr std::uint32_t kChunkBits = (1u << kWidth) - 1u;
-
-// Each pattern of a chunk's bits as lane values (1 on, 0 off), and each lane's bit value: compile-
-// time constants, since nothing in a kernel's object may run before its ISA is known to be there
-// (a dynamic initialiser would run at start-up on any CPU).
-constexpr auto kLanePatterns = [] {
-    std::array<std::array<double, kWidth>, std::size_t(1) << kWidth> patterns{};
-    for (std::size_t bits = 0; bits < patterns.size(); ++bits)
-        for (int k = 0; k < kWidth; ++k) patterns[bits][std::size_t(k)] = (bits >> k) & 1u ? 1.0 : 0.0;
-    return patterns;
-}();
-constexpr auto kBitValues = [] {
-    std::array<double, kWidth> values{};
-    for (int k = 0; k < kWidth; ++k) values[std::size_t(k)] = double(1u << k);
-    return values;
-}();
-
-Mask laneMask(std::uint32_t bits, int chunk) {
-    return Batch::load_unaligned(kLanePatterns[(bits >> (chunk * kWidth)) & kChunkBits].data()) != Batch(0.0);
-}
-// The bits of a chunk's mask, at the chunk's place in the packet (a sum of distinct powers of two,
-// exact in double).
-std::uint32_t laneBits(const Mask& m, int chunk) {
-    const double sum = xsimd::hadd(xsimd::select(m, Batch::load_unaligned(kBitValues.data()), Batch(0.0)));
-    return std::uint32_t(sum) << (chunk * kWidth);
-}
-
 PovrayFinish<Batch> broadcast(const PovrayFinish<double>& f) {
     return {broadcast(f.pigment), Batch(f.diffuse),  Batch(f.brilliance),       Batch(f.phong),
             Batch(f.phongSize),   Batch(f.specular), Batch(f.specularExponent), Batch(f.metallic)};
@@ -115,7 +88,7 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
             light.type == LightType::Parallel ? normalize(light.pointAt - light.position) : Vec3d{};
         std::uint32_t contributes = 0;
         for (int c = 0; c < kChunks; ++c) {
-            const Mask lanes = laneMask(shaded, c);
+            const Mask lanes = maskOf(shaded, c);
             if (xsimd::none(lanes)) continue;
             const Vec3<Batch> point = load(shadow.originX, shadow.originY, shadow.originZ, c);
             Vec3<Batch> toLight;
@@ -132,7 +105,7 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
             store(cosine, cosThetaI, c);
             store(toLight, shadow.directionX, shadow.directionY, shadow.directionZ, c);
             store(distance - Batch(kShadowTolerance), shadow.tMax, c);
-            contributes |= laneBits(lanes && !(cosine < Batch(kBackFaceEpsilon)), c);
+            contributes |= bitsOf(lanes && !(cosine < Batch(kBackFaceEpsilon)), c);
         }
         const bool castsShadow = in.shadows && !light.shadowless;
         std::uint32_t lit = contributes;
@@ -144,7 +117,7 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
         const bool highlights = !light.shadowless;  // fill lights give no highlights (§3.4)
         const Rgb<Batch> lightColor = broadcast(color);
         for (int c = 0; c < kChunks; ++c) {
-            const Mask litLanes = laneMask(lit, c);
+            const Mask litLanes = maskOf(lit, c);
             if (xsimd::none(litLanes)) continue;
             const Vec3<Batch> toLight = load(shadow.directionX, shadow.directionY, shadow.directionZ, c);
             const Vec3<Batch> toViewer = -directions(packet, c);

@@ -103,7 +103,7 @@ void intersect(const ShapeList& list, const RayPacket& packet, double tMin, Pack
 }
 
 std::uint32_t occluded(const ShapeList& list, const RayPacket& packet, double tMin) {
-    alignas(64) bool blocked[kPacketSize];
+    std::uint32_t result = 0;
     const Batch minimum(tMin);
     for (int c = 0; c < kChunks; ++c) {
         const Vec3<Batch> o = origins(packet, c), d = directions(packet, c);
@@ -122,16 +122,14 @@ std::uint32_t occluded(const ShapeList& list, const RayPacket& packet, double tM
             const Mask fartherWithin = inDepthRange(r.farther) && r.farther > minimum && r.farther < maximum;
             any = any || (r.meets && (nearerWithin || fartherWithin));
         }
-        any.store_aligned(blocked + c * kWidth);
+        result |= bitsOf(any, c);
     }
-    std::uint32_t result = 0;
-    for (int k = 0; k < kPacketSize; ++k) result |= std::uint32_t(blocked[k]) << k;
     // A window with tMax ≤ tMin holds no root, so these lanes are never blocked.
     result &= packet.active;
     if (list.boxes().empty()) return result;
     for (int k = 0; k < kPacketSize; ++k) {
         if (!((packet.active >> k) & 1u) || !(packet.tMax[k] > tMin)) continue;
-        bool hit = blocked[k];
+        bool hit = (result >> k) & 1u;
         for (const auto& b : list.boxes()) {
             if (hit) break;
             hit = b.castsShadow && ShapeList::anyWithin(boxRoots(b.shape, packet.ray(k)), tMin, packet.tMax[k]);
