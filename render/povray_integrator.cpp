@@ -56,7 +56,11 @@ double povrayFresnel(double c, double ior) {
 PovrayIntegrator::PovrayIntegrator(const Scene& scene, const RayTracer& tracer, DistantApproximation distant)
     : scene_(scene), tracer_(tracer), packetLighting_(&packetLightingKernelsFor(tracer.isa())) {
     lightFinishes_.reserve(scene.objects.size());
-    for (const Object& object : scene.objects) lightFinishes_.push_back(lightFinishOf(object));
+    ambientAndEmission_.reserve(scene.objects.size());
+    for (const Object& object : scene.objects) {
+        lightFinishes_.push_back(lightFinishOf(object));
+        ambientAndEmission_.push_back(ambientAndEmission(object, scene.global.ambientLight));
+    }
     if (!distant.enabled) return;
     const CameraSpec& camera = scene.camera;
     const Vec3d centre = camera.lookAt ? *camera.lookAt : camera.location + normalize(camera.direction.value_or(Vec3d{0, 0, 1}));
@@ -83,9 +87,9 @@ PovrayIntegrator::SurfacePoint PovrayIntegrator::surfaceAt(const Ray& ray, const
     return {ray.origin + hit.t * d, dot(hit.normal, d) > 0.0 ? -hit.normal : hit.normal};
 }
 
-Rgbd PovrayIntegrator::ambientAndEmission(const Object& object) const {
+Rgbd PovrayIntegrator::ambientAndEmission(const Object& object, const Rgbd& ambientLight) {
     const Rgbd& pigment = object.pigment;
-    return pigment * object.finish.ambient * scene_.global.ambientLight + pigment * object.finish.emission;
+    return pigment * object.finish.ambient * ambientLight + pigment * object.finish.emission;
 }
 
 template <unsigned Features>
@@ -133,7 +137,7 @@ template <unsigned Features>
 Rgbd PovrayIntegrator::shade(const Ray& ray, const Hit& hit, int level, double weight) const {
     const Object& object = scene_.objects[hit.object];
     const SurfacePoint s = surfaceAt(ray, hit);
-    Rgbd color = ambientAndEmission(object);
+    Rgbd color = ambientAndEmission_[std::size_t(hit.object)];
     color += directLight<Features>(object, s, ray.direction);
     return addReflection<Features>(ray, object, s, level, weight, color);
 }
@@ -228,11 +232,11 @@ void PovrayIntegrator::tracePacketWith(const RayPacket& packet, PacketScratch& s
     }
     for (int k = 0; k < kPacketSize; ++k) {
         if (!((shaded >> k) & 1u)) continue;
-        const Object& object = scene_.objects[hits.object[k]];
-        Rgbd color = ambientAndEmission(object);
+        Rgbd color = ambientAndEmission_[std::size_t(hits.object[k])];
         color += direct[k];
         if constexpr (Features & kReflection)
-            color = addReflection<Features>(packet.ray(k), object, surfaces[k], level + 1, weight, color);
+            color = addReflection<Features>(packet.ray(k), scene_.objects[hits.object[k]], surfaces[k], level + 1,
+                                            weight, color);
         colors[k] = color;
     }
 }

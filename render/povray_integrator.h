@@ -68,8 +68,8 @@ public:
 
 private:
     static SurfacePoint surfaceAt(const Ray& ray, const Hit& hit);
-    // Ambient and emission (§2.2).
-    Rgbd ambientAndEmission(const Object& object) const;
+    // Ambient and emission (§2.2), the same at every point of an object.
+    static Rgbd ambientAndEmission(const Object& object, const Rgbd& ambientLight);
     // Both write into their last argument in place: small structs returned through memory and
     // copied at once stall on store forwarding in the per-lane loops.
     template <unsigned Features>
@@ -93,6 +93,7 @@ private:
     std::vector<Vec3d> constantHalfVectors_;
     // Each object's per-light finish, the BRDF of models/povray_finish.h (built once, not per hit).
     std::vector<PovrayFinish<double>> lightFinishes_;
+    std::vector<Rgbd> ambientAndEmission_;  // per object
     const PacketLightingKernels* packetLighting_;  // on the tracer's ISA
 };
 
