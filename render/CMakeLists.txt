@@ -16,11 +16,13 @@ add_library(shadecheck_render STATIC
   povray_export.cpp)
 add_library(shadecheck::render ALIAS shadecheck_render)
 # The packet stages on SIMD double batches, one build per ISA, chosen at run time: primary rays
-# (primary_rays.h), the shape list's queries (shape_list_kernels.h), mesh hits refined in double
-# (triangle_hits.h), the direct light (packet_lighting.h).
+# (primary_rays.h), the shape list's queries (shape_list_kernels.h), Embree's packets set up
+# (embree_lanes.h), mesh hits refined in double (triangle_hits.h), the direct light
+# (packet_lighting.h).
 shadecheck_add_isa_kernels(shadecheck_render AREA render
-  SOURCES shape_list_kernels.cpp packet_lighting_kernels.cpp primary_ray_kernels.cpp triangle_hit_kernels.cpp
-  LIBRARIES shadecheck::models)
+  SOURCES shape_list_kernels.cpp packet_lighting_kernels.cpp primary_ray_kernels.cpp embree_lane_kernels.cpp
+    triangle_hit_kernels.cpp
+  LIBRARIES shadecheck::models embree)
 target_link_libraries(shadecheck_render
   PUBLIC shadecheck::models shadecheck::options
   PRIVATE shadecheck::io embree TBB::tbb nlohmann_json::nlohmann_json)

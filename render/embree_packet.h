@@ -1,5 +1,6 @@
 // Embree's 16-wide float packets made from RayTracer's double ones: how RayTracer queries Embree,
-// and how a benchmark times Embree alone on the same rays (bench/tool/trace_limit.h).
+// and how a benchmark times Embree alone on the same rays (bench/tool/trace_limit.h). Plain loops
+// over the lanes, built once per ISA (embree_lanes.h), where the compiler vectorises them.
 #pragma once
 
 #include <embree3/rtcore.h>
@@ -61,6 +62,46 @@ void setEmbreeLanes(FloatPacket& r, int* valid, const RayPacket& packet, std::ui
         r.tnear[k] = 1.0f;
         r.tfar[k] = -INFINITY;
     }
+}
+
+// A primary query of `packet` (its active lanes) beyond `planes`, each lane's nearest plane hit:
+// Embree's lanes as setEmbreeLanes with each far end one float step beyond the lane's plane hit
+// (farEnd; +∞ without one), `tMax` the same far ends in double (user geometry accepts only roots
+// nearer), and the hits cleared.
+inline void setPrimaryLanes(RTCRayHit16& rayhit, int* valid, const RayPacket& packet, double tMin,
+                            const PacketHits& planes, LaneDoubles& tMax) {
+    alignas(64) float tFar[kPacketSize];
+    for (int k = 0; k < kPacketSize; ++k) {
+        tMax[k] = planes.hit(k) ? planes.t[k] : INFINITY;
+        tFar[k] = farEnd(tMax[k]);
+    }
+    setEmbreeLanes(rayhit.ray, valid, packet, packet.active, tMin, tFar, kMaskVisible);
+    for (int k = 0; k < kPacketSize; ++k) {
+        rayhit.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rayhit.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+}
+
+// A shadow query of the lanes in `lanes` whose window (tMin, packet.tMax) is not empty, which it
+// returns; far ends farFloat(packet.tMax).
+inline std::uint32_t setShadowLanes(RTCRay16& rays, int* valid, const RayPacket& packet, std::uint32_t lanes,
+                                    double tMin) {
+    alignas(64) float tFar[kPacketSize];
+    std::uint32_t open = 0;
+    for (int k = 0; k < kPacketSize; ++k) {
+        open |= std::uint32_t(packet.tMax[k] > tMin) << k;
+        tFar[k] = farFloat(packet.tMax[k]);
+    }
+    lanes &= open;
+    setEmbreeLanes(rays, valid, packet, lanes, tMin, tFar, kMaskShadow);
+    return lanes;
+}
+
+// The lanes of a shadow query that Embree found blocked (it sets their far end to -∞).
+inline std::uint32_t blockedLanes(const RTCRay16& rays, const int* valid) {
+    std::uint32_t blocked = 0;
+    for (int k = 0; k < kPacketSize; ++k) blocked |= std::uint32_t(valid[k] != 0 && rays.tfar[k] == -INFINITY) << k;
+    return blocked;
 }
 
 }  // namespace shadecheck::render

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "render/embree_lanes.h"
 #include "render/embree_packet.h"
 #include "render/triangle_hits.h"
 #include "render/triangle_refinement.h"
@@ -166,8 +167,17 @@ const TriangleHitKernels& triangleHitKernelsFor(Isa isa) {
                          [](auto kernel) -> const TriangleHitKernels& { return triangleHitKernels<kernel.value>(); });
 }
 
+const EmbreeLaneKernels& embreeLaneKernelsFor(Isa isa) {
+    return withKernelIsa(isa,
+                         [](auto kernel) -> const EmbreeLaneKernels& { return embreeLaneKernels<kernel.value>(); });
+}
+
 RayTracer::RayTracer(const Scene& scene, Isa isa, Acceleration acceleration)
-    : isa_(isa), device_(isa), planes_(ShapeList::planesOf(scene, isa)), triangleHits_(&triangleHitKernelsFor(isa)) {
+    : isa_(isa),
+      device_(isa),
+      planes_(ShapeList::planesOf(scene, isa)),
+      embreeLanes_(&embreeLaneKernelsFor(isa)),
+      triangleHits_(&triangleHitKernelsFor(isa)) {
     if (acceleration == Acceleration::Automatic && ShapeList::suits(scene)) {
         shapes_.emplace(scene, isa);
         return;
@@ -337,20 +347,11 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
     // tie, as takeNearer); user geometry accepts only roots nearer than it.
     planes_.intersect(packet, tMin, hits);
     alignas(64) LaneDoubles tMax;
-    alignas(64) float tFar[kPacketSize];
-    for (int k = 0; k < kPacketSize; ++k) {
-        tMax[k] = hits.hit(k) ? hits.t[k] : std::numeric_limits<double>::infinity();
-        tFar[k] = farEnd(tMax[k]);
-    }
-    DoubleContext ctx(packet, tMax.data(), tMin);
-    ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacketSize];
     alignas(64) RTCRayHit16 rayhit;
-    setEmbreeLanes(rayhit.ray, valid, packet, packet.active, tMin, tFar, kMaskVisible);
-    for (int k = 0; k < kPacketSize; ++k) {
-        rayhit.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        rayhit.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-    }
+    embreeLanes_->primary(rayhit, valid, packet, tMin, hits, tMax);
+    DoubleContext ctx(packet, tMax.data(), tMin);
+    ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect16(valid, scene_.get(), &ctx.base, &rayhit);
     // User geometry's hits are final; mesh hits are gathered and refined together.
     TriangleLanes triangles;
@@ -386,23 +387,13 @@ std::uint32_t RayTracer::occluded(const RayPacket& packet, double tMin) const {
     if (shapes_) return shapes_->occluded(packet, tMin);
     // Lanes a shadow-casting plane blocks need no BVH query, nor lanes with an empty window.
     const std::uint32_t byPlane = planes_.occluded(packet, tMin);
-    std::uint32_t query = packet.active & ~byPlane;
-    alignas(64) float tFar[kPacketSize];
-    for (int k = 0; k < kPacketSize; ++k) {
-        if (!(packet.tMax[k] > tMin)) query &= ~(1u << k);
-        tFar[k] = farFloat(packet.tMax[k]);
-    }
-    if (query == 0) return byPlane;
-    DoubleContext ctx(packet, packet.tMax.data(), tMin);
-    ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacketSize];
     alignas(64) RTCRay16 rays;
-    setEmbreeLanes(rays, valid, packet, query, tMin, tFar, kMaskShadow);
+    if (embreeLanes_->shadow(rays, valid, packet, packet.active & ~byPlane, tMin) == 0) return byPlane;
+    DoubleContext ctx(packet, packet.tMax.data(), tMin);
+    ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcOccluded16(valid, scene_.get(), &ctx.base, &rays);
-    std::uint32_t blocked = byPlane;
-    for (int k = 0; k < kPacketSize; ++k)
-        if (valid[k] && rays.tfar[k] == -INFINITY) blocked |= 1u << k;
-    return blocked;
+    return byPlane | embreeLanes_->blocked(rays, valid);
 }
 
 }  // namespace shadecheck::render

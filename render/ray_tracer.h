@@ -20,6 +20,7 @@
 
 namespace shadecheck::render {
 
+struct EmbreeLaneKernels;
 struct TriangleHitKernels;
 
 // One shape's double-precision description (Embree user data).
@@ -78,6 +79,7 @@ private:
     ShapeList planes_;                        // tested beside Embree's BVH
     std::optional<ShapeList> shapes_;         // set: no Embree scene, every query goes to the list
     bool holdsUserGeometry_ = false;          // spheres or boxes in Embree's scene
+    const EmbreeLaneKernels* embreeLanes_;    // Embree's packets set up on `isa_`
     const TriangleHitKernels* triangleHits_;  // a packet's mesh hits refined on `isa_`
 };
 

@@ -80,14 +80,8 @@ std::vector<EmbreePrimary> embreePrimaries(const RayTracer& tracer, const std::v
     for (std::size_t b = 0; b < primaries.size(); ++b) {
         PacketHits planes;
         tracer.planes().intersect(primaries[b], kMinIsectDepth, planes);
-        float tFar[kPacketSize];
-        for (int k = 0; k < kPacketSize; ++k) tFar[k] = planes.hit(k) ? farEnd(planes.t[k]) : INFINITY;
-        setEmbreeLanes(packets[b].rayhit.ray, packets[b].valid, primaries[b], primaries[b].active, kMinIsectDepth, tFar,
-                       kMaskVisible);
-        for (int k = 0; k < kPacketSize; ++k) {
-            packets[b].rayhit.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-            packets[b].rayhit.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-        }
+        LaneDoubles tMax;
+        setPrimaryLanes(packets[b].rayhit, packets[b].valid, primaries[b], kMinIsectDepth, planes, tMax);
     }
     return packets;
 }
@@ -95,10 +89,7 @@ std::vector<EmbreePrimary> embreePrimaries(const RayTracer& tracer, const std::v
 std::vector<EmbreeShadow> embreeShadows(const std::vector<RayPacket>& shadows) {
     std::vector<EmbreeShadow> packets(shadows.size());
     for (std::size_t b = 0; b < shadows.size(); ++b) {
-        float tFar[kPacketSize];
-        for (int k = 0; k < kPacketSize; ++k) tFar[k] = farFloat(shadows[b].tMax[k]);
-        setEmbreeLanes(packets[b].ray, packets[b].valid, shadows[b], shadows[b].active, kShadowTolerance, tFar,
-                       kMaskShadow);
+        setShadowLanes(packets[b].ray, packets[b].valid, shadows[b], shadows[b].active, kShadowTolerance);
     }
     return packets;
 }
