@@ -90,12 +90,13 @@ if(SHADECHECK_BUILD_TESTS)
 endif()
 
 # No baseline code calls into code built for a wider ISA (tests/isa_leak_check.py): checked in the
-# disassembly of every executable that holds the batch kernels, so on any machine.
+# disassembly of the executables that hold the batch kernels, and of the two that run the
+# renderer's (the scene tool and the render benchmark), so on any machine.
 if(SHADECHECK_BUILD_TESTS)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME bench.IsaLeakCheck.NoBaselineCodeCallsWiderIsaCode
     COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/isa_leak_check.py
       $<TARGET_FILE:shadecheck_bench_batch> $<TARGET_FILE:batch_accuracy_test> $<TARGET_FILE:shadecheck_trade>
-      $<TARGET_FILE:models_simd_test>)
+      $<TARGET_FILE:models_simd_test> $<TARGET_FILE:shadecheck_scene> $<TARGET_FILE:shadecheck_bench_render>)
   set_tests_properties(bench.IsaLeakCheck.NoBaselineCodeCallsWiderIsaCode PROPERTIES LABELS quick)
 endif()
