@@ -93,7 +93,7 @@ private:
     std::vector<Vec3d> constantHalfVectors_;
     // Each object's per-light finish, the BRDF of models/povray_finish.h (built once, not per hit).
     std::vector<PovrayFinish<double>> lightFinishes_;
-    std::vector<Rgbd> ambientAndEmission_;  // per object
+    std::vector<Rgbd> ambientAndEmission_;         // per object
     const PacketLightingKernels* packetLighting_;  // on the tracer's ISA
 };
 
