@@ -1,6 +1,7 @@
 // Embree's 16-wide float packets made from RayTracer's double ones: how RayTracer queries Embree,
 // and how a benchmark times Embree alone on the same rays (bench/tool/trace_limit.h). Plain loops
-// over the lanes, built once per ISA (embree_lanes.h), where the compiler vectorises them.
+// over the lanes, built once per ISA (embree_lanes.h), where the compiler vectorises most of them
+// to that ISA's width.
 #pragma once
 
 #include <embree3/rtcore.h>
