@@ -7,30 +7,57 @@
 add_executable(shadecheck_scene scene_tool.cpp)
 target_link_libraries(shadecheck_scene PRIVATE shadecheck::render_io shadecheck::report shadecheck::options)
 
-# The scene tool on emulated CPUs (QEMU), one per instruction-set level the program dispatches
-# on, each named with an ISA it lacks. QEMU runs it 3-4 times slower than native, so the quick
-# tier has every scene on the AVX2 EPYC without AVX-512 (the commonest such CPU), and on the
-# others the scenes that reach the most paths (shadows, several lights, reflection, the mesh,
-# the area light); the full tier has every scene on every model. Not in a sanitizer build, whose
-# shadow memory QEMU's user-mode address space does not hold, and which tests memory, not CPUs.
+# The programs on emulated CPUs (QEMU), one per instruction-set level the program dispatches on,
+# each named with an ISA it lacks and the batch kernels it must skip:
+# - render.EmulatedCpu.<model>: the scene tool refuses that ISA, then passes its reference scenes
+#   on the ISA it picks there. QEMU runs it 3-4 times slower than native, so the quick tier has
+#   every scene on the AVX2 EPYC without AVX-512 (the commonest such CPU), and on the others the
+#   scenes that reach the most paths (shadows, several lights, reflection, the mesh, the area
+#   light); the full tier has every scene on every model.
+# - cli.EmulatedCpu.<model>.Starts: the shadecheck command starts (every library's static
+#   initialisers run, the batch kernels' among them) and prints its usage.
+# - bench.EmulatedCpu.<model>.BatchKernelsEqualScalar: the batch benchmark runs the kernels the
+#   CPU has, says which it skipped, and finds Lambert and GGX equal to the scalar path to the bit.
+# Not in a sanitizer build, whose shadow memory QEMU's user-mode address space does not hold, and
+# which tests memory, not CPUs.
 if(SHADECHECK_BUILD_TESTS AND NOT SHADECHECK_SANITIZE)
-  function(shadecheck_emulated_cpu_test model lacking tier)
-    set(name render.EmulatedCpu.${model}.${tier})
-    add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emulated_cpu_test.sh ${model} ${lacking}
-      $<TARGET_FILE:shadecheck_scene> ${PROJECT_SOURCE_DIR}/references ${ARGN})
-    set_tests_properties(${name} PROPERTIES LABELS ${tier} SKIP_RETURN_CODE 77 TIMEOUT 900)
-  endfunction()
+  set(on_emulated_cpu ${CMAKE_CURRENT_SOURCE_DIR}/on_emulated_cpu.sh)
   file(GLOB every_scene RELATIVE "${PROJECT_SOURCE_DIR}/references" "${PROJECT_SOURCE_DIR}/references/*/scene.json")
   list(TRANSFORM every_scene REPLACE "/scene.json$" "")
   list(SORT every_scene)
   set(path_scenes 02_default_finish_shadow 05_specular_metallic 14_reflection_max_trace_level 19_mesh_100k
     20_extended_light)
-  shadecheck_emulated_cpu_test(EPYC-Milan avx512 quick ${every_scene})
-  foreach(model_lacking IN ITEMS SandyBridge:avx2 Nehalem:avx Conroe:sse4.2)
-    string(REPLACE ":" ";" model_lacking "${model_lacking}")
-    list(GET model_lacking 0 model)
-    list(GET model_lacking 1 lacking)
-    shadecheck_emulated_cpu_test(${model} ${lacking} quick ${path_scenes})
-    shadecheck_emulated_cpu_test(${model} ${lacking} full ${every_scene})
-  endforeach()
+  function(shadecheck_emulated_cpu_tests model)
+    cmake_parse_arguments(ARG "" "LACKS;SKIPS" "" ${ARGN})
+    foreach(tier IN ITEMS quick full)
+      if(tier STREQUAL "quick" AND NOT model STREQUAL "EPYC-Milan")
+        set(scenes ${path_scenes})
+      elseif(tier STREQUAL "full" AND model STREQUAL "EPYC-Milan")
+        continue()  # its quick entry has every scene
+      else()
+        set(scenes ${every_scene})
+      endif()
+      add_test(NAME render.EmulatedCpu.${model}.${tier}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emulated_cpu_test.sh ${model} ${ARG_LACKS}
+          $<TARGET_FILE:shadecheck_scene> ${PROJECT_SOURCE_DIR}/references ${scenes})
+      set_tests_properties(render.EmulatedCpu.${model}.${tier} PROPERTIES LABELS ${tier} SKIP_RETURN_CODE 77
+        TIMEOUT 900)
+    endforeach()
+    add_test(NAME cli.EmulatedCpu.${model}.Starts
+      COMMAND ${on_emulated_cpu} ${model} --expect "^Usage:" $<TARGET_FILE:shadecheck> --help)
+    set_tests_properties(cli.EmulatedCpu.${model}.Starts PROPERTIES LABELS quick SKIP_RETURN_CODE 77)
+    if(SHADECHECK_BUILD_BENCHMARKS)
+      add_test(NAME bench.EmulatedCpu.${model}.BatchKernelsEqualScalar
+        COMMAND ${on_emulated_cpu} ${model} --expect "^simd_skipped: ${ARG_SKIPS}: this CPU"
+          $<TARGET_FILE:shadecheck_bench_batch>
+          "--benchmark_filter=batch/[^/]+/(lambert|cook-torrance-ggx-smith-correlated-schlick)/1024$"
+          --benchmark_min_time=0.01)
+      set_tests_properties(bench.EmulatedCpu.${model}.BatchKernelsEqualScalar PROPERTIES LABELS quick
+        SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "bitMismatchesVsScalar=[1-9]")
+    endif()
+  endfunction()
+  shadecheck_emulated_cpu_tests(EPYC-Milan LACKS avx512 SKIPS "avx512")
+  shadecheck_emulated_cpu_tests(SandyBridge LACKS avx2 SKIPS "avx2, avx512")
+  shadecheck_emulated_cpu_tests(Nehalem LACKS avx SKIPS "avx2, avx512")
+  shadecheck_emulated_cpu_tests(Conroe LACKS sse4.2 SKIPS "sse4.2, avx2, avx512")
 endif()
