@@ -13,7 +13,6 @@
 namespace shadecheck::render {
 namespace {
 
-
 // The double-precision rays travel beside Embree's float rays (Embree's documented way of passing
 // per-ray data to user geometry: extend the intersect context), indexed by the ray's id: packet
 // ray k carries id k, a single ray id 0. A callback's lane is not the ray's index in the query:
@@ -339,7 +338,6 @@ bool RayTracer::occluded(const Ray& ray, double tMin, double tMax) const {
     rtcOccluded1(scene_.get(), &ctx.base, &r);
     return r.tfar == -INFINITY;
 }
-
 
 void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits) const {
     if (shapes_) return shapes_->intersect(packet, tMin, hits);
