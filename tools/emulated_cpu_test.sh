@@ -3,8 +3,9 @@
 #   emulated_cpu_test.sh <qemu-cpu-model> <an ISA the model lacks> <shadecheck_scene> <references> <scene>...
 # First the model must refuse that ISA (the emulation hides what the host has), then each scene,
 # rendered with the instruction sets the program picks for itself on that CPU, must pass against
-# its POV-Ray reference (on_emulated_cpu.sh). An instruction the model lacks, executed anywhere (a
-# static initialiser, a library, a kernel chosen wrongly), ends the tool with SIGILL and fails.
+# its POV-Ray reference. An instruction the model lacks, executed anywhere (a static initialiser,
+# a library, a kernel chosen wrongly), ends the tool with SIGILL and fails. Each run goes through
+# on_emulated_cpu.sh (which skips, exit 77, without QEMU).
 set -uo pipefail
 
 if (($# < 5)); then
@@ -15,18 +16,12 @@ cpu="$1" lacking="$2" tool="$3" references="$4"
 shift 4
 run="$(dirname "$0")/on_emulated_cpu.sh"
 
-if ! command -v qemu-x86_64 >/dev/null; then
-  echo "skipped: qemu-x86_64 is not installed (Debian's qemu-user; scripts/install-deps installs it)"
-  exit 77
-fi
-
 first="$references/$1"
-refusal=$(SHADECHECK_ISA="$lacking" qemu-x86_64 -cpu "$cpu" "$tool" compare "$first/scene.json" "$first/povray.exr" 2>&1)
+"$run" "$cpu" --isa "$lacking" --exit 2 --expect "lacks it" "$tool" compare "$first/scene.json" "$first/povray.exr"
 code=$?
-if ((code != 2)) || ! grep -q "lacks it" <<<"$refusal"; then
-  grep -v "^qemu-x86_64: warning: TCG doesn't support" <<<"$refusal"
-  echo "FAIL: on $cpu, SHADECHECK_ISA=$lacking should be refused as an ISA the CPU lacks (exit 2); got exit $code"
-  exit 1
+if ((code != 0)); then
+  ((code == 77)) || echo "FAIL: on $cpu, SHADECHECK_ISA=$lacking should be refused as an ISA the CPU lacks"
+  exit "$code"
 fi
 
 failed=0
