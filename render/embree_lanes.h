@@ -8,15 +8,17 @@
 #include <cstdint>
 
 #include "models/isa.h"
+#include "render/embree_packet.h"
 #include "render/ray_packet.h"
 
 namespace shadecheck::render {
 
 struct EmbreeLaneKernels {
     // setPrimaryLanes, setShadowLanes and blockedLanes of embree_packet.h.
-    void (*primary)(RTCRayHit16& rayhit, int* valid, const RayPacket& packet, double tMin, const PacketHits& planes,
-                    LaneDoubles& tMax);
-    std::uint32_t (*shadow)(RTCRay16& rays, int* valid, const RayPacket& packet, std::uint32_t lanes, double tMin);
+    std::uint32_t (*primary)(RTCRayHit16& rayhit, int* valid, const RayPacket& packet, double tMin,
+                             const PacketHits& planes, LaneDoubles& tMax, const SceneBox* box);
+    std::uint32_t (*shadow)(RTCRay16& rays, int* valid, const RayPacket& packet, std::uint32_t lanes, double tMin,
+                            const SceneBox* box);
     std::uint32_t (*blocked)(const RTCRay16& rays, const int* valid);
 };
 

@@ -181,6 +181,104 @@ INSTANTIATE_TEST_SUITE_P(EmbreeAndShapeList, PacketQueries, ::testing::Values(kM
                              return param.index == 0 ? std::string("Embree") : std::string("ShapeList");
                          });
 
+// An axis-aligned cube of triangles whose faces are the scene's bounds, at corners that floats
+// round: every ray that hits it meets its box on the box's surface.
+const char* kBoundsCubeScene = R"({
+  "image": {"width": 8, "height": 8},
+  "camera": {"location": [0, 2, -6], "look_at": [0, 0.5, 0]},
+  "lights": [{"position": [-3, 6, -4]}],
+  "objects": [
+    {"type": "mesh", "pigment": 0.5,
+     "vertices": [[-1.3, 0.1, -0.7], [0.9, 0.1, -0.7], [0.9, 2.3, -0.7], [-1.3, 2.3, -0.7],
+                  [-1.3, 0.1, 1.1], [0.9, 0.1, 1.1], [0.9, 2.3, 1.1], [-1.3, 2.3, 1.1]],
+     "triangles": [[0, 1, 2], [0, 2, 3], [4, 6, 5], [4, 7, 6], [0, 4, 5], [0, 5, 1],
+                   [3, 2, 6], [3, 6, 7], [0, 3, 7], [0, 7, 4], [1, 5, 6], [1, 6, 2]]}
+  ]
+})";
+
+// Rays aimed at points of the cube's face planes, on the faces and up to a tenth of a side beyond
+// their edges, a fifth of them on an edge or a corner, from 1 to
+// 10⁵ away, most at grazing angles down to 10⁻⁶ rad from the face; `window` is each one's
+// distance to its aim point.
+double& component(Vec3d& v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
+
+std::vector<Ray> raysAtTheCubesSurface(std::size_t count, unsigned seed, std::vector<double>& window) {
+    Vec3d lower{double(-1.3f), double(0.1f), double(-0.7f)}, upper{double(0.9f), double(2.3f), double(1.1f)};
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), around(-0.1, 1.1), signed_(-1.0, 1.0);
+    std::vector<Ray> rays;
+    for (std::size_t k = 0; k < count; ++k) {
+        const int axis = int(k % 3), side = int(k / 3 % 2);
+        double u = around(rng), v = around(rng);                  // a tenth of the face's side beyond its edges
+        if (k % 5 == 0) u = std::round(std::clamp(u, 0.0, 1.0));  // an edge, or with v a corner
+        if (k % 10 == 0) v = std::round(std::clamp(v, 0.0, 1.0));
+        Vec3d aim, normal{}, tangent{};
+        for (int a = 0; a < 3; ++a) {
+            const double f = a == axis ? double(side) : a == (axis + 1) % 3 ? u : v;
+            component(aim, a) = component(lower, a) + f * (component(upper, a) - component(lower, a));
+        }
+        component(normal, axis) = side ? 1.0 : -1.0;
+        component(tangent, (axis + 1) % 3) = signed_(rng);
+        component(tangent, (axis + 2) % 3) = signed_(rng);
+        const double grazing = std::pow(10.0, -6.0 * unit(rng));
+        const Vec3d toward = normalize(normalize(tangent) * std::cos(grazing) - normal * std::sin(grazing));
+        const double distance = std::pow(10.0, 5.0 * unit(rng));
+        rays.push_back({aim - toward * distance, toward});
+        window.push_back(distance);
+    }
+    return rays;
+}
+
+// The scene-box cull drops only lanes Embree finds nothing for: on rays that meet the box on its
+// surface (the cube's faces, edges and corners, at grazing angles, from far away), every lane
+// Embree hits or finds blocked in an uncut packet is left on in the cut one. Shadow windows end
+// a hair (10⁻⁶ relative) beyond the aim point, where the box's surface is.
+TEST_F(Packets, TheSceneBoxCutsNoLaneEmbreeHits) {
+    const Scene scene = parseScene(kBoundsCubeScene, "cube.json", ".");
+    const RayTracer tracer(scene);
+    const RTCScene triangles = tracer.triangleScene();
+    ASSERT_NE(triangles, nullptr);
+    const std::optional<SceneBox> box = sceneBox(triangles);
+    ASSERT_TRUE(box.has_value());
+    std::vector<double> window;
+    const std::vector<Ray> rays = raysAtTheCubesSurface(16 * 2000, 13, window);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    int hits = 0, blocked = 0, cut = 0;
+    for (std::size_t first = 0; first < rays.size(); first += kPacketSize) {
+        RayPacket packet;
+        packet.active = 0xffffu;
+        for (int k = 0; k < kPacketSize; ++k) {
+            packet.set(k, rays[first + k]);
+            packet.tMax[k] = window[first + k] * (1.0 + 1e-6);
+        }
+        alignas(64) int valid[kPacketSize], cutValid[kPacketSize];
+        alignas(64) RTCRayHit16 rayhit, cutRayhit;
+        LaneDoubles tMax;
+        PacketHits noPlanes;
+        noPlanes.object.fill(-1);
+        setPrimaryLanes(rayhit, valid, packet, 1e-4, noPlanes, tMax, nullptr);
+        const std::uint32_t kept = setPrimaryLanes(cutRayhit, cutValid, packet, 1e-4, noPlanes, tMax, &*box);
+        rtcIntersect16(valid, triangles, &context, &rayhit);
+        alignas(64) RTCRay16 shadow, cutShadow;
+        setShadowLanes(shadow, valid, packet, packet.active, 1e-4, nullptr);
+        const std::uint32_t keptShadow = setShadowLanes(cutShadow, cutValid, packet, packet.active, 1e-4, &*box);
+        rtcOccluded16(valid, triangles, &context, &shadow);
+        for (int k = 0; k < kPacketSize; ++k) {
+            const bool hit = rayhit.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID, occluded = shadow.tfar[k] == -INFINITY;
+            hits += hit;
+            blocked += occluded;
+            cut += !((kept >> k) & 1u);
+            EXPECT_TRUE(!hit || ((kept >> k) & 1u)) << "ray " << first + k << ": hit at t = " << rayhit.ray.tfar[k];
+            EXPECT_TRUE(!occluded || ((keptShadow >> k) & 1u)) << "shadow ray " << first + k;
+        }
+    }
+    // Most rays aimed at a face hit it, and some of those aimed beside it miss the box.
+    EXPECT_GT(hits, 16 * 500);
+    EXPECT_GT(blocked, 16 * 500);
+    EXPECT_GT(cut, 1000);
+}
+
 TEST_F(Packets, AnAnalyticSceneIsAShapeListAndAMeshSceneIsInEmbree) {
     EXPECT_TRUE(RayTracer(parseScene(kAnalyticScene, "analytic.json", ".")).usesShapeList());
     EXPECT_FALSE(

@@ -236,6 +236,7 @@ RayTracer::RayTracer(const Scene& scene, Isa isa, Acceleration acceleration)
     }
     rtcCommitScene(scene_.get());
     device_.check("committing the scene");
+    box_ = sceneBox(scene_.get());
 }
 
 namespace {
@@ -347,7 +348,7 @@ void RayTracer::intersect(const RayPacket& packet, double tMin, PacketHits& hits
     alignas(64) LaneDoubles tMax;
     alignas(64) int valid[kPacketSize];
     alignas(64) RTCRayHit16 rayhit;
-    embreeLanes_->primary(rayhit, valid, packet, tMin, hits, tMax);
+    if (!embreeLanes_->primary(rayhit, valid, packet, tMin, hits, tMax, box_ ? &*box_ : nullptr)) return;
     DoubleContext ctx(packet, tMax.data(), tMin);
     ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect16(valid, scene_.get(), &ctx.base, &rayhit);
@@ -387,7 +388,8 @@ std::uint32_t RayTracer::occluded(const RayPacket& packet, double tMin) const {
     const std::uint32_t byPlane = planes_.occluded(packet, tMin);
     alignas(64) int valid[kPacketSize];
     alignas(64) RTCRay16 rays;
-    if (embreeLanes_->shadow(rays, valid, packet, packet.active & ~byPlane, tMin) == 0) return byPlane;
+    if (!embreeLanes_->shadow(rays, valid, packet, packet.active & ~byPlane, tMin, box_ ? &*box_ : nullptr))
+        return byPlane;
     DoubleContext ctx(packet, packet.tMax.data(), tMin);
     ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcOccluded16(valid, scene_.get(), &ctx.base, &rays);

@@ -13,6 +13,7 @@
 #include "models/isa.h"
 #include "render/camera.h"
 #include "render/embree_handles.h"
+#include "render/embree_packet.h"
 #include "render/ray_packet.h"
 #include "render/scene.h"
 #include "render/shape_list.h"
@@ -79,6 +80,7 @@ private:
     ShapeList planes_;                        // tested beside Embree's BVH
     std::optional<ShapeList> shapes_;         // set: no Embree scene, every query goes to the list
     bool holdsUserGeometry_ = false;          // spheres or boxes in Embree's scene
+    std::optional<SceneBox> box_;             // around Embree's scene, where it is bounded
     const EmbreeLaneKernels* embreeLanes_;    // Embree's packets set up on `isa_`
     const TriangleHitKernels* triangleHits_;  // a packet's mesh hits refined on `isa_`
 };

@@ -81,7 +81,7 @@ std::vector<EmbreePrimary> embreePrimaries(const RayTracer& tracer, const std::v
         PacketHits planes;
         tracer.planes().intersect(primaries[b], kMinIsectDepth, planes);
         LaneDoubles tMax;
-        setPrimaryLanes(packets[b].rayhit, packets[b].valid, primaries[b], kMinIsectDepth, planes, tMax);
+        setPrimaryLanes(packets[b].rayhit, packets[b].valid, primaries[b], kMinIsectDepth, planes, tMax, nullptr);
     }
     return packets;
 }
@@ -89,7 +89,7 @@ std::vector<EmbreePrimary> embreePrimaries(const RayTracer& tracer, const std::v
 std::vector<EmbreeShadow> embreeShadows(const std::vector<RayPacket>& shadows) {
     std::vector<EmbreeShadow> packets(shadows.size());
     for (std::size_t b = 0; b < shadows.size(); ++b) {
-        setShadowLanes(packets[b].ray, packets[b].valid, shadows[b], shadows[b].active, kShadowTolerance);
+        setShadowLanes(packets[b].ray, packets[b].valid, shadows[b], shadows[b].active, kShadowTolerance, nullptr);
     }
     return packets;
 }
