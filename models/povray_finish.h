@@ -187,10 +187,10 @@ struct PovrayFinish {
     template <PovrayTermsUsed Used = PovrayTermsUsed{}>
     Rgb<T> lightRadiance(T cosThetaI, const PovrayLightGeometry<T>& g, bool highlights = true) const {
         using std::max;
-        using std::pow;
         T cosPower = cosThetaI;
         if constexpr (Used.brilliance)
-            cosPower = selectComputed(brilliance != T(1), [&] { return pow(cosThetaI, brilliance); }, cosThetaI);
+            cosPower = selectComputed(
+                brilliance != T(1), [&] { return powSharedExponent(cosThetaI, brilliance); }, cosThetaI);
         Rgb<T> radiance = pigment * (diffuse * cosPower);
         if constexpr (Used.highlights) {
             if (!highlights) return radiance;
@@ -199,12 +199,13 @@ struct PovrayFinish {
                 T cosMirror = g.cosMirror();
                 auto phongCut = (phongSize >= T(60)) & (cosMirror <= convertScalar<T>(0.0008));
                 return selectComputed((cosMirror > T(0)) & !phongCut,
-                                      [&] { return phong * pow(max(cosMirror, T(0)), phongSize); }, T(0));
+                                      [&] { return phong * powSharedExponent(max(cosMirror, T(0)), phongSize); }, T(0));
             }, T(0));
             T specularTerm = selectComputed(specular > T(0), [&] {
                 T cosHalf = g.cosHalf();
-                return selectComputed(cosHalf > T(0),
-                                      [&] { return specular * pow(max(cosHalf, T(0)), specularExponent); }, T(0));
+                return selectComputed(
+                    cosHalf > T(0), [&] { return specular * powSharedExponent(max(cosHalf, T(0)), specularExponent); },
+                    T(0));
             }, T(0));
             Rgb<T> tint = Used.metallic ? highlightTint(cosThetaI) : Rgb<T>(T(1));
             radiance = radiance + tint * (phongTerm + specularTerm);

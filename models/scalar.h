@@ -118,6 +118,24 @@ constexpr T powInt(T x, unsigned n) {
     return result;
 }
 
+// pow(x, y), taken by repeated squaring (powInt) where y is a SIMD batch holding the same whole
+// number up to 1024 in every lane: a finish shared by a whole packet, with phong_size 30 or
+// roughness 0.02. That is about ten multiplications against the dozens of operations of a
+// batch's exp(y·log x), and within (y − 1)·2⁻⁵³ of the exact power (each squaring doubles the
+// relative error so far, each product adds one rounding), far below a float image's step.
+// Scalars, and batches whose exponents differ or are fractional, take pow itself.
+template <typename T>
+T powSharedExponent(T x, T y) {
+    using std::pow;
+    if constexpr (requires { y.get(0); }) {
+        constexpr double kLargestSquared = 1024;
+        const double n = double(y.get(0));
+        if (n >= 0 && n <= kLargestSquared && n == std::floor(n) && all(y == T(y.get(0))))
+            return powInt(x, unsigned(n));
+    }
+    return pow(x, y);
+}
+
 // Whether T's lanes are a narrow format (binary16: 5 exponent bits, largest 65504, smallest normal
 // 2⁻¹⁴), for which the models take the paths that keep their values in range (models/half.h).
 template <typename T>

@@ -6,13 +6,15 @@
 
 #include <gtest/gtest.h>
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
+#include <xsimd/xsimd.hpp>
 
 #include <bit>
 
-#include "models/pow.h"
 #include "models/isa_test_support.h"
+#include "models/pow.h"
 #include "models/registry.h"
 #include "models/rng.h"
+#include "models/scalar.h"
 #include "models/warps.h"
 
 namespace shadecheck {
@@ -36,6 +38,45 @@ TEST_P(Simd, PolynomialPowBatchEqualsScalarToTheBit) {
         const float scalar = PolynomialPow<3, 5>::pow(x[i], n[i]);
         ASSERT_EQ(std::bit_cast<std::uint32_t>(out[i]), std::bit_cast<std::uint32_t>(scalar))
             << isaName(GetParam()) << ": x=" << x[i] << " n=" << n[i] << " batch " << out[i] << " scalar " << scalar;
+    }
+}
+
+// powSharedExponent on batches of the baseline ISA: with a whole exponent n shared by every lane it
+// squares repeatedly, within (n − 1)·2⁻⁵³ of the exact power (each squaring doubles the relative
+// error so far, each product adds one rounding) and so within that plus glibc pow's 1 ulp
+// (2⁻⁵²) of std::pow; it does take that path (some results differ from xsimd's pow); and a
+// fractional exponent, or exponents that differ between lanes, give xsimd's pow to the bit.
+TEST(PowSharedExponent, SquaresForAWholeSharedExponentAndIsPowOtherwise) {
+    using Batch = xsimd::batch<double>;
+    constexpr std::size_t kLanes = Batch::size;
+    int differsFromXsimd = 0;
+    for (unsigned n = 0; n <= 1024; ++n) {
+        for (std::uint64_t i = 0; i < 8; ++i) {
+            alignas(64) double x[kLanes], got[kLanes];
+            for (std::size_t k = 0; k < kLanes; ++k)
+                x[k] = 1e-3 + (1 - 1e-3) * CounterRng(31, i * kLanes + k).uniform<double>();
+            const Batch base = Batch::load_aligned(x), exponent = Batch(double(n));
+            powSharedExponent(base, exponent).store_aligned(got);
+            alignas(64) double viaXsimd[kLanes];
+            xsimd::pow(base, exponent).store_aligned(viaXsimd);
+            for (std::size_t k = 0; k < kLanes; ++k) {
+                const double exact = std::pow(x[k], double(n));
+                if (exact < 1e-290) continue;  // subnormal results lose relative precision in both
+                EXPECT_LE(std::abs(got[k] - exact) / exact, (n > 0 ? n - 1 : 0) * 0x1p-53 + 0x1p-52)
+                    << "x=" << x[k] << " n=" << n;
+                differsFromXsimd += got[k] != viaXsimd[k];
+            }
+        }
+    }
+    EXPECT_GT(differsFromXsimd, 100);
+    alignas(64) double x[kLanes], exponents[kLanes], got[kLanes], expected[kLanes];
+    for (std::size_t k = 0; k < kLanes; ++k) x[k] = 0.3 + 0.1 * double(k), exponents[k] = 20.0 + double(k);
+    const Batch base = Batch::load_aligned(x);
+    for (const Batch exponent : {Batch(33.5), Batch::load_aligned(exponents), Batch(2000.0)}) {
+        powSharedExponent(base, exponent).store_aligned(got);
+        xsimd::pow(base, exponent).store_aligned(expected);
+        for (std::size_t k = 0; k < kLanes; ++k)
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(got[k]), std::bit_cast<std::uint64_t>(expected[k])) << "lane " << k;
     }
 }
 
