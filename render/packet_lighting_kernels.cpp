@@ -116,6 +116,7 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
         // addLightContribution for the lanes lit and not blocked.
         const bool highlights = !light.shadowless;  // fill lights give no highlights (§3.4)
         const Rgb<Batch> lightColor = broadcast(color);
+        PovrayFinish<Batch> gathered;
         for (int c = 0; c < kChunks; ++c) {
             const Mask litLanes = maskOf(lit, c);
             if (xsimd::none(litLanes)) continue;
@@ -124,7 +125,9 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
             const Vec3<Batch> halfway =
                 in.constantHalfVectors.empty() ? toLight + toViewer : broadcast(in.constantHalfVectors[lightIndex]);
             const PovrayLightGeometry<Batch> geometry{load(normalX, normalY, normalZ, c), toLight, toViewer, halfway};
-            const PovrayFinish<Batch> finish = oneObject ? sharedFinish : finishes.batch(c);
+            // By reference where shared: a copy per chunk (320 bytes on AVX2) was an eighth of this loop.
+            if (!oneObject) gathered = finishes.batch(c);
+            const PovrayFinish<Batch>& finish = oneObject ? sharedFinish : gathered;
             const Rgb<Batch> added =
                 finish.template lightRadiance<Used>(load(cosThetaI, c), geometry, highlights) * lightColor;
             store(load(directR, c) + xsimd::select(litLanes, added.r, Batch(0.0)), directR, c);
