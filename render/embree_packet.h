@@ -98,24 +98,21 @@ std::uint32_t setEmbreeLanes(FloatPacket& r, int* valid, const RayPacket& packet
         r.dir_z[k] = float(packet.directionZ[k]);
         r.tnear[k] = float(tMin);
         r.tfar[k] = tFar[k];
-    }
-    if (box) active = lanesMeetingBox(r, active, *box);
-    if (!active) return 0;
-    for (int k = 0; k < kPacketSize; ++k) {
-        const bool on = (active >> k) & 1u;
-        valid[k] = on ? -1 : 0;
-        r.org_x[k] = on ? r.org_x[k] : 0.0f;
-        r.org_y[k] = on ? r.org_y[k] : 0.0f;
-        r.org_z[k] = on ? r.org_z[k] : 0.0f;
-        r.dir_x[k] = on ? r.dir_x[k] : 0.0f;
-        r.dir_y[k] = on ? r.dir_y[k] : 0.0f;
-        r.dir_z[k] = on ? r.dir_z[k] : 1.0f;
-        r.tnear[k] = on ? r.tnear[k] : 1.0f;
-        r.tfar[k] = on ? r.tfar[k] : -INFINITY;
         r.mask[k] = mask;
         r.time[k] = 0.0f;
         r.flags[k] = 0;
         r.id[k] = unsigned(k);
+    }
+    if (box) active = lanesMeetingBox(r, active, *box);
+    if (!active) return 0;
+    for (int k = 0; k < kPacketSize; ++k) valid[k] = (active >> k) & 1u ? -1 : 0;
+    for (std::uint32_t off = ~active & ((1u << kPacketSize) - 1u); off; off &= off - 1) {
+        const int k = std::countr_zero(off);
+        r.org_x[k] = r.org_y[k] = r.org_z[k] = 0.0f;
+        r.dir_x[k] = r.dir_y[k] = 0.0f;
+        r.dir_z[k] = 1.0f;
+        r.tnear[k] = 1.0f;
+        r.tfar[k] = -INFINITY;
     }
     return active;
 }
