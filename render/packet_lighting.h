@@ -3,8 +3,9 @@
 // finish's own lightRadiance (models/povray_finish.h) with the batch type, every lane at once.
 // Built once per ISA (render/packet_lighting_kernels.cpp) and reached through this table, which
 // names no SIMD type. The arithmetic is the scalar path's, operation for operation; pow and acos
-// are xsimd's, within a few double ulps of libm's, so a pixel may differ from the one-ray path by
-// one float step. Internal to PovrayIntegrator.
+// are xsimd's, or repeated squaring for a whole exponent the chunk shares (powSharedExponent),
+// within a few double ulps of libm's, so a pixel may differ from the one-ray path by one float
+// step. Internal to PovrayIntegrator.
 #pragma once
 
 #include <array>
