@@ -15,6 +15,29 @@
 
 namespace shadecheck::render {
 
+namespace {
+
+// A packet's colours into its block of the image, rounded to float, a row of the block at a time
+// (kPacketSide pixels side by side in both): the pixel index is computed once per row, not per
+// pixel.
+void storeBlock(Image& image, int x0, int y0, std::uint32_t active, const std::array<Rgbd, kPacketSize>& colors) {
+    constexpr std::uint32_t kRow = (1u << kPacketSide) - 1u;
+    for (int row = 0; row < kPacketSide; ++row) {
+        const std::uint32_t lanes = (active >> (row * kPacketSide)) & kRow;
+        if (!lanes) continue;
+        const Rgbd* source = &colors[std::size_t(row * kPacketSide)];
+        float* target = image.at(x0, y0 + row);
+        for (int k = 0; k < kPacketSide; ++k) {
+            if (lanes != kRow && !((lanes >> k) & 1u)) continue;
+            target[3 * k] = float(source[k].r);
+            target[3 * k + 1] = float(source[k].g);
+            target[3 * k + 2] = float(source[k].b);
+        }
+    }
+}
+
+}  // namespace
+
 Image renderScene(const Scene& scene, const RenderOptions& options) {
     const RayTracer tracer(scene);
     return renderScene(scene, tracer, options);
@@ -61,8 +84,7 @@ Image renderScene(const Scene& scene, const RayTracer& tracer, const RenderOptio
                         if (x < r.cols().end() && y < r.rows().end()) packet.active |= 1u << k;
                     }
                     (povray.*path)(packet, scratch, colors);
-                    for (int k = 0; k < kPacketSize; ++k)
-                        if ((packet.active >> k) & 1u) store(x0 + k % kPacketSide, y0 + k / kPacketSide, colors[k]);
+                    storeBlock(image, x0, y0, packet.active, colors);
                 }
             }
         });
