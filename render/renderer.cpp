@@ -17,6 +17,13 @@ namespace shadecheck::render {
 
 namespace {
 
+// One pixel's colour as the image stores it, rounded to float.
+void storePixel(float* target, const Rgbd& c) {
+    target[0] = float(c.r);
+    target[1] = float(c.g);
+    target[2] = float(c.b);
+}
+
 // A packet's colours into its block of the image, rounded to float, a row of the block at a time
 // (kPacketSide pixels side by side in both): the pixel index is computed once per row, not per
 // pixel.
@@ -27,12 +34,8 @@ void storeBlock(Image& image, int x0, int y0, std::uint32_t active, const std::a
         if (!lanes) continue;
         const Rgbd* source = &colors[std::size_t(row * kPacketSide)];
         float* target = image.at(x0, y0 + row);
-        for (int k = 0; k < kPacketSide; ++k) {
-            if (lanes != kRow && !((lanes >> k) & 1u)) continue;
-            target[3 * k] = float(source[k].r);
-            target[3 * k + 1] = float(source[k].g);
-            target[3 * k + 2] = float(source[k].b);
-        }
+        for (int k = 0; k < kPacketSide; ++k)
+            if ((lanes >> k) & 1u) storePixel(target + 3 * k, source[k]);
     }
 }
 
@@ -53,17 +56,12 @@ Image renderScene(const Scene& scene, const RayTracer& tracer, const RenderOptio
     const unsigned features = options.specialise ? sceneFeatures(scene) : kAllFeatures;
     Image image = Image::uninitialised(width, height);  // both paths below write every pixel once
     const std::size_t tile = static_cast<std::size_t>(options.tileSize);
-    auto store = [&image](int x, int y, const Rgbd& c) {
-        float* p = image.at(x, y);
-        p[0] = float(c.r);
-        p[1] = float(c.g);
-        p[2] = float(c.b);
-    };
     if (direct) {
         tbb::parallel_for(
             tbb::blocked_range2d<int>(0, height, tile, 0, width, tile), [&](const tbb::blocked_range2d<int>& r) {
                 for (int y = r.rows().begin(); y < r.rows().end(); ++y)
-                    for (int x = r.cols().begin(); x < r.cols().end(); ++x) store(x, y, direct->trace(camera.primaryRay(x, y)));
+                    for (int x = r.cols().begin(); x < r.cols().end(); ++x)
+                        storePixel(image.at(x, y), direct->trace(camera.primaryRay(x, y)));
             });
         return image;
     }
