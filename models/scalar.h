@@ -130,7 +130,7 @@ T powSharedExponent(T x, T y) {
     if constexpr (requires { y.get(0); }) {
         constexpr double kLargestSquared = 1024;
         const double n = double(y.get(0));
-        if (n >= 0 && n <= kLargestSquared && n == std::floor(n) && all(y == T(y.get(0))))
+        if (n >= 0 && n <= kLargestSquared && n == std::floor(n) && all(y == T(n)))
             return powInt(x, unsigned(n));
     }
     return pow(x, y);
