@@ -27,22 +27,22 @@ if(SHADECHECK_BUILD_TESTS AND NOT SHADECHECK_SANITIZE)
   list(SORT every_scene)
   set(path_scenes 02_default_finish_shadow 05_specular_metallic 14_reflection_max_trace_level 19_mesh_100k
     20_extended_light)
+  function(shadecheck_emulated_cpu_scenes model lacking tier)
+    add_test(NAME render.EmulatedCpu.${model}.${tier}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emulated_cpu_test.sh ${model} ${lacking}
+        $<TARGET_FILE:shadecheck_scene> ${PROJECT_SOURCE_DIR}/references ${ARGN})
+    set_tests_properties(render.EmulatedCpu.${model}.${tier} PROPERTIES LABELS ${tier} SKIP_RETURN_CODE 77
+      TIMEOUT 900)
+  endfunction()
+  # EVERY_SCENE_QUICK: the quick tier has every scene, and there is no full-tier entry.
   function(shadecheck_emulated_cpu_tests model)
-    cmake_parse_arguments(ARG "" "LACKS;SKIPS" "" ${ARGN})
-    foreach(tier IN ITEMS quick full)
-      if(tier STREQUAL "quick" AND NOT model STREQUAL "EPYC-Milan")
-        set(scenes ${path_scenes})
-      elseif(tier STREQUAL "full" AND model STREQUAL "EPYC-Milan")
-        continue()  # its quick entry has every scene
-      else()
-        set(scenes ${every_scene})
-      endif()
-      add_test(NAME render.EmulatedCpu.${model}.${tier}
-        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emulated_cpu_test.sh ${model} ${ARG_LACKS}
-          $<TARGET_FILE:shadecheck_scene> ${PROJECT_SOURCE_DIR}/references ${scenes})
-      set_tests_properties(render.EmulatedCpu.${model}.${tier} PROPERTIES LABELS ${tier} SKIP_RETURN_CODE 77
-        TIMEOUT 900)
-    endforeach()
+    cmake_parse_arguments(ARG "EVERY_SCENE_QUICK" "LACKS;SKIPS" "" ${ARGN})
+    if(ARG_EVERY_SCENE_QUICK)
+      shadecheck_emulated_cpu_scenes(${model} ${ARG_LACKS} quick ${every_scene})
+    else()
+      shadecheck_emulated_cpu_scenes(${model} ${ARG_LACKS} quick ${path_scenes})
+      shadecheck_emulated_cpu_scenes(${model} ${ARG_LACKS} full ${every_scene})
+    endif()
     add_test(NAME cli.EmulatedCpu.${model}.Starts
       COMMAND ${on_emulated_cpu} ${model} --expect "^Usage:" $<TARGET_FILE:shadecheck> --help)
     set_tests_properties(cli.EmulatedCpu.${model}.Starts PROPERTIES LABELS quick SKIP_RETURN_CODE 77)
@@ -56,7 +56,7 @@ if(SHADECHECK_BUILD_TESTS AND NOT SHADECHECK_SANITIZE)
         SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "bitMismatchesVsScalar=[1-9]")
     endif()
   endfunction()
-  shadecheck_emulated_cpu_tests(EPYC-Milan LACKS avx512 SKIPS "avx512")
+  shadecheck_emulated_cpu_tests(EPYC-Milan EVERY_SCENE_QUICK LACKS avx512 SKIPS "avx512")
   shadecheck_emulated_cpu_tests(SandyBridge LACKS avx2 SKIPS "avx2, avx512")
   shadecheck_emulated_cpu_tests(Nehalem LACKS avx SKIPS "avx2, avx512")
   shadecheck_emulated_cpu_tests(Conroe LACKS sse4.2 SKIPS "sse4.2, avx2, avx512")
