@@ -62,8 +62,10 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
     // viewer (§2.1).
     alignas(64) LaneDoubles normalX, normalY, normalZ, directR, directG, directB;
     for (int c = 0; c < kChunks; ++c) {
-        store(Batch(0.0), directR, c), store(Batch(0.0), directG, c), store(Batch(0.0), directB, c);
+        // Only chunks with a shaded lane are ever read. Zeroing every chunk up front became three
+        // `rep stos` per packet, a sixth of this function.
         if (((shaded >> (c * kWidth)) & kChunkBits) == 0) continue;
+        store(Batch(0.0), directR, c), store(Batch(0.0), directG, c), store(Batch(0.0), directB, c);
         const Vec3<Batch> d = directions(packet, c);
         const Vec3<Batch> n = load(hits.normalX, hits.normalY, hits.normalZ, c);
         const Vec3<Batch> point = origins(packet, c) + load(hits.t, c) * d;
