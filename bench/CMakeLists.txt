@@ -55,9 +55,11 @@ endif()
 # ratios, the image checked): a plain timed tool writing JSON, since it times whole processes.
 add_library(shadecheck_bench_timing STATIC power_law_fit.cpp povray_statistics.cpp)
 target_link_libraries(shadecheck_bench_timing PUBLIC shadecheck::options)
+add_library(shadecheck_bench_threads STATIC tool/ready_threads.cpp)
+target_link_libraries(shadecheck_bench_threads PUBLIC TBB::tbb shadecheck::options)
 add_executable(shadecheck_bench_render tool/render_bench.cpp tool/trace_limit.cpp)
-target_link_libraries(shadecheck_bench_render PRIVATE shadecheck_bench_timing shadecheck::render_io embree TBB::tbb
-  nlohmann_json::nlohmann_json shadecheck::options)
+target_link_libraries(shadecheck_bench_render PRIVATE shadecheck_bench_timing shadecheck_bench_threads
+  shadecheck::render_io embree TBB::tbb nlohmann_json::nlohmann_json shadecheck::options)
 target_compile_definitions(shadecheck_bench_render PRIVATE SHADECHECK_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/references")
 
 # How cost grows with the work (pixels, triangles, lights, BRDF evaluations, samples), with the
@@ -71,7 +73,7 @@ target_link_libraries(shadecheck_bench_timing PUBLIC shadecheck::models)
 
 if(SHADECHECK_BUILD_TESTS)
   shadecheck_add_gtest(bench_timing_test AREA bench SOURCES median_test.cpp power_law_fit_test.cpp povray_statistics_test.cpp
-    LIBRARIES shadecheck_bench_timing)
+    tool/ready_threads_test.cpp LIBRARIES shadecheck_bench_timing shadecheck_bench_threads)
   # Both timed tools refuse an unknown --isa as bad usage (exit 2) naming the option and the value,
   # before any work.
   foreach(tool shadecheck_bench_render shadecheck_bench_scaling)

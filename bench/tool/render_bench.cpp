@@ -16,11 +16,12 @@
 // Times (seconds, medians over the repetitions):
 //   POV-Ray: trace and parse, wall and CPU, as POV-Ray reports them (+GA statistics); whole
 //            process: wall time of the povray command (parse, bounding, trace, writing the EXR).
-//   ours:    load (JSON parse and mesh generation), BVH build (Embree commit), trace (scene built
-//            to image done, wall and CPU of the process); whole process: wall time of this tool
-//            run as a child that loads, builds, renders and writes the EXR.
-// The trace ratio compares trace with trace (our BVH build is reported apart, and beside it the
-// ratio with the build counted); the whole-process ratio compares the two commands.
+//   ours:    load (JSON parse and mesh generation), BVH build (Embree commit), set-up (the render's
+//            threads woken and pinned, bench/tool/ready_threads.h), trace (set-up done to image
+//            done, wall and CPU of the process); whole process: wall time of this tool run as a
+//            child that loads, builds, renders and writes the EXR.
+// The trace ratio compares trace with trace (our BVH build and set-up are reported apart, and
+// beside it the ratio with both counted); the whole-process ratio compares the two commands.
 // Exit codes: 0 every image within its thresholds, 1 an image is not, 2 usage or bad input,
 // 3 internal error (POV-Ray failed, no statistics in its output).
 #include <tbb/global_control.h>
@@ -43,6 +44,7 @@
 
 #include "bench/median.h"
 #include "bench/povray_statistics.h"
+#include "bench/tool/ready_threads.h"
 #include "bench/tool/trace_limit.h"
 #include "bench/tool_arguments.h"
 #include "io/child_process.h"
@@ -174,7 +176,8 @@ PovrayRun runPovray(const Scene& scene, const std::filesystem::path& pov, const 
 }
 
 struct OurRun {
-    double load = 0.0, build = 0.0, traceWall = 0.0, traceCpu = 0.0, processWall = 0.0;
+    double load = 0.0, build = 0.0, setupWall = 0.0, traceWall = 0.0, traceCpu = 0.0, processWall = 0.0;
+    bool pinned = false;  // every render thread was on a CPU of its own
     Image image;
 };
 
@@ -186,13 +189,18 @@ OurRun runOurs(const std::filesystem::path& sceneFile, int width, int height, in
     const auto loaded = Clock::now();
     const RayTracer tracer(scene, selectedIsa(), acceleration);
     const auto built = Clock::now();
+    // The threads made ready (ready_threads.h), timed apart as the BVH build is.
+    const bench::ReadyThreads ready(threads);
+    run.pinned = ready.pinned();
+    const auto prepared = Clock::now();
     const double cpuBefore = processCpuSeconds();
     run.image = renderScene(scene, tracer, {.width = width, .height = height});
     run.traceCpu = processCpuSeconds() - cpuBefore;
     const auto traced = Clock::now();
     run.load = seconds(loaded - start);
     run.build = seconds(built - loaded);
-    run.traceWall = seconds(traced - built);
+    run.setupWall = seconds(prepared - built);
+    run.traceWall = seconds(traced - prepared);
     return run;
 }
 
@@ -234,7 +242,8 @@ Json benchmarkThreads(const Options& o, const std::filesystem::path& sceneFile, 
     const std::filesystem::path oursExr = dir / ("ours-wt" + std::to_string(threads) + ".exr");
     const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
     std::vector<double> povTrace, povTraceCpu, povParse, povProcess;
-    std::vector<double> load, build, trace, traceCpu, process;
+    std::vector<double> load, build, setup, trace, traceCpu, process;
+    int pinnedRuns = 0;
     Image ours;
     for (int rep = 0; rep < o.repetitions; ++rep) {
         // Interleaved, so a change in the machine's load hits both renderers alike.
@@ -248,6 +257,8 @@ Json benchmarkThreads(const Options& o, const std::filesystem::path& sceneFile, 
         OurRun r = runOurs(sceneFile, o.width, o.height, threads, o.acceleration);
         load.push_back(r.load);
         build.push_back(r.build);
+        setup.push_back(r.setupWall);
+        pinnedRuns += r.pinned ? 1 : 0;
         trace.push_back(r.traceWall);
         traceCpu.push_back(r.traceCpu);
         if (!o.oursOnly) {
@@ -265,21 +276,26 @@ Json benchmarkThreads(const Options& o, const std::filesystem::path& sceneFile, 
     }
     Json j;
     j["threads"] = threads;
-    j["ours"] = {{"load_s", medians(load)}, {"bvh_build_s", medians(build)}, {"trace_s", medians(trace)},
+    j["ours"] = {{"load_s", medians(load)},
+                 {"bvh_build_s", medians(build)},
+                 {"setup_s", medians(setup)},
+                 {"trace_s", medians(trace)},
                  {"trace_cpu_s", medians(traceCpu)}};
+    j["ours"]["runs_with_threads_pinned"] = pinnedRuns;  // ready_threads.h
     if (o.oursOnly) return j;
     j["ours"]["whole_process_s"] = medians(process);
     j["povray"] = {{"trace_s", medians(povTrace)}, {"trace_cpu_s", medians(povTraceCpu)},
                    {"parse_s", medians(povParse)}, {"whole_process_s", medians(povProcess)}};
-    const double ourTrace = bench::median(trace), ourBuild = bench::median(build);
+    const double ourTrace = bench::median(trace), ourBuild = bench::median(build), ourSetup = bench::median(setup);
     j["ratios"] = {
         {"trace", bench::median(povTrace) / ourTrace},
         {"trace_cpu", bench::median(povTraceCpu) / bench::median(traceCpu)},
         // The least disturbed run of each (the machine may be shared): min over min.
-        {"trace_best", *std::min_element(povTrace.begin(), povTrace.end()) / *std::min_element(trace.begin(), trace.end())},
-        {"trace_cpu_best",
-         *std::min_element(povTraceCpu.begin(), povTraceCpu.end()) / *std::min_element(traceCpu.begin(), traceCpu.end())},
-        {"trace_vs_ours_build_plus_trace", bench::median(povTrace) / (ourBuild + ourTrace)},
+        {"trace_best",
+         *std::min_element(povTrace.begin(), povTrace.end()) / *std::min_element(trace.begin(), trace.end())},
+        {"trace_cpu_best", *std::min_element(povTraceCpu.begin(), povTraceCpu.end()) /
+                               *std::min_element(traceCpu.begin(), traceCpu.end())},
+        {"trace_vs_ours_build_setup_trace", bench::median(povTrace) / (ourBuild + ourSetup + ourTrace)},
         {"whole_process", bench::median(povProcess) / bench::median(process)},
     };
     const Image reference = readImage(povrayExr);
@@ -298,16 +314,17 @@ void printRow(const std::string& scene, const Json& r) {
               << std::setprecision(4);
     if (!r.contains("povray")) {
         std::cout << std::setw(10) << "-" << std::setw(10) << m(r["ours"]["trace_s"]) << std::setw(10)
-                  << m(r["ours"]["bvh_build_s"]) << "  (our trace CPU " << m(r["ours"]["trace_cpu_s"]) << " s)\n"
+                  << m(r["ours"]["bvh_build_s"]) << std::setw(9) << m(r["ours"]["setup_s"]) << "  (our trace CPU "
+                  << m(r["ours"]["trace_cpu_s"]) << " s)\n"
                   << std::defaultfloat;
         return;
     }
     std::cout << std::setw(10) << m(r["povray"]["trace_s"]) << std::setw(10) << m(r["ours"]["trace_s"]) << std::setw(10)
-              << m(r["ours"]["bvh_build_s"]) << std::setprecision(1) << std::setw(8) << r["ratios"]["trace"].get<double>()
-              << std::setw(8) << r["ratios"]["trace_cpu"].get<double>() << std::setw(8)
-              << r["ratios"]["trace_cpu_best"].get<double>() << std::setw(8)
-              << r["ratios"]["trace_vs_ours_build_plus_trace"].get<double>() << std::setprecision(3) << std::setw(9)
-              << m(r["povray"]["whole_process_s"]) << std::setw(9) << m(r["ours"]["whole_process_s"])
+              << m(r["ours"]["bvh_build_s"]) << std::setw(9) << m(r["ours"]["setup_s"]) << std::setprecision(1)
+              << std::setw(8) << r["ratios"]["trace"].get<double>() << std::setw(8)
+              << r["ratios"]["trace_cpu"].get<double>() << std::setw(8) << r["ratios"]["trace_cpu_best"].get<double>()
+              << std::setw(8) << r["ratios"]["trace_vs_ours_build_setup_trace"].get<double>() << std::setprecision(3)
+              << std::setw(9) << m(r["povray"]["whole_process_s"]) << std::setw(9) << m(r["ours"]["whole_process_s"])
               << std::setprecision(1) << std::setw(7) << r["ratios"]["whole_process"].get<double>() << "  "
               << r["image"]["verdict"].get<std::string>() << " (RMS " << std::setprecision(2) << std::scientific
               << r["image"]["rms_error"].get<double>() << ", max " << r["image"]["max_error"].get<double>() << ")\n"
@@ -377,8 +394,10 @@ int run(const Options& o) {
     out["repetitions"] = o.repetitions;
     out["statistic"] = "median over repetitions; POV-Ray and ours interleaved";
     out["scenes"] = Json::array();
-    std::cout << "scene           wt  pov trace  our trace  our bvh   ratio  cpu-r  cpu-b  w/bvh  pov proc our proc proc-r  image\n"
-                 "(medians in s; ratio: trace wall, cpu-r: trace CPU, cpu-b: best CPU runs, w/bvh: our BVH build counted)\n";
+    std::cout << "scene           wt  pov trace  our trace  our bvh our setup  ratio  cpu-r  cpu-b  +bvh,s  pov proc "
+                 "our proc proc-r  image\n"
+                 "(medians in s; ratio: trace wall, cpu-r: trace CPU, cpu-b: best CPU runs, +bvh,s: our BVH build and "
+                 "set-up counted)\n";
     bool allPass = true;
     for (const auto& sceneFile : o.scenes) {
         Scene scene = loadScene(sceneFile);

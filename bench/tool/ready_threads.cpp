@@ -1,0 +1,42 @@
+#include "bench/tool/ready_threads.h"
+
+#include <pthread.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+namespace shadecheck::bench {
+
+ReadyThreads::ReadyThreads(int threads) {
+    haveCallerCpus_ = pthread_getaffinity_np(pthread_self(), sizeof callerCpus_, &callerCpus_) == 0;
+    std::vector<int> cpus;
+    if (haveCallerCpus_)
+        for (int c = 0; c < CPU_SETSIZE; ++c)
+            if (CPU_ISSET(c, &callerCpus_)) cpus.push_back(c);
+    std::atomic<int> arrived{0}, pinnedCount{0};
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    // One task per thread, each waiting for the others: no thread can take two, so every thread
+    // TBB has for `threads` comes in (or the deadline passes).
+    tbb::parallel_for(0, threads, 1, [&](int) {
+        const int slot = tbb::this_task_arena::current_thread_index();
+        if (!cpus.empty() && slot >= 0) {
+            cpu_set_t one;
+            CPU_ZERO(&one);
+            CPU_SET(cpus[std::size_t(slot) % cpus.size()], &one);
+            if (pthread_setaffinity_np(pthread_self(), sizeof one, &one) == 0) pinnedCount.fetch_add(1);
+        }
+        arrived.fetch_add(1);
+        while (arrived.load() < threads && std::chrono::steady_clock::now() < deadline) std::this_thread::yield();
+    });
+    pinned_ = arrived.load() == threads && pinnedCount.load() == threads;
+}
+
+ReadyThreads::~ReadyThreads() {
+    if (haveCallerCpus_) pthread_setaffinity_np(pthread_self(), sizeof callerCpus_, &callerCpus_);
+}
+
+}  // namespace shadecheck::bench
