@@ -53,26 +53,28 @@ inline std::optional<SceneBox> sceneBox(RTCScene scene) {
     return box;
 }
 
-// The lanes among `lanes` whose float ray in `r`, as Embree will trace it over [0, tfar], may meet
-// `box`: a slab test against the box grown by 1e-5 of (scale + the origin's largest magnitude).
+// The lanes among `lanes` whose ray in `packet`, rounded to float as Embree will trace it over
+// [0, tFar], may meet `box`: a slab test against the box grown by 1e-5 of (scale + the origin's
+// largest magnitude).
 // The test's own float rounding is below 5ε (|box| + |origin|) in space (ε = 2⁻²⁴), and Embree's
 // hits lie within a few ε |box| of their triangles, so the growth keeps a margin of about 30 and
 // no lane that Embree could find a hit for is dropped. A ray along a face plane of the grown box
 // (0 × ∞ in its slab) is dropped: it stays the whole growth away from the box.
-template <typename FloatPacket>
-std::uint32_t lanesMeetingBox(const FloatPacket& r, std::uint32_t lanes, const SceneBox& box) {
+inline std::uint32_t lanesMeetingBox(const RayPacket& packet, const float* tFar, std::uint32_t lanes,
+                                     const SceneBox& box) {
     constexpr float kGrowth = 1.0e-5f;
     std::uint32_t meet = 0;
     for (int k = 0; k < kPacketSize; ++k) {
-        const float ox = r.org_x[k], oy = r.org_y[k], oz = r.org_z[k];
+        const float ox = float(packet.originX[k]), oy = float(packet.originY[k]), oz = float(packet.originZ[k]);
         const float pad = kGrowth * (box.scale + std::max(std::max(std::fabs(ox), std::fabs(oy)), std::fabs(oz)));
-        const float ix = 1.0f / r.dir_x[k], iy = 1.0f / r.dir_y[k], iz = 1.0f / r.dir_z[k];
+        const float ix = 1.0f / float(packet.directionX[k]), iy = 1.0f / float(packet.directionY[k]),
+                    iz = 1.0f / float(packet.directionZ[k]);
         const float ax = (box.lower[0] - pad - ox) * ix, bx = (box.upper[0] + pad - ox) * ix;
         const float ay = (box.lower[1] - pad - oy) * iy, by = (box.upper[1] + pad - oy) * iy;
         const float az = (box.lower[2] - pad - oz) * iz, bz = (box.upper[2] + pad - oz) * iz;
         const float tIn = std::max(std::max(std::min(ax, bx), std::min(ay, by)), std::max(std::min(az, bz), 0.0f));
         const float tOut = std::min(std::min(std::max(ax, bx), std::max(ay, by)),
-                                    std::min(std::max(az, bz), r.tfar[k] * (1.0f + kGrowth)));
+                                    std::min(std::max(az, bz), tFar[k] * (1.0f + kGrowth)));
         meet |= std::uint32_t(tIn <= tOut) << k;
     }
     return lanes & meet;
@@ -84,11 +86,14 @@ std::uint32_t lanesMeetingBox(const FloatPacket& r, std::uint32_t lanes, const S
 // off are off whichever way Embree reads them: valid 0 and, for the ray-stream path (which
 // ignores the valid array and takes a lane as active when tnear ≤ tfar), tnear > tfar, with a
 // harmless ray; whatever data the caller left in such a lane never reaches Embree. Where no lane
-// is left on, the packet is left half made: it is not to be queried. Plain loops over the
+// is left on, nothing is written: the packet is not to be queried (the box test comes first, as
+// most packets of a scene with open space around its objects miss the box). Plain loops over the
 // arrays, which the compiler vectorises.
 template <typename FloatPacket>
 std::uint32_t setEmbreeLanes(FloatPacket& r, int* valid, const RayPacket& packet, std::uint32_t active, double tMin,
                              const float* tFar, unsigned mask, const SceneBox* box) {
+    if (box) active = lanesMeetingBox(packet, tFar, active, *box);
+    if (!active) return 0;
     for (int k = 0; k < kPacketSize; ++k) {
         r.org_x[k] = float(packet.originX[k]);
         r.org_y[k] = float(packet.originY[k]);
@@ -103,8 +108,6 @@ std::uint32_t setEmbreeLanes(FloatPacket& r, int* valid, const RayPacket& packet
         r.flags[k] = 0;
         r.id[k] = unsigned(k);
     }
-    if (box) active = lanesMeetingBox(r, active, *box);
-    if (!active) return 0;
     for (int k = 0; k < kPacketSize; ++k) valid[k] = (active >> k) & 1u ? -1 : 0;
     for (std::uint32_t off = ~active & ((1u << kPacketSize) - 1u); off; off &= off - 1) {
         const int k = std::countr_zero(off);

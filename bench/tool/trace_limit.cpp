@@ -74,22 +74,27 @@ struct alignas(64) EmbreeShadow {
     RTCRay16 ray;
 };
 
-// The primary packets as Embree's: each ray cut one float step beyond its nearest plane hit.
+// The primary packets as Embree's: each ray cut one float step beyond its nearest plane hit. A
+// packet left with no lane on is not kept (it is not to be queried).
 std::vector<EmbreePrimary> embreePrimaries(const RayTracer& tracer, const std::vector<RayPacket>& primaries) {
-    std::vector<EmbreePrimary> packets(primaries.size());
-    for (std::size_t b = 0; b < primaries.size(); ++b) {
+    std::vector<EmbreePrimary> packets;
+    packets.reserve(primaries.size());
+    for (const RayPacket& primary : primaries) {
         PacketHits planes;
-        tracer.planes().intersect(primaries[b], kMinIsectDepth, planes);
+        tracer.planes().intersect(primary, kMinIsectDepth, planes);
         LaneDoubles tMax;
-        setPrimaryLanes(packets[b].rayhit, packets[b].valid, primaries[b], kMinIsectDepth, planes, tMax, nullptr);
+        EmbreePrimary& p = packets.emplace_back();
+        if (!setPrimaryLanes(p.rayhit, p.valid, primary, kMinIsectDepth, planes, tMax, nullptr)) packets.pop_back();
     }
     return packets;
 }
 
 std::vector<EmbreeShadow> embreeShadows(const std::vector<RayPacket>& shadows) {
-    std::vector<EmbreeShadow> packets(shadows.size());
-    for (std::size_t b = 0; b < shadows.size(); ++b) {
-        setShadowLanes(packets[b].ray, packets[b].valid, shadows[b], shadows[b].active, kShadowTolerance, nullptr);
+    std::vector<EmbreeShadow> packets;
+    packets.reserve(shadows.size());
+    for (const RayPacket& shadow : shadows) {
+        EmbreeShadow& p = packets.emplace_back();
+        if (!setShadowLanes(p.ray, p.valid, shadow, shadow.active, kShadowTolerance, nullptr)) packets.pop_back();
     }
     return packets;
 }
