@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -17,11 +18,13 @@ ReadyThreads::ReadyThreads(int threads) {
     if (haveCallerCpus_)
         for (int c = 0; c < CPU_SETSIZE; ++c)
             if (CPU_ISSET(c, &callerCpus_)) cpus.push_back(c);
+    // TBB runs no more threads than its arena holds, whatever the caller asked for.
+    const int expected = std::max(1, std::min(threads, tbb::this_task_arena::max_concurrency()));
     std::atomic<int> arrived{0}, pinnedCount{0};
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
     // One task per thread, each waiting for the others: no thread can take two, so every thread
-    // TBB has for `threads` comes in (or the deadline passes).
-    tbb::parallel_for(0, threads, 1, [&](int) {
+    // TBB has comes in (or the deadline passes).
+    tbb::parallel_for(0, expected, 1, [&](int) {
         const int slot = tbb::this_task_arena::current_thread_index();
         if (!cpus.empty() && slot >= 0) {
             cpu_set_t one;
@@ -30,9 +33,9 @@ ReadyThreads::ReadyThreads(int threads) {
             if (pthread_setaffinity_np(pthread_self(), sizeof one, &one) == 0) pinnedCount.fetch_add(1);
         }
         arrived.fetch_add(1);
-        while (arrived.load() < threads && std::chrono::steady_clock::now() < deadline) std::this_thread::yield();
+        while (arrived.load() < expected && std::chrono::steady_clock::now() < deadline) std::this_thread::yield();
     });
-    pinned_ = arrived.load() == threads && pinnedCount.load() == threads;
+    pinned_ = arrived.load() == expected && pinnedCount.load() == expected;
 }
 
 ReadyThreads::~ReadyThreads() {

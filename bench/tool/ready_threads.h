@@ -10,8 +10,9 @@ namespace shadecheck::bench {
 
 class ReadyThreads {
 public:
-    // Returns once `threads` TBB threads (the caller's among them) have each pinned themselves to
-    // one of the process's CPUs, a different one each while there are enough, or after a second.
+    // Returns once `threads` TBB threads (the caller's among them; fewer where TBB's arena holds
+    // fewer) have each pinned themselves to one of the process's CPUs, a different one each while
+    // there are enough, or after a second.
     explicit ReadyThreads(int threads);
     // The calling thread's CPUs are restored (processes it starts inherit them); TBB's workers stay
     // pinned until the next ReadyThreads pins them again.
