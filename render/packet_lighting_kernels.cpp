@@ -54,6 +54,7 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
     for (int k = 0; k < kPacketSize; ++k) oneObject = oneObject && (!((shaded >> k) & 1u) || hits.object[k] == object);
     const PovrayFinish<Batch> sharedFinish = broadcast(in.finishes[std::size_t(object)]);
     LaneFinishes finishes;
+    PovrayFinish<Batch> gathered;  // one chunk's gathered finish, where the lanes' objects differ
     if (!oneObject)
         for (int k = 0; k < kPacketSize; ++k)
             finishes.set(k, in.finishes[(shaded >> k) & 1u ? std::size_t(hits.object[k]) : 0u]);
@@ -118,7 +119,6 @@ void directLight(const PacketLightingInputs& in, const RayPacket& packet, std::u
         // addLightContribution for the lanes lit and not blocked.
         const bool highlights = !light.shadowless;  // fill lights give no highlights (§3.4)
         const Rgb<Batch> lightColor = broadcast(color);
-        PovrayFinish<Batch> gathered;
         for (int c = 0; c < kChunks; ++c) {
             const Mask litLanes = maskOf(lit, c);
             if (xsimd::none(litLanes)) continue;

@@ -13,11 +13,10 @@
 namespace shadecheck::bench {
 
 ReadyThreads::ReadyThreads(int threads) {
-    haveCallerCpus_ = pthread_getaffinity_np(pthread_self(), sizeof callerCpus_, &callerCpus_) == 0;
+    if (pthread_getaffinity_np(pthread_self(), sizeof callerCpus_, &callerCpus_) != 0) CPU_ZERO(&callerCpus_);
     std::vector<int> cpus;
-    if (haveCallerCpus_)
-        for (int c = 0; c < CPU_SETSIZE; ++c)
-            if (CPU_ISSET(c, &callerCpus_)) cpus.push_back(c);
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+        if (CPU_ISSET(c, &callerCpus_)) cpus.push_back(c);
     // TBB runs no more threads than its arena holds, whatever the caller asked for.
     const int expected = std::max(1, std::min(threads, tbb::this_task_arena::max_concurrency()));
     std::atomic<int> arrived{0}, pinnedCount{0};
@@ -39,7 +38,7 @@ ReadyThreads::ReadyThreads(int threads) {
 }
 
 ReadyThreads::~ReadyThreads() {
-    if (haveCallerCpus_) pthread_setaffinity_np(pthread_self(), sizeof callerCpus_, &callerCpus_);
+    if (CPU_COUNT(&callerCpus_) > 0) pthread_setaffinity_np(pthread_self(), sizeof callerCpus_, &callerCpus_);
 }
 
 }  // namespace shadecheck::bench

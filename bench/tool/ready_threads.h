@@ -24,8 +24,7 @@ public:
     bool pinned() const { return pinned_; }
 
 private:
-    cpu_set_t callerCpus_{};
-    bool haveCallerCpus_ = false;
+    cpu_set_t callerCpus_{};  // empty where they could not be read: nothing to pin or restore
     bool pinned_ = false;
 };
 
